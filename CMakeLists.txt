@@ -1,0 +1,110 @@
+cmake_minimum_required(VERSION 3.10)
+project(rrt_replanner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(catkin REQUIRED)
+
+# Debian 12 and Ubuntu 20.04 both ship CMake configs for these.
+find_package(Eigen3 REQUIRED)
+find_package(fcl REQUIRED)          # FCL >= 0.6 (0.7.0 on Debian 12)
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rrt_replanner_world rrt_replanner_collision
+)
+
+# Warnings apply to our targets only; third-party headers come in as SYSTEM.
+set(RRT_REPLANNER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+
+# --- world/: model, YAML loader, trajectories, footprint from the URDF -------------------------
+add_library(rrt_replanner_world
+  src/world/angles.cpp
+  src/world/footprint.cpp
+  src/world/path_trajectory.cpp
+  src/world/urdf_footprint.cpp
+  src/world/world.cpp
+  src/world/world_loader.cpp
+)
+target_compile_options(rrt_replanner_world PRIVATE ${RRT_REPLANNER_WARNINGS})
+# The package's urdf/ folder, where world files look for relative URDF names (an environment
+# variable, RRT_REPLANNER_URDF_DIR, overrides it for installed or relocated copies).
+target_compile_definitions(rrt_replanner_world PRIVATE
+  RRT_REPLANNER_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} yaml-cpp)
+
+# --- collision/: the motion checker (FCL broadphase, exact swept narrowphase) ------------------
+add_library(rrt_replanner_collision
+  src/collision/convex_2d.cpp
+  src/collision/edge_motion.cpp
+  src/collision/fcl_hull.cpp
+  src/collision/motion_checker.cpp
+  src/collision/static_scene.cpp
+  src/collision/swept_contact.cpp
+  src/collision/world_checker.cpp
+)
+target_compile_options(rrt_replanner_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
+
+# --- experiment: the same cores without a ROS master -------------------------------------------
+add_executable(experiment
+  src/experiment/main.cpp
+  src/experiment/arguments.cpp
+  src/experiment/check_command.cpp
+  src/experiment/json_writer.cpp
+)
+target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(experiment rrt_replanner_collision rrt_replanner_world)
+
+# Benchmark of the swept checks (not a test: it measures, the tests assert).
+add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
+target_compile_options(check_benchmark PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
+
+install(TARGETS rrt_replanner_world rrt_replanner_collision experiment check_benchmark
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY urdf worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# --- tests -------------------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_world
+    test/test_angles.cpp
+    test/test_footprint.cpp
+    test/test_trajectory.cpp
+    test/test_world_loader.cpp
+  )
+  target_compile_options(test_world PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_compile_definitions(test_world PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_world rrt_replanner_world)
+
+  catkin_add_gtest(test_collision
+    test/oracle.cpp
+    test/test_convex_2d.cpp
+    test/test_motion_checker.cpp
+    test/test_report_failure_cases.cpp
+  )
+  target_compile_options(test_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_compile_definitions(test_collision PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_collision rrt_replanner_collision rrt_replanner_world)
+
+  catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
+  target_compile_definitions(test_experiment PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
+  add_dependencies(test_experiment experiment)
+endif()

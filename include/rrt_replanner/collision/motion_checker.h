@@ -1,0 +1,86 @@
+// The motion checker: is a pose valid, is an edge valid over a time interval, and if not, when is
+// the first contact and with what. Static obstacles (walls, blocks) come from a StaticScene in an
+// FCL broadphase; moving obstacles from trajectory sources (a world file's exact pose(t), or a
+// tracker's prediction). Checks are continuous and conservative: they may report a contact that
+// is not there (within the tolerances in CheckerParams), never miss one.
+//
+// Immutable after construction and safe to call from several threads.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/collision/edge_motion.h"
+#include "rrt_replanner/collision/static_scene.h"
+#include "rrt_replanner/collision/swept_contact.h"
+#include "rrt_replanner/world/footprint.h"
+#include "rrt_replanner/world/trajectory.h"
+
+namespace rrt_replanner {
+
+enum class Narrowphase {
+  kSeparatingAxes,  // exact planar separating-axis test of the swept hull (default, fast)
+  kFclGjk,          // FCL's GJK (GST_INDEP) on the same hull as a convex prism (cross-check)
+};
+
+struct CheckerParams {
+  double margin{0.1};  // m, added to every side of the robot's footprint
+  EdgeTiming timing;   // speeds that time an edge when no t1 is given
+  double time_tolerance{1e-3};     // s
+  double max_leaf_rotation{0.02};  // rad
+  double contact_epsilon{1e-6};    // m
+  Narrowphase narrowphase{Narrowphase::kSeparatingAxes};
+};
+
+struct MovingObstacleModel {
+  std::string name;
+  Footprint footprint;
+  std::shared_ptr<const Trajectory> trajectory;
+};
+
+struct CheckResult {
+  bool collides{false};
+  double time_of_contact{std::numeric_limits<double>::quiet_NaN()};  // s, absolute
+  std::string obstacle;  // a box's or moving obstacle's name; "arena" when outside the arena
+};
+
+class MotionChecker {
+ public:
+  MotionChecker(std::shared_ptr<const StaticScene> scene, const Footprint& robot_footprint,
+                std::vector<MovingObstacleModel> moving_obstacles, const CheckerParams& params);
+
+  // The footprint at `pose` at time t.
+  CheckResult checkPose(const Pose2& pose, double t = 0.0) const;
+  // The edge from `from` to `to` starting at t0, timed by params().timing.
+  CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0 = 0.0) const;
+  // The same edge stretched over [t0, t1] (from == to: waiting there).
+  CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0, double t1) const;
+  CheckResult checkMotion(const EdgeMotion& motion) const;
+
+  double edgeDuration(const Pose2& from, const Pose2& to) const {
+    return EdgeMotion::naturalDuration(from, to, params_.timing);
+  }
+  const CheckerParams& params() const { return params_; }
+  const StaticScene& scene() const { return *scene_; }
+  const std::vector<MovingObstacleModel>& movingObstacles() const { return moving_; }
+  // The robot's footprint with the margin.
+  const AlignedRect& robotRect() const { return robot_; }
+
+ private:
+  // Earliest contact with the static boxes, before `best` (NaN: none yet).
+  void checkStatic(const EdgeMotion& motion, CheckResult& result) const;
+  void checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
+                   CheckResult& result) const;
+  void checkArena(const EdgeMotion& motion, CheckResult& result) const;
+
+  std::shared_ptr<const StaticScene> scene_;
+  std::vector<MovingObstacleModel> moving_;
+  CheckerParams params_;
+  AlignedRect robot_;
+  double robot_radius_{0.0};
+  SweepSettings sweep_;
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,29 @@
+// A planar pose (REP 103: x forward, y left, yaw counter-clockwise from +x) and angle helpers.
+#pragma once
+
+#include <cmath>
+
+namespace rrt_replanner {
+
+struct Point2 {
+  double x{0.0};
+  double y{0.0};
+};
+
+struct Pose2 {
+  double x{0.0};
+  double y{0.0};
+  double yaw{0.0};
+};
+
+// Wraps an angle to [-pi, pi).
+double wrapAngle(double angle);
+
+// Signed shortest rotation from `from` to `to`, in [-pi, pi).
+double shortestRotation(double from, double to);
+
+inline bool isFinite(const Pose2& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,72 @@
+// The world a robot plans and drives in, as read from a world file (DESIGN.md, "World file"):
+// a walled arena centred on the origin, static blocks, the robot, and moving obstacles with an
+// exact pose(t).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/world/footprint.h"
+#include "rrt_replanner/world/path_trajectory.h"
+#include "rrt_replanner/world/pose2.h"
+
+namespace rrt_replanner {
+
+// A box standing on the ground: walls and blocks.
+struct OrientedBox {
+  std::string name;
+  Pose2 center;        // centre of the box on the ground, yaw about z
+  double size_x{0.0};  // along the box's own x axis
+  double size_y{0.0};
+  double height{0.0};
+};
+
+struct Arena {
+  double size_x{0.0};  // interior, centred on the origin
+  double size_y{0.0};
+  double wall_thickness{0.0};
+  double wall_height{0.0};
+
+  bool contains(const Point2& p) const {
+    return std::abs(p.x) <= 0.5 * size_x && std::abs(p.y) <= 0.5 * size_y;
+  }
+};
+
+struct RobotSpec {
+  std::string urdf_file;  // resolved, absolute
+  Footprint footprint;    // from the URDF's collision geometry, no margin
+  Pose2 start;
+  Pose2 goal;
+};
+
+enum class DriveMode { kKinematic, kWheels };
+
+struct MovingObstacle {
+  std::string name;
+  std::string urdf_file;  // resolved, absolute
+  Footprint footprint;
+  std::vector<Point2> path;
+  PathMode mode{PathMode::kLoop};
+  double speed{0.0};
+  DriveMode drive{DriveMode::kKinematic};
+  std::shared_ptr<const PathTrajectory> trajectory;  // the exact pose(t)
+};
+
+struct World {
+  std::string name;
+  std::string source_file;
+  Arena arena;
+  std::vector<OrientedBox> blocks;
+  RobotSpec robot;
+  std::vector<MovingObstacle> moving_obstacles;
+
+  // The four walls around the interior: wall_north (+y), wall_south, wall_east (+x), wall_west.
+  // North and south span the corners.
+  std::vector<OrientedBox> walls() const;
+};
+
+// True when p lies inside the box or on its border.
+bool boxContains(const OrientedBox& box, const Point2& p);
+
+}  // namespace rrt_replanner

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Runs every test of rrt_replanner: sets up if needed, builds, runs all gtests and rostests
+# (catkin_make run_tests), sums them with catkin_test_results, checks that the package also
+# builds with colcon, and ends with one line "N passed, N failed" (test cases). Exits non-zero on
+# any failure.
+set -uo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
+
+bash "$REPO/launch_free_scripts/setup.sh" || { echo "0 passed, 1 failed"; exit 1; }
+export PATH="/usr/bin:$PATH"
+[ -f /opt/ros/noetic/setup.bash ] && { set +u; source /opt/ros/noetic/setup.bash; set -u; }
+set +u; source "$WS/devel/setup.bash"; set -u
+
+status=0
+cd "$WS"
+rm -rf "$WS/build/test_results"
+echo "[test] catkin_make run_tests" >&2
+# catkin_make run_tests only builds test targets; setup.sh above built everything else.
+catkin_make run_tests -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$(nproc)" >"$WS/test.log" 2>&1 || {
+  tail -n 60 "$WS/test.log" >&2
+  echo "[test] catkin_make run_tests failed (full log: $WS/test.log)" >&2
+  status=1
+}
+grep -E "^\[ +(RUN|OK|FAILED) +\]|Failure|error:" "$WS/test.log" | grep -vE "^\[ +(RUN|OK) " >&2 || true
+
+results="$(catkin_test_results --verbose "$WS/build/test_results" 2>&1)" || status=1
+echo "$results" | grep -vE "^(Skipping|$)" | tail -n 40 >&2
+summary="$(echo "$results" | grep -E "^Summary:" | tail -n 1)"
+tests="$(echo "$summary" | sed -nE 's/.* ([0-9]+) tests.*/\1/p')"
+errors="$(echo "$summary" | sed -nE 's/.* ([0-9]+) errors.*/\1/p')"
+failures="$(echo "$summary" | sed -nE 's/.* ([0-9]+) failures.*/\1/p')"
+skipped="$(echo "$summary" | sed -nE 's/.* ([0-9]+) skipped.*/\1/p')"
+tests=${tests:-0}; errors=${errors:-0}; failures=${failures:-0}; skipped=${skipped:-0}
+[ "$tests" -gt 0 ] || { echo "[test] no test results found" >&2; status=1; }
+
+# The package must also build with colcon (ROS 1 support from Debian): compile check only.
+echo "[test] colcon build (compile check)" >&2
+COLCON="$REPO/build/colcon"
+if ! (cd "$REPO" && colcon --log-base "$COLCON/log" build --base-paths "$REPO" \
+  --build-base "$COLCON/build" --install-base "$COLCON/install" \
+  --cmake-args -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF \
+  -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$COLCON.log" 2>&1); then
+  tail -n 40 "$COLCON.log" >&2
+  echo "[test] colcon build failed (full log: $COLCON.log)" >&2
+  status=1
+  failures=$((failures + 1))
+fi
+
+failed=$((errors + failures))
+passed=$((tests - errors - failures - skipped))
+[ "$failed" -eq 0 ] || status=1
+echo "$passed passed, $failed failed"
+exit $status

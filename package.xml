@@ -1,0 +1,22 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>rrt_replanner</name>
+  <version>0.1.0</version>
+  <description>
+    Path planning for a Clearpath Husky among static blocks and moving obstacles: the RRT family
+    (RRT, RRT*, Modified RRT*, Dynamic RRT) with FCL swept-volume motion checks, an ODE Husky
+    simulator, and an experiment tool that runs the same cores without a ROS master.
+  </description>
+  <maintainer email="rrt_replanner@example.org">rrt_replanner maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>eigen</depend>
+  <depend>fcl</depend>
+  <depend>urdfdom</depend>
+  <depend>urdfdom_headers</depend>
+  <depend>yaml-cpp</depend>
+
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,92 @@
+#include "rrt_replanner/collision/convex_2d.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rrt_replanner {
+namespace {
+
+double cross(const Point2& o, const Point2& a, const Point2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+}  // namespace
+
+double AlignedRect::radiusAboutOrigin() const {
+  return std::hypot(std::max(std::abs(min_x), std::abs(max_x)),
+                    std::max(std::abs(min_y), std::abs(max_y)));
+}
+
+std::array<Point2, 4> placedCorners(const AlignedRect& rect, const Pose2& pose) {
+  const double c = std::cos(pose.yaw);
+  const double s = std::sin(pose.yaw);
+  const auto place = [&](double x, double y) {
+    return Point2{pose.x + c * x - s * y, pose.y + s * x + c * y};
+  };
+  return {place(rect.min_x, rect.min_y), place(rect.max_x, rect.min_y),
+          place(rect.max_x, rect.max_y), place(rect.min_x, rect.max_y)};
+}
+
+int convexHull(const Point2* points, const int count, Point2* hull) {
+  const int n = std::clamp(count, 0, 8);
+  std::array<Point2, 8> sorted{};
+  std::copy(points, points + n, sorted.begin());
+  std::sort(sorted.begin(), sorted.begin() + n, [](const Point2& a, const Point2& b) {
+    return a.x < b.x || (a.x == b.x && a.y < b.y);
+  });
+  if (n < 3) {
+    std::copy(sorted.begin(), sorted.begin() + n, hull);
+    return n;
+  }
+  std::array<Point2, 17> chain{};
+  int k = 0;
+  for (int i = 0; i < n; ++i) {  // lower hull
+    while (k >= 2 && cross(chain[k - 2], chain[k - 1], sorted[i]) <= 0.0) --k;
+    chain[k++] = sorted[i];
+  }
+  for (int i = n - 2, lower = k + 1; i >= 0; --i) {  // upper hull
+    while (k >= lower && cross(chain[k - 2], chain[k - 1], sorted[i]) <= 0.0) --k;
+    chain[k++] = sorted[i];
+  }
+  const int size = k - 1;  // the last point repeats the first
+  std::copy(chain.begin(), chain.begin() + size, hull);
+  return size;
+}
+
+bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflation,
+                         const AlignedRect& rect) {
+  // Axes of the rectangle: compare bounding boxes.
+  double min_x = polygon[0].x, max_x = polygon[0].x, min_y = polygon[0].y, max_y = polygon[0].y;
+  for (int i = 1; i < n; ++i) {
+    min_x = std::min(min_x, polygon[i].x);
+    max_x = std::max(max_x, polygon[i].x);
+    min_y = std::min(min_y, polygon[i].y);
+    max_y = std::max(max_y, polygon[i].y);
+  }
+  if (min_x > rect.max_x + inflation || max_x < rect.min_x - inflation ||
+      min_y > rect.max_y + inflation || max_y < rect.min_y - inflation) {
+    return false;
+  }
+  if (n < 3) return true;  // a point or a segment: its normals are covered by the box test
+                           // only approximately, which errs on the side of overlapping
+  // Outward normals of the polygon's edges (counter-clockwise: normal of a->b is (dy, -dx)).
+  for (int i = 0; i < n; ++i) {
+    const Point2& a = polygon[i];
+    const Point2& b = polygon[(i + 1) % n];
+    const double nx = b.y - a.y;
+    const double ny = a.x - b.x;
+    const double polygon_max = nx * a.x + ny * a.y;
+    const double rect_min =
+        nx * (nx > 0.0 ? rect.min_x : rect.max_x) + ny * (ny > 0.0 ? rect.min_y : rect.max_y);
+    if (rect_min > polygon_max + inflation * std::hypot(nx, ny)) return false;
+  }
+  return true;
+}
+
+double distanceToRect(const Point2& p, const AlignedRect& rect) {
+  const double dx = std::max({rect.min_x - p.x, 0.0, p.x - rect.max_x});
+  const double dy = std::max({rect.min_y - p.y, 0.0, p.y - rect.max_y});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,234 @@
+#include "rrt_replanner/collision/motion_checker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rrt_replanner/collision/fcl_hull.h"
+
+namespace rrt_replanner {
+namespace {
+
+// `p` expressed in `frame`; the yaw is not wrapped, so that differences of yaws stay signed
+// rotations.
+Pose2 inFrame(const Pose2& frame, const Pose2& p) {
+  const double c = std::cos(frame.yaw);
+  const double s = std::sin(frame.yaw);
+  const double dx = p.x - frame.x;
+  const double dy = p.y - frame.y;
+  return Pose2{c * dx + s * dy, -s * dx + c * dy, p.yaw - frame.yaw};
+}
+
+Aabb2 boundsOf(const std::array<Point2, 4>& corners, Aabb2 box) {
+  for (const Point2& p : corners) {
+    box.min_x = std::min(box.min_x, p.x);
+    box.max_x = std::max(box.max_x, p.x);
+    box.min_y = std::min(box.min_y, p.y);
+    box.max_y = std::max(box.max_y, p.y);
+  }
+  return box;
+}
+
+// Bounds of the area the robot sweeps in one phase.
+Aabb2 phaseBounds(const MotionPhase& phase, const AlignedRect& robot, const double radius,
+                  const double epsilon) {
+  Aabb2 box;
+  if (phase.rotation() != 0.0) {  // rotation in place: the disk the footprint turns in
+    box = Aabb2{phase.begin.x - radius, phase.begin.x + radius, phase.begin.y - radius,
+                phase.begin.y + radius};
+  } else {
+    const auto a = placedCorners(robot, phase.begin);
+    box = boundsOf(placedCorners(robot, phase.end), boundsOf(a, Aabb2{a[0].x, a[0].x, a[0].y,
+                                                                        a[0].y}));
+  }
+  return Aabb2{box.min_x - epsilon, box.max_x + epsilon, box.min_y - epsilon,
+               box.max_y + epsilon};
+}
+
+bool overlap(const Aabb2& a, const Aabb2& b) {
+  return a.min_x <= b.max_x && b.min_x <= a.max_x && a.min_y <= b.max_y && b.min_y <= a.max_y;
+}
+
+void record(CheckResult& result, const double t, const std::string& name) {
+  if (!result.collides || t < result.time_of_contact) {
+    result.collides = true;
+    result.time_of_contact = t;
+    result.obstacle = name;
+  }
+}
+
+bool insideArena(const Arena& arena, const AlignedRect& robot, const Pose2& pose) {
+  for (const Point2& p : placedCorners(robot, pose)) {
+    if (std::abs(p.x) > 0.5 * arena.size_x || std::abs(p.y) > 0.5 * arena.size_y) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+MotionChecker::MotionChecker(std::shared_ptr<const StaticScene> scene,
+                             const Footprint& robot_footprint,
+                             std::vector<MovingObstacleModel> moving_obstacles,
+                             const CheckerParams& params)
+    : scene_(std::move(scene)),
+      moving_(std::move(moving_obstacles)),
+      params_(params),
+      robot_(AlignedRect::of(robot_footprint.inflated(params.margin))),
+      robot_radius_(robot_.radiusAboutOrigin()) {
+  if (!scene_) throw std::invalid_argument("MotionChecker needs a scene");
+  if (!(std::isfinite(params.margin) && params.margin >= 0.0)) {
+    throw std::invalid_argument("margin must be finite and >= 0");
+  }
+  if (!(params.timing.linear_speed > 0.0 && params.timing.angular_speed > 0.0)) {
+    throw std::invalid_argument("timing speeds must be positive");
+  }
+  if (!(params.time_tolerance > 0.0 && params.max_leaf_rotation > 0.0 &&
+        params.contact_epsilon >= 0.0)) {
+    throw std::invalid_argument("checker tolerances must be positive");
+  }
+  if (!(robot_.max_x > robot_.min_x && robot_.max_y > robot_.min_y)) {
+    throw std::invalid_argument("robot footprint must have a positive area");
+  }
+  for (const MovingObstacleModel& obstacle : moving_) {
+    if (!obstacle.trajectory) {
+      throw std::invalid_argument("moving obstacle '" + obstacle.name + "' has no trajectory");
+    }
+  }
+  sweep_.time_tolerance = params.time_tolerance;
+  sweep_.max_leaf_rotation = params.max_leaf_rotation;
+  sweep_.contact_epsilon = params.contact_epsilon;
+  sweep_.overlaps = params.narrowphase == Narrowphase::kFclGjk ? &fclHullOverlapsRect
+                                                               : &polygonOverlapsRect;
+}
+
+CheckResult MotionChecker::checkPose(const Pose2& pose, const double t) const {
+  return checkMotion(EdgeMotion(pose, pose, t, t, params_.timing));
+}
+
+CheckResult MotionChecker::checkEdge(const Pose2& from, const Pose2& to, const double t0) const {
+  return checkMotion(EdgeMotion(from, to, t0, params_.timing));
+}
+
+CheckResult MotionChecker::checkEdge(const Pose2& from, const Pose2& to, const double t0,
+                                     const double t1) const {
+  return checkMotion(EdgeMotion(from, to, t0, t1, params_.timing));
+}
+
+CheckResult MotionChecker::checkMotion(const EdgeMotion& motion) const {
+  CheckResult result;
+  const Pose2 start = motion.phase(0).begin;
+  if (!isFinite(start) || !isFinite(motion.phase(motion.phaseCount() - 1).end) ||
+      !std::isfinite(motion.t0()) || !std::isfinite(motion.t1())) {
+    // Nothing non-finite is ever valid; saying so is safer than any geometric answer.
+    record(result, motion.t0(), "invalid_input");
+    return result;
+  }
+  if (!insideArena(scene_->arena(), robot_, start)) record(result, motion.t0(), "arena");
+  if (!result.collides) checkStatic(motion, result);
+  for (const MovingObstacleModel& obstacle : moving_) checkMoving(motion, obstacle, result);
+  if (!result.collides &&
+      !insideArena(scene_->arena(), robot_, motion.phase(motion.phaseCount() - 1).end)) {
+    record(result, motion.t1(), "arena");
+  }
+  return result;
+}
+
+void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) const {
+  thread_local std::vector<int> candidates;
+  for (int i = 0; i < motion.phaseCount(); ++i) {
+    const MotionPhase& phase = motion.phase(i);
+    candidates.clear();
+    scene_->candidates(phaseBounds(phase, robot_, robot_radius_, sweep_.contact_epsilon),
+                       candidates);
+    for (const int index : candidates) {
+      const OrientedBox& box = scene_->boxes()[index];
+      const double t = firstContact(robot_, robot_radius_, inFrame(box.center, phase.begin),
+                                    phase.t_begin, inFrame(box.center, phase.end), phase.t_end,
+                                    AlignedRect::centered(box.size_x, box.size_y), sweep_);
+      if (!std::isnan(t)) record(result, t, box.name);
+    }
+    if (result.collides) return;  // later phases can only touch later
+  }
+}
+
+void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
+                                CheckResult& result) const {
+  const Trajectory& trajectory = *obstacle.trajectory;
+  const double t_end = result.collides ? std::min(result.time_of_contact, motion.t1()) : motion.t1();
+  const AlignedRect shape = AlignedRect::of(obstacle.footprint);
+  const double obstacle_radius = obstacle.footprint.circumscribedRadius();
+  thread_local std::vector<double> cuts;
+  cuts.clear();
+  trajectory.breakpoints(motion.t0(), t_end, cuts);
+
+  // Quick rejection: bounds of everything the robot sweeps against bounds of the obstacle's
+  // positions (piecewise linear between breakpoints) grown by its radius.
+  Aabb2 robot_bounds = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
+  for (int i = 1; i < motion.phaseCount(); ++i) {
+    const Aabb2 b = phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon);
+    robot_bounds = Aabb2{std::min(robot_bounds.min_x, b.min_x), std::max(robot_bounds.max_x, b.max_x),
+                         std::min(robot_bounds.min_y, b.min_y), std::max(robot_bounds.max_y, b.max_y)};
+  }
+  const Pose2 first = trajectory.pose(motion.t0());
+  Aabb2 obstacle_bounds{first.x, first.x, first.y, first.y};
+  const auto extend = [&obstacle_bounds](const Pose2& p) {
+    obstacle_bounds.min_x = std::min(obstacle_bounds.min_x, p.x);
+    obstacle_bounds.max_x = std::max(obstacle_bounds.max_x, p.x);
+    obstacle_bounds.min_y = std::min(obstacle_bounds.min_y, p.y);
+    obstacle_bounds.max_y = std::max(obstacle_bounds.max_y, p.y);
+  };
+  for (const double t : cuts) extend(trajectory.pose(t));
+  extend(trajectory.pose(t_end));
+  obstacle_bounds = Aabb2{obstacle_bounds.min_x - obstacle_radius,
+                          obstacle_bounds.max_x + obstacle_radius,
+                          obstacle_bounds.min_y - obstacle_radius,
+                          obstacle_bounds.max_y + obstacle_radius};
+  if (!overlap(robot_bounds, obstacle_bounds)) return;
+
+  // At a corner of its path the obstacle turns on the spot, instantly: at that instant it may be
+  // anywhere in the disk it turns in. Test the robot's footprint then against that disk.
+  double previous = motion.t0();
+  for (const double cut : cuts) {
+    const double before = trajectory.pose(0.5 * (previous + cut)).yaw;
+    const Pose2 after = trajectory.pose(cut);
+    previous = cut;
+    if (std::abs(shortestRotation(before, after.yaw)) <= 1e-12) continue;
+    const Pose2 centre = inFrame(motion.at(cut), Pose2{after.x, after.y, 0.0});
+    if (distanceToRect(Point2{centre.x, centre.y}, robot_) <=
+        obstacle_radius + sweep_.contact_epsilon) {
+      record(result, cut, obstacle.name);
+      break;
+    }
+  }
+
+  // Walk the motion in pieces where both the robot and the obstacle move linearly: the robot's
+  // phases cut at the obstacle's breakpoints.
+  size_t next_cut = 0;
+  for (int i = 0; i < motion.phaseCount(); ++i) {
+    const MotionPhase& phase = motion.phase(i);
+    const double phase_end = std::min(phase.t_end, t_end);
+    if (phase.t_begin > phase_end) return;
+    while (next_cut < cuts.size() && cuts[next_cut] <= phase.t_begin) ++next_cut;
+    double a = phase.t_begin;
+    while (true) {
+      const bool at_cut = next_cut < cuts.size() && cuts[next_cut] < phase_end;
+      const double b = at_cut ? cuts[next_cut] : phase_end;
+      const Pose2 obstacle_a = trajectory.pose(a);
+      const Pose2 obstacle_b = trajectory.pose(b);
+      // Heading is constant inside a piece; read it in the middle, away from the jumps.
+      const double heading = trajectory.pose(0.5 * (a + b)).yaw;
+      const double t = firstContact(
+          robot_, robot_radius_, inFrame(Pose2{obstacle_a.x, obstacle_a.y, heading}, phase.at(a)),
+          a, inFrame(Pose2{obstacle_b.x, obstacle_b.y, heading}, phase.at(b)), b, shape, sweep_);
+      if (!std::isnan(t)) {
+        record(result, t, obstacle.name);
+        return;
+      }
+      if (!at_cut) break;
+      ++next_cut;
+      a = b;
+    }
+  }
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,68 @@
+#include "rrt_replanner/collision/static_scene.h"
+
+#include <cmath>
+
+namespace rrt_replanner {
+namespace {
+
+// A collision object whose bounding box is set directly: the broadphase only reads the query's
+// bounding box, and building a geometry per query would cost more than the query itself.
+class AabbQuery : public fcl::CollisionObjectd {
+ public:
+  AabbQuery(const std::shared_ptr<fcl::CollisionGeometryd>& shape, const Aabb2& box)
+      : fcl::CollisionObjectd(shape) {
+    aabb = fcl::AABBd(fcl::Vector3d(box.min_x, box.min_y, -1.0),
+                      fcl::Vector3d(box.max_x, box.max_y, 1.0));
+  }
+};
+
+struct CandidateList {
+  std::vector<int>* out;
+};
+
+bool collectCandidate(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
+  auto* list = static_cast<CandidateList*>(data);
+  // One of the two is the query (no user data); the other carries its box index.
+  void* index = a->getUserData() != nullptr ? a->getUserData() : b->getUserData();
+  list->out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(index)) - 1);
+  return false;  // keep going: we want every candidate
+}
+
+}  // namespace
+
+StaticScene::StaticScene(const World& world) : StaticScene(world.arena, [&world] {
+  std::vector<OrientedBox> boxes = world.walls();
+  boxes.insert(boxes.end(), world.blocks.begin(), world.blocks.end());
+  return boxes;
+}()) {}
+
+StaticScene::StaticScene(const Arena& arena, std::vector<OrientedBox> boxes)
+    : arena_(arena), boxes_(std::move(boxes)) {
+  std::vector<fcl::CollisionObjectd*> raw;
+  for (size_t i = 0; i < boxes_.size(); ++i) {
+    const OrientedBox& box = boxes_[i];
+    fcl::Transform3d pose = fcl::Transform3d::Identity();
+    pose.translation() = fcl::Vector3d(box.center.x, box.center.y, 0.5 * box.height);
+    pose.linear() = fcl::AngleAxisd(box.center.yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
+    objects_.push_back(std::make_unique<fcl::CollisionObjectd>(
+        std::make_shared<fcl::Boxd>(box.size_x, box.size_y, box.height), pose));
+    // Index + 1, so that no box has null user data.
+    objects_.back()->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(i + 1)));
+    raw.push_back(objects_.back().get());
+  }
+  manager_.registerObjects(raw);
+  manager_.setup();
+}
+
+void StaticScene::candidates(const Aabb2& query, std::vector<int>& out) const {
+  if (boxes_.empty()) return;
+  // The CollisionObject constructor writes to its geometry (computeLocalAABB), so each thread
+  // queries with a shape of its own.
+  thread_local const std::shared_ptr<fcl::CollisionGeometryd> shape =
+      std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
+  AabbQuery object(shape, query);
+  CandidateList list{&out};
+  manager_.collide(&object, &list, collectCandidate);
+}
+
+}  // namespace rrt_replanner

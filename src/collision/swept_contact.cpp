@@ -1,0 +1,44 @@
+#include "rrt_replanner/collision/swept_contact.h"
+
+#include <cmath>
+#include <limits>
+
+namespace rrt_replanner {
+
+double firstContact(const AlignedRect& robot, const double robot_radius, const Pose2& qa,
+                    const double ta, const Pose2& qb, const double tb,
+                    const AlignedRect& obstacle, const SweepSettings& settings) {
+  constexpr double kFree = std::numeric_limits<double>::quiet_NaN();
+  const bool stationary = qa.x == qb.x && qa.y == qb.y && qa.yaw == qb.yaw;
+  const double rotation = std::abs(qb.yaw - qa.yaw);
+
+  std::array<Point2, 8> points{};
+  const std::array<Point2, 4> a = placedCorners(robot, qa);
+  std::copy(a.begin(), a.end(), points.begin());
+  int n = 4;
+  if (!stationary) {
+    const std::array<Point2, 4> b = placedCorners(robot, qb);
+    std::copy(b.begin(), b.end(), points.begin() + 4);
+    n = 8;
+  }
+  std::array<Point2, 8> hull{};
+  const int hull_size = n == 4 ? 4 : convexHull(points.data(), n, hull.data());
+  const Point2* polygon = n == 4 ? points.data() : hull.data();
+  const double inflation =
+      settings.contact_epsilon + robot_radius * rotation * rotation / 8.0;
+  if (!settings.overlaps(polygon, hull_size, inflation, obstacle)) return kFree;
+
+  // The hull is exact for a translation: the contact is real, only its time is still to be
+  // narrowed down. A robot standing still touches from the start.
+  if (stationary) return ta;
+  if (tb - ta <= settings.time_tolerance && rotation <= settings.max_leaf_rotation) return ta;
+  if (!(tb > ta)) return ta;  // an instant: nothing left to split
+
+  const double tm = 0.5 * (ta + tb);
+  const Pose2 qm{0.5 * (qa.x + qb.x), 0.5 * (qa.y + qb.y), 0.5 * (qa.yaw + qb.yaw)};
+  const double early = firstContact(robot, robot_radius, qa, ta, qm, tm, obstacle, settings);
+  if (!std::isnan(early)) return early;
+  return firstContact(robot, robot_radius, qm, tm, qb, tb, obstacle, settings);
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,12 @@
+// The verbs of `experiment` (DESIGN.md, "experiment command line"). Each prints JSON lines on
+// stdout and returns the process exit status; bad input throws (main prints one line).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rrt_replanner::experiment {
+
+int runCheck(const std::vector<std::string>& args);
+
+}  // namespace rrt_replanner::experiment

@@ -1,0 +1,301 @@
+#include "rrt_replanner/world/world_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "rrt_replanner/world/urdf_footprint.h"
+
+namespace rrt_replanner {
+namespace {
+
+std::string lineText(const std::string& file, const int line, const std::string& field,
+                     const std::string& what) {
+  std::ostringstream text;
+  text << file << ":" << line << ": " << field << ": " << what;
+  return text.str();
+}
+
+// Reads typed fields out of YAML nodes and turns every problem into a WorldFileError that names
+// the file, the line and the field. `line` of a missing field is the line of its parent.
+class FieldReader {
+ public:
+  explicit FieldReader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    const int line = node.Mark().is_null() ? 1 : node.Mark().line + 1;
+    throw WorldFileError(file_, line, field, what);
+  }
+
+  // A map whose keys are all in `allowed`, each at most once.
+  void expectMap(const YAML::Node& node, const std::string& field,
+                 const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) fail(node, field, "expected a map");
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      const std::string key_field = field.empty() ? key : field + "." + key;
+      if (allowed.count(key) == 0) fail(entry.first, key_field, "unknown key");
+      if (!seen.insert(key).second) fail(entry.first, key_field, "duplicate key");
+    }
+  }
+
+  YAML::Node require(const YAML::Node& map, const std::string& key,
+                     const std::string& field) const {
+    const YAML::Node value = map[key];
+    if (!value) fail(map, join(field, key), "missing field");
+    return value;
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a number");
+    double value = 0.0;
+    try {
+      value = node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(node, field, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) fail(node, field, "must be finite");
+    return value;
+  }
+
+  double positive(const YAML::Node& node, const std::string& field) const {
+    const double value = number(node, field);
+    if (!(value > 0.0)) fail(node, field, "must be positive");
+    return value;
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(node, field, "expected a non-empty string");
+    return node.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& field,
+                              const size_t count) const {
+    if (!node.IsSequence() || node.size() != count) {
+      fail(node, field, "expected a list of " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> values;
+    for (size_t i = 0; i < count; ++i) {
+      values.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
+    }
+    return values;
+  }
+
+  static std::string join(const std::string& parent, const std::string& key) {
+    return parent.empty() ? key : parent + "." + key;
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string file_;
+};
+
+std::string resolveUrdf(const std::string& name) {
+  if (!name.empty() && name.front() == '/') return name;
+  return urdfDirectory() + "/" + name;
+}
+
+Footprint readFootprint(const FieldReader& reader, const YAML::Node& node,
+                        const std::string& field, std::string& resolved) {
+  resolved = resolveUrdf(reader.text(node, field));
+  try {
+    return footprintFromUrdf(resolved);
+  } catch (const std::runtime_error& error) {
+    reader.fail(node, field, error.what());
+  }
+}
+
+Pose2 readPose(const FieldReader& reader, const YAML::Node& node, const std::string& field) {
+  const std::vector<double> v = reader.numbers(node, field, 3);
+  return Pose2{v[0], v[1], v[2]};
+}
+
+Arena readArena(const FieldReader& reader, const YAML::Node& node) {
+  reader.expectMap(node, "arena", {"size", "wall_thickness", "wall_height"});
+  Arena arena;
+  const YAML::Node size = reader.require(node, "size", "arena");
+  const std::vector<double> sizes = reader.numbers(size, "arena.size", 2);
+  if (!(sizes[0] > 0.0 && sizes[1] > 0.0)) reader.fail(size, "arena.size", "must be positive");
+  arena.size_x = sizes[0];
+  arena.size_y = sizes[1];
+  arena.wall_thickness = reader.positive(reader.require(node, "wall_thickness", "arena"),
+                                         "arena.wall_thickness");
+  arena.wall_height =
+      reader.positive(reader.require(node, "wall_height", "arena"), "arena.wall_height");
+  return arena;
+}
+
+OrientedBox readBlock(const FieldReader& reader, const YAML::Node& node, const std::string& field) {
+  reader.expectMap(node, field, {"name", "center", "size", "height", "yaw"});
+  OrientedBox block;
+  block.name = reader.text(reader.require(node, "name", field), field + ".name");
+  const YAML::Node center = reader.require(node, "center", field);
+  const std::vector<double> c = reader.numbers(center, field + ".center", 2);
+  const YAML::Node size = reader.require(node, "size", field);
+  const std::vector<double> s = reader.numbers(size, field + ".size", 2);
+  if (!(s[0] > 0.0 && s[1] > 0.0)) reader.fail(size, field + ".size", "must be positive");
+  const double yaw = node["yaw"] ? reader.number(node["yaw"], field + ".yaw") : 0.0;
+  block.center = Pose2{c[0], c[1], yaw};
+  block.size_x = s[0];
+  block.size_y = s[1];
+  block.height = reader.positive(reader.require(node, "height", field), field + ".height");
+  return block;
+}
+
+void checkFreePoint(const FieldReader& reader, const World& world, const YAML::Node& node,
+                    const std::string& field, const Pose2& pose) {
+  if (!world.arena.contains(Point2{pose.x, pose.y})) {
+    reader.fail(node, field, "is outside the arena");
+  }
+  for (const OrientedBox& block : world.blocks) {
+    if (boxContains(block, Point2{pose.x, pose.y})) {
+      reader.fail(node, field, "is inside block '" + block.name + "'");
+    }
+  }
+}
+
+MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
+                                  const YAML::Node& node, const std::string& field) {
+  reader.expectMap(node, field, {"name", "urdf", "path", "mode", "speed", "drive"});
+  MovingObstacle obstacle;
+  obstacle.name = reader.text(reader.require(node, "name", field), field + ".name");
+  obstacle.footprint = readFootprint(reader, reader.require(node, "urdf", field), field + ".urdf",
+                                     obstacle.urdf_file);
+
+  const YAML::Node path = reader.require(node, "path", field);
+  if (!path.IsSequence()) reader.fail(path, field + ".path", "expected a list of [x, y] points");
+  if (path.size() < 2) reader.fail(path, field + ".path", "needs at least two points");
+  for (size_t i = 0; i < path.size(); ++i) {
+    const std::string point_field = field + ".path[" + std::to_string(i) + "]";
+    const std::vector<double> p = reader.numbers(path[i], point_field, 2);
+    if (!world.arena.contains(Point2{p[0], p[1]})) {
+      reader.fail(path[i], point_field, "is outside the arena");
+    }
+    obstacle.path.push_back(Point2{p[0], p[1]});
+  }
+
+  const YAML::Node mode = reader.require(node, "mode", field);
+  const std::string mode_text = reader.text(mode, field + ".mode");
+  if (mode_text == "loop") {
+    obstacle.mode = PathMode::kLoop;
+  } else if (mode_text == "patrol") {
+    obstacle.mode = PathMode::kPatrol;
+  } else {
+    reader.fail(mode, field + ".mode", "expected 'loop' or 'patrol', got '" + mode_text + "'");
+  }
+
+  const YAML::Node speed = reader.require(node, "speed", field);
+  obstacle.speed = reader.positive(speed, field + ".speed");
+
+  const YAML::Node drive = reader.require(node, "drive", field);
+  const std::string drive_text = reader.text(drive, field + ".drive");
+  if (drive_text == "kinematic") {
+    obstacle.drive = DriveMode::kKinematic;
+  } else if (drive_text == "wheels") {
+    obstacle.drive = DriveMode::kWheels;
+  } else {
+    reader.fail(drive, field + ".drive",
+                "expected 'kinematic' or 'wheels', got '" + drive_text + "'");
+  }
+
+  try {
+    obstacle.trajectory =
+        std::make_shared<const PathTrajectory>(obstacle.path, obstacle.mode, obstacle.speed);
+  } catch (const std::invalid_argument& error) {
+    reader.fail(path, field + ".path", error.what());
+  }
+  return obstacle;
+}
+
+}  // namespace
+
+WorldFileError::WorldFileError(const std::string& file, const int line, const std::string& field,
+                               const std::string& what)
+    : std::runtime_error(lineText(file, line, field, what)),
+      file_(file),
+      line_(line),
+      field_(field) {}
+
+std::string urdfDirectory() {
+  const char* override_dir = std::getenv("RRT_REPLANNER_URDF_DIR");
+  if (override_dir != nullptr && override_dir[0] != '\0') return override_dir;
+  return RRT_REPLANNER_URDF_DIR;
+}
+
+World parseWorld(const std::string& yaml_text, const std::string& file) {
+  const FieldReader reader(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
+                         error.msg);
+  }
+  if (!root || root.IsNull()) throw WorldFileError(file, 1, "(file)", "is empty");
+  reader.expectMap(root, "", {"format", "name", "arena", "robot", "blocks", "moving_obstacles"});
+
+  const YAML::Node format = reader.require(root, "format", "");
+  if (!format.IsScalar() || format.Scalar() != "1") {
+    reader.fail(format, "format", "expected 1, got '" + format.Scalar() + "'");
+  }
+
+  World world;
+  world.source_file = file;
+  world.name = reader.text(reader.require(root, "name", ""), "name");
+  world.arena = readArena(reader, reader.require(root, "arena", ""));
+
+  std::set<std::string> names;
+  for (const OrientedBox& wall : world.walls()) names.insert(wall.name);
+  if (const YAML::Node blocks = root["blocks"]) {
+    if (!blocks.IsSequence()) reader.fail(blocks, "blocks", "expected a list");
+    for (size_t i = 0; i < blocks.size(); ++i) {
+      const std::string field = "blocks[" + std::to_string(i) + "]";
+      world.blocks.push_back(readBlock(reader, blocks[i], field));
+      if (!names.insert(world.blocks.back().name).second) {
+        reader.fail(blocks[i]["name"], field + ".name",
+                    "duplicate name '" + world.blocks.back().name + "'");
+      }
+    }
+  }
+
+  const YAML::Node robot = reader.require(root, "robot", "");
+  reader.expectMap(robot, "robot", {"urdf", "start", "goal"});
+  world.robot.footprint = readFootprint(reader, reader.require(robot, "urdf", "robot"),
+                                        "robot.urdf", world.robot.urdf_file);
+  const YAML::Node start = reader.require(robot, "start", "robot");
+  world.robot.start = readPose(reader, start, "robot.start");
+  checkFreePoint(reader, world, start, "robot.start", world.robot.start);
+  const YAML::Node goal = reader.require(robot, "goal", "robot");
+  world.robot.goal = readPose(reader, goal, "robot.goal");
+  checkFreePoint(reader, world, goal, "robot.goal", world.robot.goal);
+
+  if (const YAML::Node moving = root["moving_obstacles"]) {
+    if (!moving.IsSequence()) reader.fail(moving, "moving_obstacles", "expected a list");
+    for (size_t i = 0; i < moving.size(); ++i) {
+      const std::string field = "moving_obstacles[" + std::to_string(i) + "]";
+      world.moving_obstacles.push_back(readMovingObstacle(reader, world, moving[i], field));
+      if (!names.insert(world.moving_obstacles.back().name).second) {
+        reader.fail(moving[i]["name"], field + ".name",
+                    "duplicate name '" + world.moving_obstacles.back().name + "'");
+      }
+    }
+  }
+  return world;
+}
+
+World loadWorld(const std::string& file) {
+  std::ifstream stream(file);
+  if (!stream) throw WorldFileError(file, 0, "(file)", "cannot open");
+  std::stringstream text;
+  text << stream.rdbuf();
+  return parseWorld(text.str(), file);
+}
+
+}  // namespace rrt_replanner

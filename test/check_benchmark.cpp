@@ -1,0 +1,134 @@
+// Benchmark of the swept checks (measures; the tests assert). Random 1 m edges (uniform start in
+// the arena, uniform start yaw and direction, timed at 0.5 m/s and 1 rad/s, t0 uniform in
+// [0, 60) s) on a world with its moving obstacles, on one core:
+//   - checks per second with each narrowphase, over several runs: median, min, max;
+//   - the false-alarm rate on free edges at margin 0: edges the checker calls colliding that the
+//     dense-sampling oracle (1 mm) finds free, over the edges the oracle finds free;
+//   - misses: edges the oracle finds colliding that the checker calls free (must be 0).
+// usage: check_benchmark [WORLD] [--edges N] [--runs R] [--seed S] [--oracle-edges M]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "oracle.h"
+#include "rrt_replanner/collision/world_checker.h"
+#include "rrt_replanner/world/world_loader.h"
+
+using namespace rrt_replanner;
+
+namespace {
+
+struct Edge {
+  Pose2 from, to;
+  double t0;
+};
+
+std::vector<Edge> randomEdges(const World& world, const size_t count, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(-0.5 * world.arena.size_x, 0.5 * world.arena.size_x);
+  std::uniform_real_distribution<double> y(-0.5 * world.arena.size_y, 0.5 * world.arena.size_y);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> time(0.0, 60.0);
+  std::vector<Edge> edges;
+  for (size_t i = 0; i < count; ++i) {
+    const Pose2 from{x(rng), y(rng), angle(rng)};
+    const double direction = angle(rng);
+    const Pose2 to{from.x + std::cos(direction), from.y + std::sin(direction), direction};
+    edges.push_back(Edge{from, to, time(rng)});
+  }
+  return edges;
+}
+
+double checksPerSecond(const MotionChecker& checker, const std::vector<Edge>& edges,
+                       size_t& colliding) {
+  colliding = 0;
+  const auto begin = std::chrono::steady_clock::now();
+  for (const Edge& e : edges) colliding += checker.checkEdge(e.from, e.to, e.t0).collides;
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  return edges.size() / s;
+}
+
+struct Spread {
+  double median, min, max;
+};
+
+Spread spreadOf(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return Spread{v[v.size() / 2], v.front(), v.back()};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string world_file = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml";
+  size_t edges_per_run = 200000, runs = 7, oracle_edges = 20000;
+  unsigned long seed = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
+    if (arg == "--edges") {
+      edges_per_run = std::stoul(next());
+    } else if (arg == "--runs") {
+      runs = std::stoul(next());
+    } else if (arg == "--seed") {
+      seed = std::stoul(next());
+    } else if (arg == "--oracle-edges") {
+      oracle_edges = std::stoul(next());
+    } else {
+      world_file = arg;
+    }
+  }
+  const World world = loadWorld(world_file);
+  std::mt19937_64 rng(seed);
+  const std::vector<Edge> edges = randomEdges(world, edges_per_run, rng);
+
+  for (const Narrowphase narrowphase : {Narrowphase::kSeparatingAxes, Narrowphase::kFclGjk}) {
+    CheckerParams params;
+    params.narrowphase = narrowphase;
+    const MotionChecker checker = makeWorldChecker(world, params, WorldObstacles::kWithMoving);
+    // FCL's narrowphase is much slower: time it on a tenth of the edges.
+    const std::vector<Edge> subset(edges.begin(), narrowphase == Narrowphase::kFclGjk
+                                                      ? edges.begin() + edges.size() / 10
+                                                      : edges.end());
+    std::vector<double> rates;
+    size_t colliding = 0;
+    for (size_t r = 0; r < runs; ++r) rates.push_back(checksPerSecond(checker, subset, colliding));
+    const Spread s = spreadOf(rates);
+    std::printf(
+        "{\"benchmark\": \"check\", \"world\": \"%s\", \"narrowphase\": \"%s\", \"edges\": %zu, "
+        "\"runs\": %zu, \"seed\": %lu, \"margin\": %.2f, \"colliding_fraction\": %.4f, "
+        "\"checks_per_second\": {\"median\": %.0f, \"min\": %.0f, \"max\": %.0f}}\n",
+        world.name.c_str(), narrowphase == Narrowphase::kFclGjk ? "fcl" : "sat", subset.size(),
+        runs, seed, params.margin, static_cast<double>(colliding) / subset.size(), s.median, s.min,
+        s.max);
+    std::fflush(stdout);
+  }
+
+  // False alarms and misses at margin 0 against the oracle.
+  CheckerParams params;
+  params.margin = 0.0;
+  const MotionChecker checker = makeWorldChecker(world, params, WorldObstacles::kWithMoving);
+  const std::vector<oracle::Obstacle> obstacles = oracle::obstaclesOf(world, true);
+  size_t free_edges = 0, false_alarms = 0, misses = 0;
+  for (size_t i = 0; i < std::min(oracle_edges, edges.size()); ++i) {
+    const Edge& e = edges[i];
+    const bool collides = checker.checkEdge(e.from, e.to, e.t0).collides;
+    const oracle::Result truth = oracle::check(oracle::Edge{e.from, e.to, e.t0}, world.robot.footprint,
+                                               0.0, obstacles, world.arena, 0.001);
+    if (!truth.collides) {
+      ++free_edges;
+      false_alarms += collides;
+    } else if (!collides) {
+      ++misses;
+    }
+  }
+  std::printf(
+      "{\"benchmark\": \"false_alarms\", \"world\": \"%s\", \"edges\": %zu, \"seed\": %lu, "
+      "\"margin\": 0, \"oracle_resolution_m\": 0.001, \"free_edges\": %zu, \"false_alarms\": %zu, "
+      "\"false_alarm_rate\": %.5f, \"misses\": %zu}\n",
+      world.name.c_str(), std::min(oracle_edges, edges.size()), seed, free_edges, false_alarms,
+      free_edges > 0 ? static_cast<double>(false_alarms) / free_edges : 0.0, misses);
+  return misses == 0 ? 0 : 1;
+}
