@@ -89,7 +89,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_world PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_world PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_world rrt_replanner_world)
+  target_link_libraries(test_world rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_collision
     test/oracle.cpp
@@ -100,11 +100,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_collision PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_collision rrt_replanner_collision rrt_replanner_world)
+  target_link_libraries(test_collision rrt_replanner_collision rrt_replanner_world
+    ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
+  target_link_libraries(test_experiment ${GTEST_MAIN_LIBRARIES})
   add_dependencies(test_experiment experiment)
 endif()

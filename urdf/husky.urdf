@@ -45,12 +45,12 @@
       <inertia ixx="0.02084" ixy="0" ixz="0" iyy="0.03594" iyz="0" izz="0.02084"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
       <material name="wheel_black"><color rgba="0.15 0.15 0.15 1.0"/></material>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
     </collision>
   </link>
@@ -68,12 +68,12 @@
       <inertia ixx="0.02084" ixy="0" ixz="0" iyy="0.03594" iyz="0" izz="0.02084"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
       <material name="wheel_black"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
     </collision>
   </link>
@@ -91,12 +91,12 @@
       <inertia ixx="0.02084" ixy="0" ixz="0" iyy="0.03594" iyz="0" izz="0.02084"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
       <material name="wheel_black"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
     </collision>
   </link>
@@ -114,12 +114,12 @@
       <inertia ixx="0.02084" ixy="0" ixz="0" iyy="0.03594" iyz="0" izz="0.02084"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
       <material name="wheel_black"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.570796 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.1651" length="0.1143"/></geometry>
     </collision>
   </link>

@@ -57,6 +57,15 @@ void record(CheckResult& result, const double t, const std::string& name) {
   }
 }
 
+// Nothing non-finite is ever valid; saying so is safer than any geometric answer.
+CheckResult invalidInput(const double t0) {
+  CheckResult result;
+  result.collides = true;
+  result.time_of_contact = t0;
+  result.obstacle = "invalid_input";
+  return result;
+}
+
 bool insideArena(const Arena& arena, const AlignedRect& robot, const Pose2& pose) {
   for (const Point2& p : placedCorners(robot, pose)) {
     if (std::abs(p.x) > 0.5 * arena.size_x || std::abs(p.y) > 0.5 * arena.size_y) return false;
@@ -102,15 +111,19 @@ MotionChecker::MotionChecker(std::shared_ptr<const StaticScene> scene,
 }
 
 CheckResult MotionChecker::checkPose(const Pose2& pose, const double t) const {
-  return checkMotion(EdgeMotion(pose, pose, t, t, params_.timing));
+  return checkEdge(pose, pose, t, t);
 }
 
 CheckResult MotionChecker::checkEdge(const Pose2& from, const Pose2& to, const double t0) const {
+  if (!isFinite(from) || !isFinite(to) || !std::isfinite(t0)) return invalidInput(t0);
   return checkMotion(EdgeMotion(from, to, t0, params_.timing));
 }
 
 CheckResult MotionChecker::checkEdge(const Pose2& from, const Pose2& to, const double t0,
                                      const double t1) const {
+  if (!isFinite(from) || !isFinite(to) || !std::isfinite(t0) || !std::isfinite(t1)) {
+    return invalidInput(t0);
+  }
   return checkMotion(EdgeMotion(from, to, t0, t1, params_.timing));
 }
 
@@ -119,9 +132,7 @@ CheckResult MotionChecker::checkMotion(const EdgeMotion& motion) const {
   const Pose2 start = motion.phase(0).begin;
   if (!isFinite(start) || !isFinite(motion.phase(motion.phaseCount() - 1).end) ||
       !std::isfinite(motion.t0()) || !std::isfinite(motion.t1())) {
-    // Nothing non-finite is ever valid; saying so is safer than any geometric answer.
-    record(result, motion.t0(), "invalid_input");
-    return result;
+    return invalidInput(motion.t0());
   }
   if (!insideArena(scene_->arena(), robot_, start)) record(result, motion.t0(), "arena");
   if (!result.collides) checkStatic(motion, result);

@@ -30,14 +30,11 @@ bool collectCandidate(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* 
 
 }  // namespace
 
-StaticScene::StaticScene(const World& world) : StaticScene(world.arena, [&world] {
-  std::vector<OrientedBox> boxes = world.walls();
-  boxes.insert(boxes.end(), world.blocks.begin(), world.blocks.end());
-  return boxes;
-}()) {}
+StaticScene::StaticScene(const World& world) : StaticScene(world.arena, world.blocks) {}
 
-StaticScene::StaticScene(const Arena& arena, std::vector<OrientedBox> boxes)
-    : arena_(arena), boxes_(std::move(boxes)) {
+StaticScene::StaticScene(const Arena& arena, const std::vector<OrientedBox>& boxes)
+    : arena_(arena), boxes_(arena.walls()) {
+  boxes_.insert(boxes_.end(), boxes.begin(), boxes.end());
   std::vector<fcl::CollisionObjectd*> raw;
   for (size_t i = 0; i < boxes_.size(); ++i) {
     const OrientedBox& box = boxes_[i];

@@ -4,16 +4,16 @@
 
 namespace rrt_replanner {
 
-std::vector<OrientedBox> World::walls() const {
-  const double hx = 0.5 * arena.size_x;
-  const double hy = 0.5 * arena.size_y;
-  const double t = arena.wall_thickness;
-  const double h = arena.wall_height;
+std::vector<OrientedBox> Arena::walls() const {
+  const double hx = 0.5 * size_x;
+  const double hy = 0.5 * size_y;
+  const double t = wall_thickness;
+  const double h = wall_height;
   return {
-      OrientedBox{"wall_north", Pose2{0.0, hy + 0.5 * t, 0.0}, arena.size_x + 2.0 * t, t, h},
-      OrientedBox{"wall_south", Pose2{0.0, -hy - 0.5 * t, 0.0}, arena.size_x + 2.0 * t, t, h},
-      OrientedBox{"wall_east", Pose2{hx + 0.5 * t, 0.0, 0.0}, t, arena.size_y, h},
-      OrientedBox{"wall_west", Pose2{-hx - 0.5 * t, 0.0, 0.0}, t, arena.size_y, h},
+      OrientedBox{"wall_north", Pose2{0.0, hy + 0.5 * t, 0.0}, size_x + 2.0 * t, t, h},
+      OrientedBox{"wall_south", Pose2{0.0, -hy - 0.5 * t, 0.0}, size_x + 2.0 * t, t, h},
+      OrientedBox{"wall_east", Pose2{hx + 0.5 * t, 0.0, 0.0}, t, size_y, h},
+      OrientedBox{"wall_west", Pose2{-hx - 0.5 * t, 0.0, 0.0}, t, size_y, h},
   };
 }
 

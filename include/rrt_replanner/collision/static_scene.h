@@ -26,8 +26,8 @@ class StaticScene {
  public:
   // The world's walls and blocks.
   explicit StaticScene(const World& world);
-  // Any boxes inside an arena (tests, planners that add their own obstacles).
-  StaticScene(const Arena& arena, std::vector<OrientedBox> boxes);
+  // The arena's walls and any boxes inside it (tests, planners that add their own obstacles).
+  StaticScene(const Arena& arena, const std::vector<OrientedBox>& boxes);
   StaticScene(const StaticScene&) = delete;
   StaticScene& operator=(const StaticScene&) = delete;
 

@@ -3,6 +3,7 @@
 // exact pose(t).
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ struct Arena {
   bool contains(const Point2& p) const {
     return std::abs(p.x) <= 0.5 * size_x && std::abs(p.y) <= 0.5 * size_y;
   }
+
+  // The four walls around the interior: wall_north (+y), wall_south, wall_east (+x), wall_west.
+  // North and south span the corners.
+  std::vector<OrientedBox> walls() const;
 };
 
 struct RobotSpec {
@@ -61,9 +66,7 @@ struct World {
   RobotSpec robot;
   std::vector<MovingObstacle> moving_obstacles;
 
-  // The four walls around the interior: wall_north (+y), wall_south, wall_east (+x), wall_west.
-  // North and south span the corners.
-  std::vector<OrientedBox> walls() const;
+  std::vector<OrientedBox> walls() const { return arena.walls(); }
 };
 
 // True when p lies inside the box or on its border.

@@ -1,0 +1,82 @@
+// The planar narrowphase: hulls, the separating-axis test, and its agreement with FCL's GJK and
+// with the oracle's own rectangle test.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "oracle.h"
+#include "rrt_replanner/collision/convex_2d.h"
+#include "rrt_replanner/collision/fcl_hull.h"
+
+using namespace rrt_replanner;
+
+TEST(Convex2d, HullOfTwoTranslatedSquaresIsAHexagon) {
+  const AlignedRect square = AlignedRect::centered(1.0, 1.0);
+  const auto a = placedCorners(square, Pose2{0, 0, 0});
+  const auto b = placedCorners(square, Pose2{2, 2, 0});
+  Point2 points[8], hull[8];
+  std::copy(a.begin(), a.end(), points);
+  std::copy(b.begin(), b.end(), points + 4);
+  ASSERT_EQ(convexHull(points, 8, hull), 6);
+  for (int i = 0; i < 6; ++i) {  // counter-clockwise
+    const Point2 &p = hull[i], &q = hull[(i + 1) % 6], &r = hull[(i + 2) % 6];
+    EXPECT_GT((q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x), 0.0);
+  }
+}
+
+TEST(Convex2d, SweptHullCatchesWhatBothEndsMiss) {
+  // A unit square jumping over a thin wall: neither end touches it, the sweep does.
+  const AlignedRect square = AlignedRect::centered(1.0, 1.0);
+  const AlignedRect wall{-0.05, 0.05, -5.0, 5.0};
+  const auto a = placedCorners(square, Pose2{-2, 0, 0});
+  const auto b = placedCorners(square, Pose2{2, 0, 0});
+  EXPECT_FALSE(polygonOverlapsRect(a.data(), 4, 0.0, wall));
+  EXPECT_FALSE(polygonOverlapsRect(b.data(), 4, 0.0, wall));
+  Point2 points[8], hull[8];
+  std::copy(a.begin(), a.end(), points);
+  std::copy(b.begin(), b.end(), points + 4);
+  EXPECT_TRUE(polygonOverlapsRect(hull, convexHull(points, 8, hull), 0.0, wall));
+}
+
+TEST(Convex2d, TouchingCountsAndInflationIsConservative) {
+  const AlignedRect box = AlignedRect::centered(2.0, 2.0);
+  const auto touching = placedCorners(AlignedRect::centered(1.0, 1.0), Pose2{1.5, 0, 0});
+  EXPECT_TRUE(polygonOverlapsRect(touching.data(), 4, 0.0, box));
+  const auto apart = placedCorners(AlignedRect::centered(1.0, 1.0), Pose2{1.6, 0, 0});
+  EXPECT_FALSE(polygonOverlapsRect(apart.data(), 4, 0.0, box));
+  EXPECT_TRUE(polygonOverlapsRect(apart.data(), 4, 0.11, box));
+}
+
+TEST(Convex2d, AgreesWithOracleAndFclOnRandomRectangles) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0), angle(-M_PI, M_PI), size(0.1, 2.0);
+  int overlapping = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const AlignedRect obstacle = AlignedRect::centered(size(rng), size(rng));
+    const AlignedRect robot = AlignedRect::centered(size(rng), size(rng));
+    const Pose2 pose{pos(rng), pos(rng), angle(rng)};
+    const auto corners = placedCorners(robot, pose);
+    const bool sat = polygonOverlapsRect(corners.data(), 4, 0.0, obstacle);
+    const oracle::PlacedRect a{pose, robot.min_x, robot.max_x, robot.min_y, robot.max_y};
+    const oracle::PlacedRect b{Pose2{}, obstacle.min_x, obstacle.max_x, obstacle.min_y,
+                               obstacle.max_y};
+    EXPECT_EQ(sat, oracle::rectanglesOverlap(a, b)) << i;
+    // FCL's GJK may disagree only when the two are within a hair of touching.
+    const bool fcl_says = fclHullOverlapsRect(corners.data(), 4, 0.0, obstacle);
+    if (fcl_says != sat) {
+      EXPECT_EQ(polygonOverlapsRect(corners.data(), 4, 1e-6, obstacle),
+                !polygonOverlapsRect(corners.data(), 4, -1e-6, obstacle))
+          << "FCL disagrees away from touching, case " << i;
+    }
+    overlapping += sat;
+  }
+  EXPECT_GT(overlapping, 300);
+  EXPECT_LT(overlapping, 2700);
+}
+
+TEST(Convex2d, DistanceToRect) {
+  const AlignedRect r{0, 1, 0, 1};
+  EXPECT_DOUBLE_EQ(distanceToRect(Point2{0.5, 0.5}, r), 0.0);
+  EXPECT_DOUBLE_EQ(distanceToRect(Point2{2, 0.5}, r), 1.0);
+  EXPECT_DOUBLE_EQ(distanceToRect(Point2{4, 5}, r), 5.0);
+}

@@ -1,0 +1,118 @@
+// The `experiment` executable's contract: JSON on stdout, one-line errors and exit status 2 on bad
+// input (DESIGN.md).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
+
+struct Invocation {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+Invocation experiment(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "experiment_stderr.txt";
+  const std::string command = std::string(EXPERIMENT_EXECUTABLE) + " " + args + " 2>" + err_file;
+  FILE* pipe = popen(command.c_str(), "r");
+  Invocation run{-1, "", ""};
+  char buffer[4096];
+  while (pipe != nullptr && fgets(buffer, sizeof(buffer), pipe) != nullptr) run.out += buffer;
+  const int status = pipe != nullptr ? pclose(pipe) : -1;
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  return run;
+}
+
+int lines(const std::string& text) {
+  int n = 0;
+  for (const char c : text) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST(ExperimentCli, HelpListsTheVerbs) {
+  const Invocation run = experiment("--help");
+  EXPECT_EQ(run.status, 0);
+  EXPECT_NE(run.out.find("check"), std::string::npos);
+}
+
+TEST(ExperimentCli, SingleCheckPrintsOneJsonLine) {
+  const Invocation run =
+      experiment("check --world " + kWorlds + "report.yaml --from -12,12,0 --to 12,12,0");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.substr(0, 40), "{\"collides\": true, \"time_of_contact\": 8.");
+  EXPECT_NE(run.out.find("\"obstacle\": \"block_1\""), std::string::npos) << run.out;
+  EXPECT_EQ(lines(run.out), 1);
+}
+
+TEST(ExperimentCli, FreeEdgeHasNulls) {
+  const Invocation run = experiment("check --world " + kWorlds +
+                             "report_static.yaml --from -12,12,0 --to -11,12,0 --margin 0");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out, "{\"collides\": false, \"time_of_contact\": null, \"obstacle\": null}\n");
+}
+
+TEST(ExperimentCli, FootprintOverride) {
+  // A 0.2 m robot fits where the Husky does not: 0.3 m beside block_7's face.
+  const std::string edge = " --from -4.7,6,1.5708 --to -4.7,8,1.5708 --margin 0";
+  EXPECT_NE(experiment("check --world " + kWorlds + "report_static.yaml" + edge).out.find("true"),
+            std::string::npos);
+  EXPECT_NE(experiment("check --world " + kWorlds + "report_static.yaml" + edge +
+                       " --footprint 0.2,0.2")
+                .out.find("false"),
+            std::string::npos);
+}
+
+TEST(ExperimentCli, BatchOfCases) {
+  const std::string cases = ::testing::TempDir() + "cases.json";
+  std::ofstream(cases) << R"({"cases": [
+    {"from": [-12, 12, 0], "to": [-11, 12, 0]},
+    {"from": [-12, 12, 0], "to": [12, 12, 0], "t0": 1.0},
+    {"from": [0, 3, 0], "to": [0, 3, 0], "t0": 0, "t1": 10}
+  ]})";
+  const Invocation run = experiment("check --world " + kWorlds + "report.yaml --cases " + cases);
+  EXPECT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(lines(run.out), 4) << run.out;
+  EXPECT_NE(run.out.find("\"cases\": 3, \"colliding\": 2, \"checks_per_second\": "),
+            std::string::npos)
+      << run.out;
+  // The third case waits on husky_obs_1's path: it drives into the robot.
+  EXPECT_NE(run.out.find("husky_obs_1"), std::string::npos) << run.out;
+}
+
+TEST(ExperimentCli, BadInputIsOneLineAndExitTwo) {
+  const std::string world = " --world " + kWorlds + "report.yaml";
+  for (const std::string& args :
+       {std::string("check --world /nonexistent.yaml --from 0,0,0 --to 1,0,0"),
+        "check" + world + " --from 0,0 --to 1,0,0", "check" + world + " --from 0,0,0 --to 1,0,nan",
+        "check" + world + " --from 0,0,0", "check" + world + " --from 0,0,0 --to 1,0,0 --bogus 1",
+        "check" + world + " --from 0,0,0 --to 1,0,0 --t0 5 --t1 4",
+        "check" + world + " --from 0,0,0 --to 1,0,0 --margin -1", "check" + world + " --cases /nope.json",
+        std::string("frobnicate") + world}) {
+    SCOPED_TRACE(args);
+    const Invocation run = experiment(args);
+    EXPECT_EQ(run.status, 2);
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_EQ(run.err.rfind("experiment: ", 0), 0u) << run.err;
+  }
+}
+
+TEST(ExperimentCli, WorldFileErrorNamesFileLineField) {
+  const std::string bad = ::testing::TempDir() + "bad_world.yaml";
+  std::ofstream(bad) << "format: 1\nname: x\narena: {size: [10, 10], wall_thickness: 0.5, "
+                        "wall_height: oops}\n";
+  const Invocation run = experiment("check --world " + bad + " --from 0,0,0 --to 1,0,0");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find(bad + ":3: arena.wall_height: expected a number"), std::string::npos)
+      << run.err;
+}
