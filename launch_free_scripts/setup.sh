@@ -2,8 +2,9 @@
 # Sets up rrt_replanner on a fresh machine, and is safe to run again (it only does what is
 # missing, then rebuilds incrementally):
 #   1. installs the Debian 12 packages it needs (as root, or through sudo);
-#   2. makes a catkin workspace in build/ws (ignored by git) with this repository linked into its
-#      src/, and a CATKIN_IGNORE/COLCON_IGNORE in build/ so neither tool crawls the workspace;
+#   2. makes a catkin workspace in build/ws (ignored by git) whose src/rrt_replanner links to this
+#      repository's files, and a CATKIN_IGNORE/COLCON_IGNORE in build/ so that neither tool
+#      crawls the workspace from the repository;
 #   3. builds it, Release, with the system python (a pyenv python3 lacks catkin_pkg).
 # On Ubuntu 20.04 with ROS Noetic it sources /opt/ros/noetic/setup.bash and installs nothing
 # (the README lists the packages to install there).
@@ -60,10 +61,18 @@ export PATH="/usr/bin:$PATH"
 
 mkdir -p "$WS/src" "$REPO/build"
 touch "$REPO/build/CATKIN_IGNORE" "$REPO/build/COLCON_IGNORE"
-if [ "$(readlink "$WS/src/rrt_replanner" 2>/dev/null)" != "$REPO" ]; then
-  rm -rf "$WS/src/rrt_replanner"
-  ln -s "$REPO" "$WS/src/rrt_replanner"
-fi
+# The package in the workspace is a folder of links to the repository's top-level entries, all
+# but build/ and .git: linking the repository itself would put the workspace inside its own
+# package, a loop that rosrun's `find -L` walks into.
+PKG="$WS/src/rrt_replanner"
+[ -L "$PKG" ] && rm -f "$PKG"
+mkdir -p "$PKG"
+find "$PKG" -maxdepth 1 -type l -exec rm -f {} +
+for entry in "$REPO"/* "$REPO"/.clang-format; do
+  name="$(basename "$entry")"
+  [ "$name" = build ] && continue
+  ln -s "$entry" "$PKG/$name"
+done
 
 log "building $WS (Release)"
 cd "$WS"

@@ -23,16 +23,31 @@ catkin_make run_tests -DPYTHON_EXECUTABLE=/usr/bin/python3 -j"$(nproc)" >"$WS/te
   echo "[test] catkin_make run_tests failed (full log: $WS/test.log)" >&2
   status=1
 }
-grep -E "^\[ +(RUN|OK|FAILED) +\]|Failure|error:" "$WS/test.log" | grep -vE "^\[ +(RUN|OK) " >&2 || true
+grep -E ": Failure$|^\[  FAILED  \]" "$WS/test.log" >&2 || true
 
-results="$(catkin_test_results --verbose "$WS/build/test_results" 2>&1)" || status=1
-echo "$results" | grep -vE "^(Skipping|$)" | tail -n 40 >&2
-summary="$(echo "$results" | grep -E "^Summary:" | tail -n 1)"
-tests="$(echo "$summary" | sed -nE 's/.* ([0-9]+) tests.*/\1/p')"
-errors="$(echo "$summary" | sed -nE 's/.* ([0-9]+) errors.*/\1/p')"
-failures="$(echo "$summary" | sed -nE 's/.* ([0-9]+) failures.*/\1/p')"
-skipped="$(echo "$summary" | sed -nE 's/.* ([0-9]+) skipped.*/\1/p')"
-tests=${tests:-0}; errors=${errors:-0}; failures=${failures:-0}; skipped=${skipped:-0}
+# catkin_test_results decides pass or fail; the counts come from the test cases themselves
+# (catkin_test_results counts gtest's suites and their cases both, doubling the figure).
+catkin_test_results "$WS/build/test_results" >"$WS/test_results.txt" 2>&1 || {
+  grep -vE "^Skipping" "$WS/test_results.txt" | tail -n 20 >&2
+  status=1
+}
+read -r tests failures < <(/usr/bin/python3 - "$WS/build/test_results" <<'PY'
+import glob, sys, xml.etree.ElementTree as ET
+cases = failed = 0
+for path in glob.glob(sys.argv[1] + "/**/*.xml", recursive=True):
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError:
+        failed += 1  # a broken result file is a failure, not a pass
+        continue
+    for case in root.iter("testcase"):
+        cases += 1
+        if case.find("failure") is not None or case.find("error") is not None:
+            failed += 1
+print(cases, failed)
+PY
+)
+tests=${tests:-0}; failures=${failures:-0}
 [ "$tests" -gt 0 ] || { echo "[test] no test results found" >&2; status=1; }
 
 # The package must also build with colcon (ROS 1 support from Debian): compile check only.
@@ -45,11 +60,11 @@ if ! (cd "$REPO" && colcon --log-base "$COLCON/log" build --base-paths "$REPO" \
   tail -n 40 "$COLCON.log" >&2
   echo "[test] colcon build failed (full log: $COLCON.log)" >&2
   status=1
-  failures=$((failures + 1))
+  colcon_failed=1
 fi
 
-failed=$((errors + failures))
-passed=$((tests - errors - failures - skipped))
+failed=$((failures + ${colcon_failed:-0}))
+passed=$((tests - failures))
 [ "$failed" -eq 0 ] || status=1
 echo "$passed passed, $failed failed"
 exit $status

@@ -115,8 +115,9 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < std::min(oracle_edges, edges.size()); ++i) {
     const Edge& e = edges[i];
     const bool collides = checker.checkEdge(e.from, e.to, e.t0).collides;
-    const oracle::Result truth = oracle::check(oracle::Edge{e.from, e.to, e.t0}, world.robot.footprint,
-                                               0.0, obstacles, world.arena, 0.001);
+    const oracle::Result truth =
+        oracle::check(oracle::Edge{e.from, e.to, e.t0}, world.robot.footprint, 0.0, obstacles,
+                      world.arena, 0.001);
     if (!truth.collides) {
       ++free_edges;
       false_alarms += collides;

@@ -43,7 +43,8 @@ std::vector<Timed> phasesOf(const Edge& e) {
   } else {
     r1 = angleBetween(e.from.yaw, e.to.yaw);
   }
-  const double d1 = std::abs(r1) / e.angular_speed, d2 = length > 1e-9 ? length / e.linear_speed : 0;
+  const double d1 = std::abs(r1) / e.angular_speed,
+               d2 = length > 1e-9 ? length / e.linear_speed : 0;
   const double d3 = std::abs(r2) / e.angular_speed;
   const double natural = d1 + d2 + d3;
   const double t1 = e.t1 >= 0.0 ? e.t1 : e.t0 + natural;

@@ -28,7 +28,7 @@ bool rectanglesOverlap(const PlacedRect& a, const PlacedRect& b);
 
 struct Obstacle {
   std::string name;
-  Footprint footprint;  // in the obstacle's frame
+  Footprint footprint;                           // in the obstacle's frame
   std::shared_ptr<const Trajectory> trajectory;  // null for a static box at `fixed`
   Pose2 fixed;
 };

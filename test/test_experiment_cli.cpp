@@ -2,10 +2,10 @@
 // input (DESIGN.md).
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -56,7 +56,7 @@ TEST(ExperimentCli, SingleCheckPrintsOneJsonLine) {
 
 TEST(ExperimentCli, FreeEdgeHasNulls) {
   const Invocation run = experiment("check --world " + kWorlds +
-                             "report_static.yaml --from -12,12,0 --to -11,12,0 --margin 0");
+                                    "report_static.yaml --from -12,12,0 --to -11,12,0 --margin 0");
   EXPECT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out, "{\"collides\": false, \"time_of_contact\": null, \"obstacle\": null}\n");
 }
@@ -66,10 +66,10 @@ TEST(ExperimentCli, FootprintOverride) {
   const std::string edge = " --from -4.7,6,1.5708 --to -4.7,8,1.5708 --margin 0";
   EXPECT_NE(experiment("check --world " + kWorlds + "report_static.yaml" + edge).out.find("true"),
             std::string::npos);
-  EXPECT_NE(experiment("check --world " + kWorlds + "report_static.yaml" + edge +
-                       " --footprint 0.2,0.2")
-                .out.find("false"),
-            std::string::npos);
+  EXPECT_NE(
+      experiment("check --world " + kWorlds + "report_static.yaml" + edge + " --footprint 0.2,0.2")
+          .out.find("false"),
+      std::string::npos);
 }
 
 TEST(ExperimentCli, BatchOfCases) {
@@ -96,8 +96,8 @@ TEST(ExperimentCli, BadInputIsOneLineAndExitTwo) {
         "check" + world + " --from 0,0 --to 1,0,0", "check" + world + " --from 0,0,0 --to 1,0,nan",
         "check" + world + " --from 0,0,0", "check" + world + " --from 0,0,0 --to 1,0,0 --bogus 1",
         "check" + world + " --from 0,0,0 --to 1,0,0 --t0 5 --t1 4",
-        "check" + world + " --from 0,0,0 --to 1,0,0 --margin -1", "check" + world + " --cases /nope.json",
-        std::string("frobnicate") + world}) {
+        "check" + world + " --from 0,0,0 --to 1,0,0 --margin -1",
+        "check" + world + " --cases /nope.json", std::string("frobnicate") + world}) {
     SCOPED_TRACE(args);
     const Invocation run = experiment(args);
     EXPECT_EQ(run.status, 2);

@@ -79,7 +79,8 @@ TEST(Footprint, MissingBaseLinkIsAnError) {
 }
 
 TEST(Footprint, NoCollisionGeometryIsAnError) {
-  const std::string urdf = writeTemp("empty.urdf", R"(<robot name="r"><link name="base_link"/></robot>)");
+  const std::string urdf =
+      writeTemp("empty.urdf", R"(<robot name="r"><link name="base_link"/></robot>)");
   EXPECT_THROW(footprintFromUrdf(urdf), std::runtime_error);
 }
 

@@ -19,8 +19,7 @@ const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
 struct BoxWorld {
   Arena arena{10.0, 10.0, 0.5, 1.0};
   Footprint robot = Footprint::centered(1.0, 0.6);
-  MotionChecker checker(double margin = 0.0,
-                        std::vector<MovingObstacleModel> moving = {}) const {
+  MotionChecker checker(double margin = 0.0, std::vector<MovingObstacleModel> moving = {}) const {
     CheckerParams params;
     params.margin = margin;
     auto scene = std::make_shared<const StaticScene>(
@@ -105,9 +104,8 @@ TEST(MotionChecker, BadInputIsNeverValid) {
 
 TEST(MotionChecker, WaitingRobotIsHitByAnObstacle) {
   // An obstacle patrols along y = 0 through x in [-4, 4]; the robot waits at (2, 0).
-  auto trajectory =
-      std::make_shared<const PathTrajectory>(std::vector<Point2>{{-4, -2}, {4, -2}},
-                                             PathMode::kPatrol, 1.0);
+  auto trajectory = std::make_shared<const PathTrajectory>(std::vector<Point2>{{-4, -2}, {4, -2}},
+                                                           PathMode::kPatrol, 1.0);
   BoxWorld world;
   const MotionChecker checker =
       world.checker(0.0, {MovingObstacleModel{"bot", Footprint::centered(1.0, 0.6), trajectory}});
@@ -190,10 +188,10 @@ Tally compareWithOracle(const World& world, const std::vector<RandomCase>& cases
     tally.colliding += truth.collides;
     if (truth.collides && !r.collides) {
       ++tally.misses;
-      ADD_FAILURE() << "missed: from " << e.from.x << "," << e.from.y << "," << e.from.yaw
-                    << " to " << e.to.x << "," << e.to.y << "," << e.to.yaw << " t0 " << e.t0
-                    << " t1 " << e.t1 << " margin " << c.margin << " oracle: " << truth.obstacle
-                    << " at " << truth.first_time;
+      ADD_FAILURE() << "missed: from " << e.from.x << "," << e.from.y << "," << e.from.yaw << " to "
+                    << e.to.x << "," << e.to.y << "," << e.to.yaw << " t0 " << e.t0 << " t1 "
+                    << e.t1 << " margin " << c.margin << " oracle: " << truth.obstacle << " at "
+                    << truth.first_time;
     } else if (truth.collides && r.time_of_contact > truth.first_time + 2e-3) {
       ++tally.late;
       ADD_FAILURE() << "late contact: " << r.time_of_contact << " > " << truth.first_time;
@@ -225,8 +223,8 @@ TEST(MotionChecker, NeverMissesAgainstOracleOnTheReportWorld) {
 TEST(MotionChecker, NeverMissesAgainstOracleInTheNarrowGap) {
   const World world = loadWorld(kWorlds + "narrow_gap.yaml");
   std::mt19937_64 rng(11);
-  const Tally tally = compareWithOracle(world, casesNear(world, 3000, rng),
-                                        Narrowphase::kSeparatingAxes);
+  const Tally tally =
+      compareWithOracle(world, casesNear(world, 3000, rng), Narrowphase::kSeparatingAxes);
   EXPECT_EQ(tally.misses, 0);
   EXPECT_EQ(tally.late, 0);
   EXPECT_LE(tally.false_alarms, tally.total / 200);
@@ -243,7 +241,8 @@ TEST(MotionChecker, FclNarrowphaseNeverMissesEither) {
 
 TEST(MotionChecker, SameAnswersFromSeveralThreads) {
   const World world = loadWorld(kWorlds + "report.yaml");
-  const MotionChecker checker = makeWorldChecker(world, CheckerParams{}, WorldObstacles::kWithMoving);
+  const MotionChecker checker =
+      makeWorldChecker(world, CheckerParams{}, WorldObstacles::kWithMoving);
   std::mt19937_64 rng(3);
   const std::vector<RandomCase> cases = casesNear(world, 3000, rng);
   const auto run = [&](std::vector<double>& out) {

@@ -24,8 +24,8 @@ MotionChecker checkerWith(std::vector<OrientedBox> boxes,
 std::vector<oracle::Obstacle> oracleObstacles(const std::vector<OrientedBox>& boxes) {
   std::vector<oracle::Obstacle> out;
   for (const OrientedBox& b : boxes) {
-    out.push_back(oracle::Obstacle{b.name, Footprint::centered(b.size_x, b.size_y), nullptr,
-                                   b.center});
+    out.push_back(
+        oracle::Obstacle{b.name, Footprint::centered(b.size_x, b.size_y), nullptr, b.center});
   }
   return out;
 }
@@ -60,7 +60,8 @@ TEST(ReportFailureCases, BothEndsInsideBlock) {
 TEST(ReportFailureCases, ObstacleBetweenFrontWheelLines) {
   const std::vector<OrientedBox> boxes{{"post", Pose2{1.3, 0.0, 0.0}, 0.2, 0.2, 1.0}};
   const Pose2 from{0.0, 0.0, 0.0}, to{1.0, 0.0, 0.0};
-  // The post lies strictly between the two wheel lines and 1.3 m ahead of base_link, 0.7 m ahead of the front face.
+  // The post lies strictly between the two wheel lines and 1.3 m ahead of base_link, 0.7 m ahead of
+  // the front face.
   ASSERT_LT(0.1, 0.2854);
   EXPECT_TRUE(checkerWith(boxes).checkEdge(from, to).collides);
   EXPECT_TRUE(oracleSays(boxes, from, to));
@@ -89,7 +90,8 @@ TEST(ReportFailureCases, ObstacleDrivesIntoPathDuringEdge) {
       std::vector<Point2>{{0.0, -2.0}, {0.0, 10.0}}, PathMode::kPatrol, 1.0);
   const MovingObstacleModel husky{"husky_obs", kHusky, crossing};
   const MotionChecker checker = checkerWith({}, {husky});
-  const Pose2 from{-1.0, 0.0, 0.0}, to{1.0, 0.0, 0.0};  // 4 s at 0.5 m/s; the obstacle at y = 0 at t = 2
+  const Pose2 from{-1.0, 0.0, 0.0},
+      to{1.0, 0.0, 0.0};  // 4 s at 0.5 m/s; the obstacle at y = 0 at t = 2
   EXPECT_FALSE(checker.checkPose(from, 0.0).collides);
   EXPECT_FALSE(checker.checkPose(to, 4.0).collides);
   const CheckResult r = checker.checkEdge(from, to, 0.0);

@@ -15,28 +15,28 @@ const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
 
 // A valid world, one field per line so that errors have distinct lines.
 std::string validWorld() {
-  return "format: 1\n"                                                  // 1
-         "name: test\n"                                                 // 2
-         "arena:\n"                                                     // 3
-         "  size: [10.0, 8.0]\n"                                        // 4
-         "  wall_thickness: 0.5\n"                                      // 5
-         "  wall_height: 1.0\n"                                         // 6
-         "robot:\n"                                                     // 7
-         "  urdf: husky.urdf\n"                                         // 8
-         "  start: [-3.0, 0.0, 0.0]\n"                                  // 9
-         "  goal: [3.0, 0.0, 0.0]\n"                                    // 10
-         "blocks:\n"                                                    // 11
-         "  - name: b1\n"                                               // 12
-         "    center: [0.0, 2.0]\n"                                     // 13
-         "    size: [1.0, 2.0]\n"                                       // 14
-         "    height: 1.0\n"                                            // 15
-         "moving_obstacles:\n"                                          // 16
-         "  - name: m1\n"                                               // 17
-         "    urdf: husky.urdf\n"                                       // 18
-         "    path: [[0.0, -2.0], [2.0, -2.0]]\n"                       // 19
-         "    mode: patrol\n"                                           // 20
-         "    speed: 0.5\n"                                             // 21
-         "    drive: kinematic\n";                                      // 22
+  return "format: 1\n"                             // 1
+         "name: test\n"                            // 2
+         "arena:\n"                                // 3
+         "  size: [10.0, 8.0]\n"                   // 4
+         "  wall_thickness: 0.5\n"                 // 5
+         "  wall_height: 1.0\n"                    // 6
+         "robot:\n"                                // 7
+         "  urdf: husky.urdf\n"                    // 8
+         "  start: [-3.0, 0.0, 0.0]\n"             // 9
+         "  goal: [3.0, 0.0, 0.0]\n"               // 10
+         "blocks:\n"                               // 11
+         "  - name: b1\n"                          // 12
+         "    center: [0.0, 2.0]\n"                // 13
+         "    size: [1.0, 2.0]\n"                  // 14
+         "    height: 1.0\n"                       // 15
+         "moving_obstacles:\n"                     // 16
+         "  - name: m1\n"                          // 17
+         "    urdf: husky.urdf\n"                  // 18
+         "    path: [[0.0, -2.0], [2.0, -2.0]]\n"  // 19
+         "    mode: patrol\n"                      // 20
+         "    speed: 0.5\n"                        // 21
+         "    drive: kinematic\n";                 // 22
 }
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -154,12 +154,13 @@ TEST(WorldLoader, MissingArenaField) {
 }
 TEST(WorldLoader, MissingRobot) {
   const std::string text = validWorld();
-  const std::string without = text.substr(0, text.find("robot:")) + text.substr(text.find("blocks:"));
+  const std::string without =
+      text.substr(0, text.find("robot:")) + text.substr(text.find("blocks:"));
   expectError(without, 1, "robot", "missing field");
 }
 TEST(WorldLoader, WrongTypeNumber) {
-  expectError(replaced(validWorld(), "speed: 0.5", "speed: fast"), 21,
-              "moving_obstacles[0].speed", "expected a number");
+  expectError(replaced(validWorld(), "speed: 0.5", "speed: fast"), 21, "moving_obstacles[0].speed",
+              "expected a number");
 }
 TEST(WorldLoader, WrongTypeList) {
   expectError(replaced(validWorld(), "start: [-3.0, 0.0, 0.0]", "start: -3.0"), 9, "robot.start",
@@ -178,8 +179,8 @@ TEST(WorldLoader, InfiniteNumber) {
               "arena.wall_thickness", "must be finite");
 }
 TEST(WorldLoader, NegativeSize) {
-  expectError(replaced(validWorld(), "size: [1.0, 2.0]", "size: [-1.0, 2.0]"), 14,
-              "blocks[0].size", "must be positive");
+  expectError(replaced(validWorld(), "size: [1.0, 2.0]", "size: [-1.0, 2.0]"), 14, "blocks[0].size",
+              "must be positive");
 }
 TEST(WorldLoader, ZeroArena) {
   expectError(replaced(validWorld(), "size: [10.0, 8.0]", "size: [0.0, 8.0]"), 4, "arena.size",
@@ -204,10 +205,12 @@ TEST(WorldLoader, StartInsideBlock) {
 TEST(WorldLoader, GoalInsideRotatedBlock) {
   // The 1 x 2 block turned by 45 degrees: (-0.6, 2.6) lies on its long axis, outside the unturned
   // box; (0.45, 2.45) lies inside the unturned box but outside the turned one.
-  std::string text = replaced(validWorld(), "    height: 1.0\n", "    height: 1.0\n    yaw: 0.785398\n");
+  std::string text =
+      replaced(validWorld(), "    height: 1.0\n", "    height: 1.0\n    yaw: 0.785398\n");
   expectError(replaced(text, "goal: [3.0, 0.0, 0.0]", "goal: [-0.6, 2.6, 0.0]"), 10, "robot.goal",
               "inside block 'b1'");
-  EXPECT_NO_THROW(parseWorld(replaced(text, "goal: [3.0, 0.0, 0.0]", "goal: [0.45, 2.45, 0.0]"), "ok"));
+  EXPECT_NO_THROW(
+      parseWorld(replaced(text, "goal: [3.0, 0.0, 0.0]", "goal: [0.45, 2.45, 0.0]"), "ok"));
 }
 TEST(WorldLoader, PathWithOnePoint) {
   expectError(replaced(validWorld(), "path: [[0.0, -2.0], [2.0, -2.0]]", "path: [[0.0, -2.0]]"), 19,
@@ -223,8 +226,8 @@ TEST(WorldLoader, PathPointOutsideArena) {
               "moving_obstacles[0].path[1]", "outside the arena");
 }
 TEST(WorldLoader, BadMode) {
-  expectError(replaced(validWorld(), "mode: patrol", "mode: bounce"), 20, "moving_obstacles[0].mode",
-              "expected 'loop' or 'patrol'");
+  expectError(replaced(validWorld(), "mode: patrol", "mode: bounce"), 20,
+              "moving_obstacles[0].mode", "expected 'loop' or 'patrol'");
 }
 TEST(WorldLoader, BadDrive) {
   expectError(replaced(validWorld(), "drive: kinematic", "drive: teleport"), 22,
@@ -249,8 +252,8 @@ TEST(WorldLoader, BlocksNotAList) {
   expectError(bad, 11, "blocks", "expected a list");
 }
 TEST(WorldLoader, MissingUrdfFile) {
-  expectError(replaced(validWorld(), "  urdf: husky.urdf\n  start", "  urdf: nope.urdf\n  start"), 8,
-              "robot.urdf", "cannot open URDF");
+  expectError(replaced(validWorld(), "  urdf: husky.urdf\n  start", "  urdf: nope.urdf\n  start"),
+              8, "robot.urdf", "cannot open URDF");
 }
 TEST(WorldLoader, UrdfRelativeToPackageFolder) {
   const World world = parseWorld(validWorld(), "ok.yaml");

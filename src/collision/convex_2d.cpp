@@ -67,8 +67,9 @@ bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflat
       min_y > rect.max_y + inflation || max_y < rect.min_y - inflation) {
     return false;
   }
-  if (n < 3) return true;  // a point or a segment: its normals are covered by the box test
-                           // only approximately, which errs on the side of overlapping
+  if (n < 3)
+    return true;  // a point or a segment: its normals are covered by the box test
+                  // only approximately, which errs on the side of overlapping
   // Outward normals of the polygon's edges (counter-clockwise: normal of a->b is (dy, -dx)).
   for (int i = 0; i < n; ++i) {
     const Point2& a = polygon[i];

@@ -38,11 +38,10 @@ Aabb2 phaseBounds(const MotionPhase& phase, const AlignedRect& robot, const doub
                 phase.begin.y + radius};
   } else {
     const auto a = placedCorners(robot, phase.begin);
-    box = boundsOf(placedCorners(robot, phase.end), boundsOf(a, Aabb2{a[0].x, a[0].x, a[0].y,
-                                                                        a[0].y}));
+    box = boundsOf(placedCorners(robot, phase.end),
+                   boundsOf(a, Aabb2{a[0].x, a[0].x, a[0].y, a[0].y}));
   }
-  return Aabb2{box.min_x - epsilon, box.max_x + epsilon, box.min_y - epsilon,
-               box.max_y + epsilon};
+  return Aabb2{box.min_x - epsilon, box.max_x + epsilon, box.min_y - epsilon, box.max_y + epsilon};
 }
 
 bool overlap(const Aabb2& a, const Aabb2& b) {
@@ -106,8 +105,8 @@ MotionChecker::MotionChecker(std::shared_ptr<const StaticScene> scene,
   sweep_.time_tolerance = params.time_tolerance;
   sweep_.max_leaf_rotation = params.max_leaf_rotation;
   sweep_.contact_epsilon = params.contact_epsilon;
-  sweep_.overlaps = params.narrowphase == Narrowphase::kFclGjk ? &fclHullOverlapsRect
-                                                               : &polygonOverlapsRect;
+  sweep_.overlaps =
+      params.narrowphase == Narrowphase::kFclGjk ? &fclHullOverlapsRect : &polygonOverlapsRect;
 }
 
 CheckResult MotionChecker::checkPose(const Pose2& pose, const double t) const {
@@ -165,7 +164,8 @@ void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) c
 void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
                                 CheckResult& result) const {
   const Trajectory& trajectory = *obstacle.trajectory;
-  const double t_end = result.collides ? std::min(result.time_of_contact, motion.t1()) : motion.t1();
+  const double t_end =
+      result.collides ? std::min(result.time_of_contact, motion.t1()) : motion.t1();
   const AlignedRect shape = AlignedRect::of(obstacle.footprint);
   const double obstacle_radius = obstacle.footprint.circumscribedRadius();
   thread_local std::vector<double> cuts;
@@ -177,8 +177,9 @@ void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleMo
   Aabb2 robot_bounds = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
   for (int i = 1; i < motion.phaseCount(); ++i) {
     const Aabb2 b = phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon);
-    robot_bounds = Aabb2{std::min(robot_bounds.min_x, b.min_x), std::max(robot_bounds.max_x, b.max_x),
-                         std::min(robot_bounds.min_y, b.min_y), std::max(robot_bounds.max_y, b.max_y)};
+    robot_bounds =
+        Aabb2{std::min(robot_bounds.min_x, b.min_x), std::max(robot_bounds.max_x, b.max_x),
+              std::min(robot_bounds.min_y, b.min_y), std::max(robot_bounds.max_y, b.max_y)};
   }
   const Pose2 first = trajectory.pose(motion.t0());
   Aabb2 obstacle_bounds{first.x, first.x, first.y, first.y};
@@ -190,10 +191,9 @@ void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleMo
   };
   for (const double t : cuts) extend(trajectory.pose(t));
   extend(trajectory.pose(t_end));
-  obstacle_bounds = Aabb2{obstacle_bounds.min_x - obstacle_radius,
-                          obstacle_bounds.max_x + obstacle_radius,
-                          obstacle_bounds.min_y - obstacle_radius,
-                          obstacle_bounds.max_y + obstacle_radius};
+  obstacle_bounds =
+      Aabb2{obstacle_bounds.min_x - obstacle_radius, obstacle_bounds.max_x + obstacle_radius,
+            obstacle_bounds.min_y - obstacle_radius, obstacle_bounds.max_y + obstacle_radius};
   if (!overlap(robot_bounds, obstacle_bounds)) return;
 
   // At a corner of its path the obstacle turns on the spot, instantly: at that instant it may be

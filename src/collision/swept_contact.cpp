@@ -6,8 +6,8 @@
 namespace rrt_replanner {
 
 double firstContact(const AlignedRect& robot, const double robot_radius, const Pose2& qa,
-                    const double ta, const Pose2& qb, const double tb,
-                    const AlignedRect& obstacle, const SweepSettings& settings) {
+                    const double ta, const Pose2& qb, const double tb, const AlignedRect& obstacle,
+                    const SweepSettings& settings) {
   constexpr double kFree = std::numeric_limits<double>::quiet_NaN();
   const bool stationary = qa.x == qb.x && qa.y == qb.y && qa.yaw == qb.yaw;
   const double rotation = std::abs(qb.yaw - qa.yaw);
@@ -24,8 +24,7 @@ double firstContact(const AlignedRect& robot, const double robot_radius, const P
   std::array<Point2, 8> hull{};
   const int hull_size = n == 4 ? 4 : convexHull(points.data(), n, hull.data());
   const Point2* polygon = n == 4 ? points.data() : hull.data();
-  const double inflation =
-      settings.contact_epsilon + robot_radius * rotation * rotation / 8.0;
+  const double inflation = settings.contact_epsilon + robot_radius * rotation * rotation / 8.0;
   if (!settings.overlaps(polygon, hull_size, inflation, obstacle)) return kFree;
 
   // The hull is exact for a translation: the contact is real, only its time is still to be

@@ -14,8 +14,9 @@ MotionChecker makeWorldChecker(const World& world, const CheckerParams& params,
                                const WorldObstacles obstacles, const Footprint* footprint) {
   return MotionChecker(std::make_shared<const StaticScene>(world),
                        footprint != nullptr ? *footprint : world.robot.footprint,
-                       obstacles == WorldObstacles::kWithMoving ? movingObstacleModels(world)
-                                                                : std::vector<MovingObstacleModel>{},
+                       obstacles == WorldObstacles::kWithMoving
+                           ? movingObstacleModels(world)
+                           : std::vector<MovingObstacleModel>{},
                        params);
 }
 

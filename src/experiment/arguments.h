@@ -26,7 +26,7 @@ class Arguments {
   std::string text(const std::string& name) const;  // throws if missing
   double number(const std::string& name) const;
   double number(const std::string& name, double fallback) const;
-  Pose2 pose(const std::string& name) const;                 // "x,y,yaw"
+  Pose2 pose(const std::string& name) const;                                 // "x,y,yaw"
   std::vector<double> numbers(const std::string& name, size_t count) const;  // "a,b,..."
 
  private:

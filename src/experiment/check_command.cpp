@@ -85,14 +85,15 @@ std::string resultJson(const CheckResult& result) {
 }
 
 CheckResult check(const MotionChecker& checker, const Case& c) {
-  return c.has_t1 ? checker.checkEdge(c.from, c.to, c.t0, c.t1) : checker.checkEdge(c.from, c.to, c.t0);
+  return c.has_t1 ? checker.checkEdge(c.from, c.to, c.t0, c.t1)
+                  : checker.checkEdge(c.from, c.to, c.t0);
 }
 
 }  // namespace
 
 int runCheck(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"world", "from", "to", "t0", "t1", "cases", "footprint",
-                                   "margin", "narrowphase"});
+  const Arguments arguments(
+      args, {"world", "from", "to", "t0", "t1", "cases", "footprint", "margin", "narrowphase"});
   const World world = loadWorld(arguments.text("world"));
 
   CheckerParams params;

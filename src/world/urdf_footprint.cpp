@@ -1,5 +1,6 @@
 #include "rrt_replanner/world/urdf_footprint.h"
 
+#include <urdf_parser/urdf_parser.h>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <fstream>
@@ -7,7 +8,6 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <urdf_parser/urdf_parser.h>
 
 namespace rrt_replanner {
 namespace {

@@ -102,8 +102,8 @@ std::string resolveUrdf(const std::string& name) {
   return urdfDirectory() + "/" + name;
 }
 
-Footprint readFootprint(const FieldReader& reader, const YAML::Node& node,
-                        const std::string& field, std::string& resolved) {
+Footprint readFootprint(const FieldReader& reader, const YAML::Node& node, const std::string& field,
+                        std::string& resolved) {
   resolved = resolveUrdf(reader.text(node, field));
   try {
     return footprintFromUrdf(resolved);
@@ -125,8 +125,8 @@ Arena readArena(const FieldReader& reader, const YAML::Node& node) {
   if (!(sizes[0] > 0.0 && sizes[1] > 0.0)) reader.fail(size, "arena.size", "must be positive");
   arena.size_x = sizes[0];
   arena.size_y = sizes[1];
-  arena.wall_thickness = reader.positive(reader.require(node, "wall_thickness", "arena"),
-                                         "arena.wall_thickness");
+  arena.wall_thickness =
+      reader.positive(reader.require(node, "wall_thickness", "arena"), "arena.wall_thickness");
   arena.wall_height =
       reader.positive(reader.require(node, "wall_height", "arena"), "arena.wall_height");
   return arena;
@@ -235,8 +235,7 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& error) {
-    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
-                         error.msg);
+    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)", error.msg);
   }
   if (!root || root.IsNull()) throw WorldFileError(file, 1, "(file)", "is empty");
   reader.expectMap(root, "", {"format", "name", "arena", "robot", "blocks", "moving_obstacles"});

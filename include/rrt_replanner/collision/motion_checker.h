@@ -26,8 +26,8 @@ enum class Narrowphase {
 };
 
 struct CheckerParams {
-  double margin{0.1};  // m, added to every side of the robot's footprint
-  EdgeTiming timing;   // speeds that time an edge when no t1 is given
+  double margin{0.1};              // m, added to every side of the robot's footprint
+  EdgeTiming timing;               // speeds that time an edge when no t1 is given
   double time_tolerance{1e-3};     // s
   double max_leaf_rotation{0.02};  // rad
   double contact_epsilon{1e-6};    // m

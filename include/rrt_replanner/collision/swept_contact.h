@@ -19,9 +19,9 @@ using PolygonRectTest = bool (*)(const Point2* polygon, int n, double inflation,
                                  const AlignedRect& rect);
 
 struct SweepSettings {
-  double time_tolerance{1e-3};    // s: the first contact is reported at most this early
+  double time_tolerance{1e-3};     // s: the first contact is reported at most this early
   double max_leaf_rotation{0.02};  // rad: largest yaw change of a piece reported as contact
-  double contact_epsilon{1e-6};   // m: touching within this counts as contact
+  double contact_epsilon{1e-6};    // m: touching within this counts as contact
   PolygonRectTest overlaps{&polygonOverlapsRect};
 };
 

@@ -32,8 +32,8 @@ class PathTrajectory : public Trajectory {
   struct Segment {
     Point2 from;
     Point2 to;
-    double yaw{0.0};          // heading while driving this segment
-    double start_time{0.0};   // within one period
+    double yaw{0.0};         // heading while driving this segment
+    double start_time{0.0};  // within one period
     double duration{0.0};
   };
 
