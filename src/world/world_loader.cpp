@@ -161,6 +161,19 @@ void checkFreePoint(const FieldReader& reader, const World& world, const YAML::N
   }
 }
 
+// One of a fixed set of words, e.g. a path mode.
+template <typename Enum>
+Enum readChoice(const FieldReader& reader, const YAML::Node& node, const std::string& field,
+                const std::vector<std::pair<std::string, Enum>>& choices) {
+  const std::string value = reader.text(node, field);
+  std::string expected;
+  for (const auto& [word, choice] : choices) {
+    if (word == value) return choice;
+    expected += (expected.empty() ? "'" : " or '") + word + "'";
+  }
+  reader.fail(node, field, "expected " + expected + ", got '" + value + "'");
+}
+
 MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
                                   const YAML::Node& node, const std::string& field) {
   reader.expectMap(node, field, {"name", "urdf", "path", "mode", "speed", "drive"});
@@ -181,29 +194,15 @@ MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
     obstacle.path.push_back(Point2{p[0], p[1]});
   }
 
-  const YAML::Node mode = reader.require(node, "mode", field);
-  const std::string mode_text = reader.text(mode, field + ".mode");
-  if (mode_text == "loop") {
-    obstacle.mode = PathMode::kLoop;
-  } else if (mode_text == "patrol") {
-    obstacle.mode = PathMode::kPatrol;
-  } else {
-    reader.fail(mode, field + ".mode", "expected 'loop' or 'patrol', got '" + mode_text + "'");
-  }
+  obstacle.mode = readChoice(reader, reader.require(node, "mode", field), field + ".mode",
+                             {{"loop", PathMode::kLoop}, {"patrol", PathMode::kPatrol}});
 
   const YAML::Node speed = reader.require(node, "speed", field);
   obstacle.speed = reader.positive(speed, field + ".speed");
 
-  const YAML::Node drive = reader.require(node, "drive", field);
-  const std::string drive_text = reader.text(drive, field + ".drive");
-  if (drive_text == "kinematic") {
-    obstacle.drive = DriveMode::kKinematic;
-  } else if (drive_text == "wheels") {
-    obstacle.drive = DriveMode::kWheels;
-  } else {
-    reader.fail(drive, field + ".drive",
-                "expected 'kinematic' or 'wheels', got '" + drive_text + "'");
-  }
+  obstacle.drive =
+      readChoice(reader, reader.require(node, "drive", field), field + ".drive",
+                 {{"kinematic", DriveMode::kKinematic}, {"wheels", DriveMode::kWheels}});
 
   try {
     obstacle.trajectory =
