@@ -194,15 +194,15 @@ MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
     obstacle.path.push_back(Point2{p[0], p[1]});
   }
 
-  obstacle.mode = readChoice(reader, reader.require(node, "mode", field), field + ".mode",
-                             {{"loop", PathMode::kLoop}, {"patrol", PathMode::kPatrol}});
+  obstacle.mode = readChoice<PathMode>(reader, reader.require(node, "mode", field), field + ".mode",
+                                       {{"loop", PathMode::kLoop}, {"patrol", PathMode::kPatrol}});
 
   const YAML::Node speed = reader.require(node, "speed", field);
   obstacle.speed = reader.positive(speed, field + ".speed");
 
   obstacle.drive =
-      readChoice(reader, reader.require(node, "drive", field), field + ".drive",
-                 {{"kinematic", DriveMode::kKinematic}, {"wheels", DriveMode::kWheels}});
+      readChoice<DriveMode>(reader, reader.require(node, "drive", field), field + ".drive",
+                            {{"kinematic", DriveMode::kKinematic}, {"wheels", DriveMode::kWheels}});
 
   try {
     obstacle.trajectory =
