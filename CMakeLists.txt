@@ -17,7 +17,7 @@ find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rrt_replanner_world rrt_replanner_collision
+  LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
 )
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
@@ -55,6 +55,20 @@ add_library(rrt_replanner_collision
 target_compile_options(rrt_replanner_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
 
+# --- planning/: the RRT family, the optimum reference --------------------------------------------
+add_library(rrt_replanner_planning
+  src/planning/nearest_neighbors.cpp
+  src/planning/optimum.cpp
+  src/planning/planner.cpp
+  src/planning/rrt.cpp
+  src/planning/rrt_star.cpp
+  src/planning/sampler.cpp
+  src/planning/tree.cpp
+  src/planning/tree_planner.cpp
+)
+target_compile_options(rrt_replanner_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(rrt_replanner_planning rrt_replanner_collision rrt_replanner_world)
+
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
   src/experiment/main.cpp
@@ -63,7 +77,8 @@ add_executable(experiment
   src/experiment/json_writer.cpp
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_link_libraries(experiment rrt_replanner_collision rrt_replanner_world)
+target_link_libraries(experiment rrt_replanner_planning rrt_replanner_collision
+  rrt_replanner_world)
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
@@ -71,7 +86,8 @@ target_compile_options(check_benchmark PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
-install(TARGETS rrt_replanner_world rrt_replanner_collision experiment check_benchmark
+install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning experiment
+  check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -102,6 +118,17 @@ if(CATKIN_ENABLE_TESTING)
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_collision rrt_replanner_collision rrt_replanner_world
     ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_planning
+    test/test_nearest_neighbors.cpp
+    test/test_optimum.cpp
+    test/test_planners.cpp
+  )
+  target_compile_options(test_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_compile_definitions(test_planning PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_planning rrt_replanner_planning rrt_replanner_collision
+    rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE

@@ -1,0 +1,37 @@
+// Nearest and radius queries over a growing set of planar points: a dynamic kd-tree (nanoflann),
+// with a linear scan as the reference the tests compare it with.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "rrt_replanner/world/pose2.h"
+
+namespace rrt_replanner {
+
+class NearestNeighbors {
+ public:
+  NearestNeighbors();
+  ~NearestNeighbors();
+  NearestNeighbors(const NearestNeighbors&) = delete;
+  NearestNeighbors& operator=(const NearestNeighbors&) = delete;
+
+  void clear();
+  // Points are numbered in the order they are added, from 0.
+  void add(const Point2& p);
+  int size() const;
+  // Index of the closest point; -1 when empty.
+  int nearest(const Point2& p) const;
+  // Indices of the points closer than `radius`, sorted.
+  void withinRadius(const Point2& p, double radius, std::vector<int>& out) const;
+
+  // The same queries by linear scan: the tests' reference.
+  int nearestByScan(const Point2& p) const;
+  void withinRadiusByScan(const Point2& p, double radius, std::vector<int>& out) const;
+
+ private:
+  struct Index;
+  std::unique_ptr<Index> index_;
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,85 @@
+// The planner contract shared by every planner in the package (after OMPL's base::Planner): set
+// up with a problem, a MotionChecker and a plain parameter struct; solve() until a termination
+// condition, returning a status; a second solve() continues where the first stopped; clear()
+// starts over. A planner never touches the map, only the checker.
+#pragma once
+
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/collision/motion_checker.h"
+#include "rrt_replanner/planning/tree.h"
+#include "rrt_replanner/world/pose2.h"
+
+namespace rrt_replanner {
+
+// Expected outcomes are statuses (broken parameters are exceptions, at construction).
+enum class PlannerStatus {
+  kSolved,            // a path to the goal region exists (maybe not the best one yet)
+  kNoSolutionYet,     // the budget ended before the tree reached the goal region
+  kStartInCollision,  // the footprint at the start touches an obstacle
+  kGoalInCollision,   // no footprint at the goal, whatever its yaw, is free
+  kOutOfBounds,       // start or goal outside the arena
+  kInvalidInput,      // non-finite start or goal
+};
+
+const char* toString(PlannerStatus status);
+
+// Start pose and goal position; the final yaw is free (DESIGN.md, "Planning problem").
+struct PlanningProblem {
+  Pose2 start;
+  Point2 goal;
+};
+
+// The report's values as defaults (DESIGN.md, "Planning problem").
+struct PlannerParams {
+  double step_length{1.0};     // m: longest edge grown towards a sample
+  double search_radius{5.0};   // m: neighbourhood of chooseParent and rewire (RRT*)
+  double goal_bias{0.05};      // probability of sampling the goal
+  double goal_tolerance{0.5};  // m: the goal region's radius
+  bool informed{false};        // RRT*: sample the informed ellipse once solved (Gammell 2014)
+
+  // Throws std::invalid_argument naming the first bad parameter.
+  void validate() const;
+};
+
+// When solve() stops: after `iterations` more iterations, or after `seconds`, whichever first.
+struct Termination {
+  long iterations{std::numeric_limits<long>::max()};
+  double seconds{std::numeric_limits<double>::infinity()};
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  virtual std::string name() const = 0;
+  // Grows the tree until `termination`; continues the previous solve().
+  virtual PlannerStatus solve(const Termination& termination) = 0;
+  // Forgets the tree and the solution; the next solve() starts over (same problem, same RNG).
+  virtual void clear() = 0;
+
+  // The cheapest path to the goal region found so far (empty if none), start first.
+  virtual std::vector<Pose2> bestPath() const = 0;
+  // Its length in the plane (infinity if none).
+  virtual double bestCost() const = 0;
+  virtual const Tree& tree() const = 0;
+  // Iterations (samples) done since the last clear().
+  virtual long iterations() const = 0;
+};
+
+// Builds a planner by name ("rrt", "rrt_star", "informed_rrt_star"); throws std::invalid_argument
+// for an unknown name. `rng` is owned by the caller and must outlive the planner.
+std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
+                                     std::shared_ptr<const MotionChecker> checker,
+                                     const PlanningProblem& problem, const PlannerParams& params,
+                                     std::mt19937_64& rng);
+
+// The names makePlanner knows, for --help and errors.
+std::vector<std::string> staticPlannerNames();
+
+}  // namespace rrt_replanner

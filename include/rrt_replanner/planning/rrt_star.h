@@ -1,0 +1,34 @@
+// RRT*: S. Karaman and E. Frazzoli, "Sampling-based algorithms for optimal motion planning",
+// IJRR 30(7), 2011 (Algorithm 6). Each new node takes the parent among its neighbours within
+// the search radius that gives it the lowest cost through a free edge (chooseParent), then every
+// neighbour that would be cheaper through the new node is moved under it (rewire), with the
+// correct test cost(new) + dist(new, n) < cost(n) (the report's pseudo-code compared a node's cost
+// with itself plus a distance, always true; FACTS.md). A rewired node's heading changes, so the
+// turns at it towards its children are checked again before the move.
+//
+// With PlannerParams::informed, once a solution exists samples come from its informed ellipse
+// (Gammell, Srinivasa & Barfoot, IROS 2014): the algorithm "informed_rrt_star".
+#pragma once
+
+#include <vector>
+
+#include "rrt_replanner/planning/tree_planner.h"
+
+namespace rrt_replanner {
+
+class RrtStar : public TreePlanner {
+ public:
+  using TreePlanner::TreePlanner;
+  std::string name() const override { return params().informed ? "informed_rrt_star" : "rrt_star"; }
+
+ protected:
+  void iterate() override;
+
+ private:
+  int chooseParent(const Pose2& new_pose, int nearest, const std::vector<int>& near) const;
+  void rewire(int new_node, const std::vector<int>& near);
+
+  std::vector<int> near_;  // scratch, reused between iterations
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,34 @@
+// Samples of the plane for the RRT family: uniform over the arena with a goal bias, and, once a
+// solution of cost c is known, uniform over the informed set, the ellipse of points that could
+// lie on a cheaper path (Gammell, Srinivasa & Barfoot, "Informed RRT*", IROS 2014).
+#pragma once
+
+#include <random>
+
+#include "rrt_replanner/collision/static_scene.h"
+#include "rrt_replanner/world/pose2.h"
+
+namespace rrt_replanner {
+
+class Sampler {
+ public:
+  Sampler(const Aabb2& bounds, const Point2& goal, double goal_bias);
+
+  Point2 sample(std::mt19937_64& rng) const;
+
+  // From now on sample the ellipse with foci `start` and `goal` whose points x satisfy
+  // |start - x| + |x - goal| <= major_axis (intersected with the bounds). Infinity: uniform.
+  void setInformed(const Point2& start, double major_axis);
+
+ private:
+  Point2 uniform(std::mt19937_64& rng) const;
+  bool inside(const Point2& p) const;
+
+  Aabb2 bounds_;
+  Point2 goal_;
+  double goal_bias_;
+  Point2 focus_;
+  double major_axis_;
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,50 @@
+// A search tree of poses: parents, children, costs from the root, and a kd-tree over the
+// positions for nearest and radius queries (nanoflann). Costs are path lengths in the plane.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "rrt_replanner/planning/nearest_neighbors.h"
+#include "rrt_replanner/world/pose2.h"
+
+namespace rrt_replanner {
+
+struct TreeNode {
+  Pose2 pose;        // yaw: the heading of the edge that reaches it (the root: the start's)
+  int parent{-1};    // -1 for the root
+  double cost{0.0};  // length of the path from the root
+  std::vector<int> children;
+};
+
+class Tree {
+ public:
+  void clear();
+  int addRoot(const Pose2& pose);
+  // Adds a node reached from `parent`; its cost is the parent's plus the planar distance.
+  int addNode(const Pose2& pose, int parent);
+  // Moves `node` under `new_parent`, with the yaw of the new edge, and propagates the change of
+  // cost to every descendant (RRT*'s rewire).
+  void reparent(int node, int new_parent, double new_yaw);
+
+  const TreeNode& node(int i) const { return nodes_[i]; }
+  int size() const { return static_cast<int>(nodes_.size()); }
+  bool empty() const { return nodes_.empty(); }
+
+  int nearest(const Point2& p) const { return index_.nearest(p); }
+  // Indices within `radius` of p, in increasing index order (deterministic).
+  void near(const Point2& p, double radius, std::vector<int>& out) const {
+    index_.withinRadius(p, radius, out);
+  }
+
+  // Root first.
+  std::vector<Pose2> pathTo(int node) const;
+
+ private:
+  std::vector<TreeNode> nodes_;
+  NearestNeighbors index_;
+};
+
+double planarDistance(const Pose2& a, const Pose2& b);
+
+}  // namespace rrt_replanner

@@ -1,0 +1,62 @@
+// What RRT and RRT* share: the problem checks before the first iteration, sampling, steering,
+// edge checks through the MotionChecker, the tree, the goal region and the best solution.
+// Subclasses implement one iteration (one sample).
+#pragma once
+
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "rrt_replanner/planning/planner.h"
+#include "rrt_replanner/planning/sampler.h"
+
+namespace rrt_replanner {
+
+class TreePlanner : public Planner {
+ public:
+  TreePlanner(std::shared_ptr<const MotionChecker> checker, const PlanningProblem& problem,
+              const PlannerParams& params, std::mt19937_64& rng);
+
+  PlannerStatus solve(const Termination& termination) override;
+  void clear() override;
+  std::vector<Pose2> bestPath() const override;
+  double bestCost() const override;
+  const Tree& tree() const override { return tree_; }
+  long iterations() const override { return iterations_; }
+
+ protected:
+  virtual void iterate() = 0;
+
+  Point2 sample() { return sampler_.sample(rng_); }
+  // The pose at most step_length from `from` towards `target`, facing the direction of travel.
+  Pose2 steer(const Pose2& from, const Point2& target) const;
+  // The edge from `from` to (to.x, to.y) arriving with the edge's heading; static worlds are
+  // checked at t = 0.
+  bool edgeFree(const Pose2& from, const Pose2& to) const;
+  // Whether turning in place at `at` from its yaw to `yaw` is free.
+  bool rotationFree(const Pose2& at, double yaw) const;
+  // Records `node` if it lies in the goal region, and refreshes the best solution.
+  void noteNode(int node);
+  // Refreshes the best solution after costs changed (rewiring).
+  void updateBest();
+
+  const PlannerParams& params() const { return params_; }
+  const MotionChecker& checker() const { return *checker_; }
+  Tree tree_;
+
+ private:
+  PlannerStatus checkProblem() const;
+
+  std::shared_ptr<const MotionChecker> checker_;
+  PlanningProblem problem_;
+  PlannerParams params_;
+  std::mt19937_64& rng_;
+  Sampler sampler_;
+  std::vector<int> goal_nodes_;
+  int best_node_{-1};
+  long iterations_{0};
+  bool problem_checked_{false};
+  PlannerStatus problem_status_{PlannerStatus::kNoSolutionYet};
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,60 @@
+#include "rrt_replanner/planning/planner.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "rrt_replanner/planning/rrt.h"
+#include "rrt_replanner/planning/rrt_star.h"
+
+namespace rrt_replanner {
+
+const char* toString(const PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kSolved:
+      return "solved";
+    case PlannerStatus::kNoSolutionYet:
+      return "no_solution_yet";
+    case PlannerStatus::kStartInCollision:
+      return "start_in_collision";
+    case PlannerStatus::kGoalInCollision:
+      return "goal_in_collision";
+    case PlannerStatus::kOutOfBounds:
+      return "out_of_bounds";
+    case PlannerStatus::kInvalidInput:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+void PlannerParams::validate() const {
+  const auto positive = [](const double value, const char* name) {
+    if (!(std::isfinite(value) && value > 0.0)) {
+      throw std::invalid_argument(std::string(name) + " must be positive and finite");
+    }
+  };
+  positive(step_length, "step_length");
+  positive(search_radius, "search_radius");
+  positive(goal_tolerance, "goal_tolerance");
+  if (!(goal_bias >= 0.0 && goal_bias < 1.0)) {
+    throw std::invalid_argument("goal_bias must be in [0, 1)");
+  }
+}
+
+std::vector<std::string> staticPlannerNames() { return {"rrt", "rrt_star", "informed_rrt_star"}; }
+
+std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
+                                     std::shared_ptr<const MotionChecker> checker,
+                                     const PlanningProblem& problem, const PlannerParams& params,
+                                     std::mt19937_64& rng) {
+  if (algorithm == "rrt") return std::make_unique<Rrt>(std::move(checker), problem, params, rng);
+  if (algorithm == "rrt_star" || algorithm == "informed_rrt_star") {
+    PlannerParams p = params;
+    p.informed = algorithm == "informed_rrt_star";
+    return std::make_unique<RrtStar>(std::move(checker), problem, p, rng);
+  }
+  std::string known;
+  for (const std::string& name : staticPlannerNames()) known += (known.empty() ? "" : ", ") + name;
+  throw std::invalid_argument("unknown algorithm '" + algorithm + "' (known: " + known + ")");
+}
+
+}  // namespace rrt_replanner

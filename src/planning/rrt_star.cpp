@@ -1,0 +1,71 @@
+#include "rrt_replanner/planning/rrt_star.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rrt_replanner {
+
+void RrtStar::iterate() {
+  const Point2 target = sample();
+  const int nearest = tree_.nearest(target);
+  const Pose2& from = tree_.node(nearest).pose;
+  const Pose2 steered = steer(from, target);
+  if (planarDistance(from, steered) <= 1e-9) return;
+  if (!edgeFree(from, steered)) return;  // the report's CollisionFree(x_nearest, x_new)
+
+  tree_.near(Point2{steered.x, steered.y}, params().search_radius, near_);
+  const int parent = chooseParent(steered, nearest, near_);
+  const Pose2& p = tree_.node(parent).pose;
+  const int added = tree_.addNode(
+      Pose2{steered.x, steered.y, std::atan2(steered.y - p.y, steered.x - p.x)}, parent);
+  rewire(added, near_);
+  noteNode(added);
+  updateBest();  // rewiring may have lowered the cost of goal nodes
+}
+
+int RrtStar::chooseParent(const Pose2& new_pose, const int nearest,
+                          const std::vector<int>& near) const {
+  // Candidates in order of the cost they would give; the first with a free edge wins, so only
+  // as many edges are checked as needed. The nearest node's edge is known to be free.
+  std::vector<std::pair<double, int>> candidates;
+  candidates.reserve(near.size() + 1);
+  const double nearest_cost =
+      tree_.node(nearest).cost + planarDistance(tree_.node(nearest).pose, new_pose);
+  candidates.emplace_back(nearest_cost, nearest);
+  for (const int n : near) {
+    if (n == nearest) continue;
+    const double cost = tree_.node(n).cost + planarDistance(tree_.node(n).pose, new_pose);
+    if (cost < nearest_cost) candidates.emplace_back(cost, n);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (const auto& [cost, n] : candidates) {
+    if (n == nearest || edgeFree(tree_.node(n).pose, new_pose)) return n;
+  }
+  return nearest;
+}
+
+void RrtStar::rewire(const int new_node, const std::vector<int>& near) {
+  const Pose2 x_new = tree_.node(new_node).pose;
+  const double cost_new = tree_.node(new_node).cost;
+  for (const int n : near) {
+    if (n == tree_.node(new_node).parent) continue;
+    const TreeNode& neighbour = tree_.node(n);
+    if (!(cost_new + planarDistance(x_new, neighbour.pose) < neighbour.cost)) continue;
+    if (!edgeFree(x_new, neighbour.pose)) continue;
+    // Under its new parent the neighbour arrives with a new heading: the turns it then makes
+    // towards its own children must be free too.
+    const double heading = std::atan2(neighbour.pose.y - x_new.y, neighbour.pose.x - x_new.x);
+    const Pose2 turned{neighbour.pose.x, neighbour.pose.y, heading};
+    bool turns_free = true;
+    for (const int child : neighbour.children) {
+      const Pose2& c = tree_.node(child).pose;
+      if (!rotationFree(turned, std::atan2(c.y - turned.y, c.x - turned.x))) {
+        turns_free = false;
+        break;
+      }
+    }
+    if (turns_free) tree_.reparent(n, new_node, heading);
+  }
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,58 @@
+#include "rrt_replanner/planning/sampler.h"
+
+#include <cmath>
+#include <limits>
+
+namespace rrt_replanner {
+
+Sampler::Sampler(const Aabb2& bounds, const Point2& goal, const double goal_bias)
+    : bounds_(bounds),
+      goal_(goal),
+      goal_bias_(goal_bias),
+      focus_(goal),
+      major_axis_(std::numeric_limits<double>::infinity()) {}
+
+void Sampler::setInformed(const Point2& start, const double major_axis) {
+  focus_ = start;
+  major_axis_ = major_axis;
+}
+
+bool Sampler::inside(const Point2& p) const {
+  return p.x >= bounds_.min_x && p.x <= bounds_.max_x && p.y >= bounds_.min_y &&
+         p.y <= bounds_.max_y;
+}
+
+Point2 Sampler::uniform(std::mt19937_64& rng) const {
+  std::uniform_real_distribution<double> x(bounds_.min_x, bounds_.max_x);
+  std::uniform_real_distribution<double> y(bounds_.min_y, bounds_.max_y);
+  const double focal = std::hypot(goal_.x - focus_.x, goal_.y - focus_.y);
+  if (!std::isfinite(major_axis_) || major_axis_ <= focal) {
+    const double px = x(rng);
+    return Point2{px, y(rng)};
+  }
+  // Uniform in the unit disk, stretched to the ellipse and turned onto the foci's axis. Rejected
+  // while outside the bounds; falls back to the bounds if the ellipse barely meets them.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double a = 0.5 * major_axis_;
+  const double b = 0.5 * std::sqrt(major_axis_ * major_axis_ - focal * focal);
+  const double angle = std::atan2(goal_.y - focus_.y, goal_.x - focus_.x);
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Point2 centre{0.5 * (goal_.x + focus_.x), 0.5 * (goal_.y + focus_.y)};
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const double r = std::sqrt(unit(rng));
+    const double theta = 2.0 * M_PI * unit(rng);
+    const double ex = a * r * std::cos(theta), ey = b * r * std::sin(theta);
+    const Point2 p{centre.x + c * ex - s * ey, centre.y + s * ex + c * ey};
+    if (inside(p)) return p;
+  }
+  const double px = x(rng);
+  return Point2{px, y(rng)};
+}
+
+Point2 Sampler::sample(std::mt19937_64& rng) const {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (unit(rng) < goal_bias_) return goal_;
+  return uniform(rng);
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,126 @@
+#include "rrt_replanner/planning/tree_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace rrt_replanner {
+namespace {
+
+Aabb2 arenaBounds(const Arena& arena) {
+  return Aabb2{-0.5 * arena.size_x, 0.5 * arena.size_x, -0.5 * arena.size_y, 0.5 * arena.size_y};
+}
+
+}  // namespace
+
+TreePlanner::TreePlanner(std::shared_ptr<const MotionChecker> checker,
+                         const PlanningProblem& problem, const PlannerParams& params,
+                         std::mt19937_64& rng)
+    : checker_(std::move(checker)),
+      problem_(problem),
+      params_(params),
+      rng_(rng),
+      sampler_(arenaBounds(checker_->scene().arena()), problem.goal, params.goal_bias) {
+  params_.validate();
+}
+
+PlannerStatus TreePlanner::checkProblem() const {
+  const Pose2& start = problem_.start;
+  const Point2& goal = problem_.goal;
+  if (!isFinite(start) || !std::isfinite(goal.x) || !std::isfinite(goal.y)) {
+    return PlannerStatus::kInvalidInput;
+  }
+  const Arena& arena = checker_->scene().arena();
+  if (!arena.contains(Point2{start.x, start.y}) || !arena.contains(goal)) {
+    return PlannerStatus::kOutOfBounds;
+  }
+  if (checker_->checkPose(start).collides) return PlannerStatus::kStartInCollision;
+  // The goal is a position: it is in collision only if no heading fits there.
+  for (int k = 0; k < 16; ++k) {
+    if (!checker_->checkPose(Pose2{goal.x, goal.y, k * M_PI / 8.0}).collides) {
+      return PlannerStatus::kNoSolutionYet;
+    }
+  }
+  return PlannerStatus::kGoalInCollision;
+}
+
+PlannerStatus TreePlanner::solve(const Termination& termination) {
+  if (!problem_checked_) {
+    problem_status_ = checkProblem();
+    problem_checked_ = true;
+  }
+  if (problem_status_ != PlannerStatus::kNoSolutionYet) return problem_status_;
+  if (tree_.empty()) {
+    tree_.addRoot(problem_.start);
+    noteNode(0);
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  for (long i = 0; i < termination.iterations; ++i) {
+    if (std::isfinite(termination.seconds) &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
+            termination.seconds) {
+      break;
+    }
+    ++iterations_;
+    iterate();
+  }
+  return best_node_ >= 0 ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+}
+
+void TreePlanner::clear() {
+  tree_.clear();
+  goal_nodes_.clear();
+  best_node_ = -1;
+  iterations_ = 0;
+  sampler_.setInformed(Point2{problem_.start.x, problem_.start.y},
+                       std::numeric_limits<double>::infinity());
+}
+
+Pose2 TreePlanner::steer(const Pose2& from, const Point2& target) const {
+  const double dx = target.x - from.x, dy = target.y - from.y;
+  const double distance = std::hypot(dx, dy);
+  const double heading = std::atan2(dy, dx);
+  if (distance <= params_.step_length) return Pose2{target.x, target.y, heading};
+  const double f = params_.step_length / distance;
+  return Pose2{from.x + f * dx, from.y + f * dy, heading};
+}
+
+bool TreePlanner::edgeFree(const Pose2& from, const Pose2& to) const {
+  const double heading = std::atan2(to.y - from.y, to.x - from.x);
+  return !checker_->checkEdge(from, Pose2{to.x, to.y, heading}, 0.0).collides;
+}
+
+bool TreePlanner::rotationFree(const Pose2& at, const double yaw) const {
+  return !checker_->checkEdge(at, Pose2{at.x, at.y, yaw}, 0.0).collides;
+}
+
+void TreePlanner::noteNode(const int node) {
+  const TreeNode& n = tree_.node(node);
+  if (std::hypot(n.pose.x - problem_.goal.x, n.pose.y - problem_.goal.y) <=
+      params_.goal_tolerance) {
+    goal_nodes_.push_back(node);
+  }
+  updateBest();
+}
+
+void TreePlanner::updateBest() {
+  for (const int node : goal_nodes_) {
+    if (best_node_ < 0 || tree_.node(node).cost < tree_.node(best_node_).cost) best_node_ = node;
+  }
+  if (params_.informed && best_node_ >= 0) {
+    // Any node of a cheaper path to the goal region lies within this ellipse.
+    sampler_.setInformed(Point2{problem_.start.x, problem_.start.y},
+                         tree_.node(best_node_).cost + params_.goal_tolerance);
+  }
+}
+
+std::vector<Pose2> TreePlanner::bestPath() const {
+  return best_node_ >= 0 ? tree_.pathTo(best_node_) : std::vector<Pose2>{};
+}
+
+double TreePlanner::bestCost() const {
+  return best_node_ >= 0 ? tree_.node(best_node_).cost : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace rrt_replanner
