@@ -14,6 +14,9 @@ find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)          # FCL >= 0.6 (0.7.0 on Debian 12)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(ompl REQUIRED)         # the peer experiment measures against (OMPL 1.5)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED cairo)  # experiment's pictures
 
 catkin_package(
   INCLUDE_DIRS include
@@ -75,10 +78,17 @@ add_executable(experiment
   src/experiment/arguments.cpp
   src/experiment/check_command.cpp
   src/experiment/json_writer.cpp
+  src/experiment/ompl_bridge.cpp
+  src/experiment/picture.cpp
+  src/experiment/plan_command.cpp
+  src/experiment/static_planning.cpp
+  src/experiment/statistics.cpp
+  src/experiment/table1_command.cpp
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_include_directories(experiment SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(experiment rrt_replanner_planning rrt_replanner_collision
-  rrt_replanner_world)
+  rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES})
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)

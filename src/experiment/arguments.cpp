@@ -5,11 +5,16 @@
 
 namespace rrt_replanner::experiment {
 
-Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& allowed) {
+Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& allowed,
+                     const std::set<std::string>& flags) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "'");
     const std::string name = arg.substr(2);
+    if (flags.count(name) > 0) {
+      if (!flags_.insert(name).second) throw UsageError("option '" + arg + "' given twice");
+      continue;
+    }
     if (allowed.count(name) == 0) throw UsageError("unknown option '" + arg + "'");
     if (i + 1 >= args.size()) throw UsageError("option '" + arg + "' needs a value");
     if (!values_.emplace(name, args[++i]).second) {
@@ -43,6 +48,21 @@ std::vector<double> Arguments::numbers(const std::string& name, const size_t cou
                      " comma-separated numbers, got '" + value + "'");
   }
   return result;
+}
+
+std::vector<std::string> Arguments::list(const std::string& name) const {
+  const std::string value = text(name);
+  std::vector<std::string> items;
+  std::stringstream stream(value);
+  std::string item;
+  while (std::getline(stream, item, ',')) {
+    if (item.empty()) throw UsageError("--" + name + ": empty item in '" + value + "'");
+    items.push_back(item);
+  }
+  if (items.empty() || value.back() == ',') {
+    throw UsageError("--" + name + ": empty item in '" + value + "'");
+  }
+  return items;
 }
 
 Pose2 Arguments::pose(const std::string& name) const {

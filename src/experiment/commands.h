@@ -8,5 +8,7 @@
 namespace rrt_replanner::experiment {
 
 int runCheck(const std::vector<std::string>& args);
+int runPlan(const std::vector<std::string>& args);
+int runTable1(const std::vector<std::string>& args);
 
 }  // namespace rrt_replanner::experiment

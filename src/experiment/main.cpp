@@ -29,6 +29,25 @@ verbs:
             [--narrowphase sat|fcl]  separating axes (default) or FCL GJK on the swept hull
             -> {"collides": bool, "time_of_contact": s|null, "obstacle": name|null}
 
+  plan    one planner run on the world's walls and blocks (moving obstacles ignored)
+            --world FILE --algorithm rrt|rrt_star|informed_rrt_star
+            [--iterations N]         default 5000
+            [--seed S]               default 0 (std::mt19937_64)
+            [--start x,y,yaw] [--goal x,y,yaw]   default: the world's
+            [--picture FILE.png|svg] world, tree, path and optimum reference, with a legend
+            [--step-length M] [--search-radius M] [--goal-bias P] [--goal-tolerance M]
+            [--margin M]
+            -> {"solved", "status", "cost", "path": [[x,y,yaw], ...], "iterations", "nodes",
+                "time_ms", "algorithm", "seed"}
+
+  table1  the report's Table 1: each algorithm at each iteration budget over K seeds
+            --world FILE [--seeds K] (default 20) [--iterations 1000,2500,5000]
+            [--algorithms rrt,rrt_star] [--with-ompl] (OMPL's RRT / RRTstar, same run)
+            and the options of plan that set the problem
+            -> one line per (algorithm, iterations): solved, cost mean/sd/min/max, time
+               mean/median, optimum_lower_bound, optimum_achievable, cost_over_achievable,
+               with --with-ompl also ompl_* figures, time_ratio_vs_ompl, cost_ratio_vs_ompl
+
   --help  this text
 )";
 
@@ -50,6 +69,8 @@ int main(int argc, char** argv) {
   }
   try {
     if (verb == "check") return rrt_replanner::experiment::runCheck(args);
+    if (verb == "plan") return rrt_replanner::experiment::runPlan(args);
+    if (verb == "table1") return rrt_replanner::experiment::runTable1(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {

@@ -1,0 +1,165 @@
+#include "picture.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace rrt_replanner::experiment {
+namespace {
+
+constexpr double kPixelsPerMetre = 24.0;
+constexpr double kBorder = 30.0;    // px around the arena
+constexpr double kLegend = 300.0;   // px to the right for the legend
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+void box(cairo_t* cr, const OrientedBox& b) {
+  cairo_save(cr);
+  cairo_translate(cr, b.center.x, b.center.y);
+  cairo_rotate(cr, b.center.yaw);
+  cairo_rectangle(cr, -0.5 * b.size_x, -0.5 * b.size_y, b.size_x, b.size_y);
+  cairo_restore(cr);
+}
+
+void footprintAt(cairo_t* cr, const Footprint& f, const Pose2& p) {
+  cairo_save(cr);
+  cairo_translate(cr, p.x, p.y);
+  cairo_rotate(cr, p.yaw);
+  cairo_rectangle(cr, f.min_x, f.min_y, f.length(), f.width());
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+void drawPicture(const PictureContent& content, const std::string& file) {
+  const World& world = *content.world;
+  const double t = world.arena.wall_thickness;
+  const double width_m = world.arena.size_x + 2 * t, height_m = world.arena.size_y + 2 * t;
+  const double width = width_m * kPixelsPerMetre + 2 * kBorder + kLegend;
+  const double height = height_m * kPixelsPerMetre + 2 * kBorder;
+
+  const bool svg = endsWith(file, ".svg");
+  if (!svg && !endsWith(file, ".png")) {
+    throw std::runtime_error("picture '" + file + "': the name must end in .png or .svg");
+  }
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      svg ? cairo_svg_surface_create(file.c_str(), width, height)
+          : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                       static_cast<int>(height)));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("picture '" + file + "': cannot create it");
+  }
+  std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
+  cairo_t* cr = context.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+
+  // World coordinates: metres, y up, origin at the arena's centre.
+  cairo_save(cr);
+  cairo_translate(cr, kBorder + 0.5 * width_m * kPixelsPerMetre,
+                  kBorder + 0.5 * height_m * kPixelsPerMetre);
+  cairo_scale(cr, kPixelsPerMetre, -kPixelsPerMetre);
+  const double pixel = 1.0 / kPixelsPerMetre;
+
+  cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+  for (const OrientedBox& wall : world.walls()) box(cr, wall);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.55, 0.42, 0.30);
+  for (const OrientedBox& block : world.blocks) box(cr, block);
+  cairo_fill(cr);
+
+  if (content.tree != nullptr) {
+    cairo_set_source_rgba(cr, 0.2, 0.4, 0.8, 0.45);
+    cairo_set_line_width(cr, 0.8 * pixel);
+    const Tree& tree = *content.tree;
+    for (int i = 1; i < tree.size(); ++i) {
+      const Pose2& a = tree.node(tree.node(i).parent).pose;
+      const Pose2& b = tree.node(i).pose;
+      cairo_move_to(cr, a.x, a.y);
+      cairo_line_to(cr, b.x, b.y);
+    }
+    cairo_stroke(cr);
+  }
+  if (content.reference.size() >= 2) {
+    const double dash[] = {6 * pixel, 4 * pixel};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_source_rgb(cr, 0.1, 0.6, 0.2);
+    cairo_set_line_width(cr, 2 * pixel);
+    cairo_move_to(cr, content.reference[0].x, content.reference[0].y);
+    for (const Point2& p : content.reference) cairo_line_to(cr, p.x, p.y);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+  if (!content.path.empty()) {
+    cairo_set_source_rgba(cr, 0.85, 0.1, 0.1, 0.35);
+    cairo_set_line_width(cr, 1 * pixel);
+    for (const Pose2& p : content.path) footprintAt(cr, content.footprint, p);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
+    cairo_set_line_width(cr, 3 * pixel);
+    cairo_move_to(cr, content.path[0].x, content.path[0].y);
+    for (const Pose2& p : content.path) cairo_line_to(cr, p.x, p.y);
+    cairo_stroke(cr);
+  }
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_arc(cr, content.start.x, content.start.y, 0.3, 0, 2 * M_PI);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.1, 0.6, 0.2);
+  cairo_set_line_width(cr, 2 * pixel);
+  cairo_arc(cr, content.goal.x, content.goal.y, content.goal_tolerance, 0, 2 * M_PI);
+  cairo_stroke(cr);
+  cairo_restore(cr);
+
+  // Legend, in pixels.
+  const double x = width - kLegend + 10;
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 14);
+  double y = kBorder + 16;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  for (const std::string& line : content.legend) {
+    cairo_move_to(cr, x, y);
+    cairo_show_text(cr, line.c_str());
+    y += 20;
+  }
+  const struct {
+    double r, g, b;
+    const char* text;
+  } keys[] = {{0.85, 0.1, 0.1, "path (footprint at its poses)"},
+              {0.1, 0.6, 0.2, "optimum reference, goal region"},
+              {0.2, 0.4, 0.8, "tree"},
+              {0.55, 0.42, 0.30, "blocks"}};
+  y += 10;
+  for (const auto& key : keys) {
+    cairo_set_source_rgb(cr, key.r, key.g, key.b);
+    cairo_rectangle(cr, x, y - 10, 18, 10);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, x + 26, y);
+    cairo_show_text(cr, key.text);
+    y += 20;
+  }
+
+  if (svg) {
+    cairo_surface_finish(surface.get());
+  } else if (cairo_surface_write_to_png(surface.get(), file.c_str()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("picture '" + file + "': cannot write it");
+  }
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("picture '" + file + "': cannot write it");
+  }
+}
+
+}  // namespace rrt_replanner::experiment

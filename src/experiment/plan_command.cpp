@@ -1,0 +1,96 @@
+// experiment plan: one planner run on a static world (walls and blocks), optionally drawn.
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "commands.h"
+#include "json_writer.h"
+#include "picture.h"
+#include "static_planning.h"
+
+namespace rrt_replanner::experiment {
+namespace {
+
+std::string pathJson(const std::vector<Pose2>& path) {
+  std::string json = "[";
+  for (size_t i = 0; i < path.size(); ++i) {
+    json += (i ? ", [" : "[") + JsonObject::number(path[i].x) + ", " +
+            JsonObject::number(path[i].y) + ", " + JsonObject::number(path[i].yaw) + "]";
+  }
+  return json + "]";
+}
+
+std::string fixed(const double value, const int digits) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+}  // namespace
+
+int runPlan(const std::vector<std::string>& args) {
+  std::set<std::string> options = staticPlanningOptions();
+  options.insert({"algorithm", "iterations", "seed", "picture"});
+  const Arguments arguments(args, options);
+  const StaticPlanning setup(arguments);
+  const std::string algorithm = arguments.text("algorithm");
+  const long iterations = integerOption(arguments, "iterations", 5000, 1);
+  const long seed = integerOption(arguments, "seed", 0, 0);
+
+  std::mt19937_64 rng(static_cast<unsigned long>(seed));
+  std::unique_ptr<Planner> planner;
+  try {
+    planner = makePlanner(algorithm, setup.checker, setup.problem, setup.params, rng);
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  const PlannerStatus status = planner->solve(Termination{iterations});
+  const double time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  const bool solved = status == PlannerStatus::kSolved;
+
+  std::cout << JsonObject()
+                   .add("solved", solved)
+                   .add("status", toString(status))
+                   .add("cost", planner->bestCost())
+                   .addRaw("path", pathJson(planner->bestPath()))
+                   .add("iterations", planner->iterations())
+                   .add("nodes", planner->tree().size())
+                   .add("time_ms", time_ms)
+                   .add("algorithm", algorithm)
+                   .add("seed", seed)
+                   .str()
+            << std::endl;
+  // A start or goal that cannot be planned from is bad input: the JSON says which, and so does
+  // the one-line reason and the exit status. Running out of iterations is a result, not an error.
+  const bool bad_problem = !solved && status != PlannerStatus::kNoSolutionYet;
+  if (bad_problem) std::cerr << "experiment: plan: " << toString(status) << std::endl;
+
+  if (arguments.has("picture")) {
+    const OptimumReference optimum = setup.optimum();
+    PictureContent picture;
+    picture.world = &setup.world;
+    picture.tree = &planner->tree();
+    picture.path = planner->bestPath();
+    picture.reference = optimum.achievable_path.points;
+    picture.footprint = setup.world.robot.footprint.inflated(setup.checker_params.margin);
+    picture.start = setup.problem.start;
+    picture.goal = setup.problem.goal;
+    picture.goal_tolerance = setup.params.goal_tolerance;
+    picture.legend = {setup.world.name + ": " + algorithm,
+                      "iterations " + std::to_string(planner->iterations()) + ", seed " +
+                          std::to_string(seed),
+                      solved ? "cost " + fixed(planner->bestCost(), 2) + " m" : toString(status),
+                      "optimum " + fixed(optimum.lower_bound, 2) + " .. " +
+                          fixed(optimum.achievable, 2) + " m",
+                      "nodes " + std::to_string(planner->tree().size())};
+    drawPicture(picture, arguments.text("picture"));
+    std::cerr << "experiment: picture written to " << arguments.text("picture") << std::endl;
+  }
+  return bad_problem ? 2 : 0;
+}
+
+}  // namespace rrt_replanner::experiment
