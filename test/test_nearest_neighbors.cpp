@@ -1,6 +1,7 @@
 // The kd-tree against a linear scan.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "rrt_replanner/planning/nearest_neighbors.h"
@@ -20,6 +21,7 @@ TEST(NearestNeighbors, AgreesWithLinearScan) {
     const double r = radius(rng);
     index.withinRadius(query, r, fast);
     index.withinRadiusByScan(query, r, slow);
+    std::sort(fast.begin(), fast.end());
     ASSERT_EQ(fast, slow) << i;
   }
   EXPECT_EQ(index.size(), 3000);

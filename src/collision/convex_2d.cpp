@@ -79,7 +79,38 @@ bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflat
     const double polygon_max = nx * a.x + ny * a.y;
     const double rect_min =
         nx * (nx > 0.0 ? rect.min_x : rect.max_x) + ny * (ny > 0.0 ? rect.min_y : rect.max_y);
-    if (rect_min > polygon_max + inflation * std::hypot(nx, ny)) return false;
+    if (rect_min > polygon_max + inflation * norm(nx, ny)) return false;
+  }
+  return true;
+}
+
+bool hullOverlapsRectOnAxes(const Point2* points, const int n, const Point2* axes,
+                            const int axis_count, const double inflation, const AlignedRect& rect) {
+  double min_x = points[0].x, max_x = points[0].x, min_y = points[0].y, max_y = points[0].y;
+  for (int i = 1; i < n; ++i) {
+    min_x = std::min(min_x, points[i].x);
+    max_x = std::max(max_x, points[i].x);
+    min_y = std::min(min_y, points[i].y);
+    max_y = std::max(max_y, points[i].y);
+  }
+  if (min_x > rect.max_x + inflation || max_x < rect.min_x - inflation ||
+      min_y > rect.max_y + inflation || max_y < rect.min_y - inflation) {
+    return false;
+  }
+  for (int k = 0; k < axis_count; ++k) {
+    const Point2& a = axes[k];
+    double lo = a.x * points[0].x + a.y * points[0].y, hi = lo;
+    for (int i = 1; i < n; ++i) {
+      const double p = a.x * points[i].x + a.y * points[i].y;
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+    const double rect_lo =
+        a.x * (a.x > 0.0 ? rect.min_x : rect.max_x) + a.y * (a.y > 0.0 ? rect.min_y : rect.max_y);
+    const double rect_hi =
+        a.x * (a.x > 0.0 ? rect.max_x : rect.min_x) + a.y * (a.y > 0.0 ? rect.max_y : rect.min_y);
+    const double pad = inflation * norm(a.x, a.y);
+    if (rect_lo > hi + pad || rect_hi < lo - pad) return false;
   }
   return true;
 }
@@ -87,7 +118,7 @@ bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflat
 double distanceToRect(const Point2& p, const AlignedRect& rect) {
   const double dx = std::max({rect.min_x - p.x, 0.0, p.x - rect.max_x});
   const double dy = std::max({rect.min_y - p.y, 0.0, p.y - rect.max_y});
-  return std::hypot(dx, dy);
+  return norm(dx, dy);
 }
 
 }  // namespace rrt_replanner

@@ -19,7 +19,7 @@ struct Shape {
 
 Shape shapeOf(const Pose2& from, const Pose2& to) {
   Shape shape;
-  shape.distance = std::hypot(to.x - from.x, to.y - from.y);
+  shape.distance = norm(to.x - from.x, to.y - from.y);
   if (shape.distance > kMinDistance) {
     shape.heading = std::atan2(to.y - from.y, to.x - from.x);
     shape.first_rotation = shortestRotation(from.yaw, shape.heading);

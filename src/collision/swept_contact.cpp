@@ -21,11 +21,21 @@ double firstContact(const AlignedRect& robot, const double robot_radius, const P
     std::copy(b.begin(), b.end(), points.begin() + 4);
     n = 8;
   }
-  std::array<Point2, 8> hull{};
-  const int hull_size = n == 4 ? 4 : convexHull(points.data(), n, hull.data());
-  const Point2* polygon = n == 4 ? points.data() : hull.data();
   const double inflation = settings.contact_epsilon + robot_radius * rotation * rotation / 8.0;
-  if (!settings.overlaps(polygon, hull_size, inflation, obstacle)) return kFree;
+  if (rotation == 0.0 && settings.overlaps == &polygonOverlapsRect) {
+    // A translation (or standing still): the hull's edges are the rectangle's sides and the two
+    // lines along the displacement, so its normals are known and the hull need not be built.
+    const double c = std::cos(qa.yaw), s = std::sin(qa.yaw);
+    const Point2 axes[3] = {{c, s}, {-s, c}, {qa.y - qb.y, qb.x - qa.x}};
+    if (!hullOverlapsRectOnAxes(points.data(), n, axes, stationary ? 2 : 3, inflation, obstacle)) {
+      return kFree;
+    }
+  } else {
+    std::array<Point2, 8> hull{};
+    const int hull_size = n == 4 ? 4 : convexHull(points.data(), n, hull.data());
+    const Point2* polygon = n == 4 ? points.data() : hull.data();
+    if (!settings.overlaps(polygon, hull_size, inflation, obstacle)) return kFree;
+  }
 
   // The hull is exact for a translation: the contact is real, only its time is still to be
   // narrowed down. A robot standing still touches from the start.

@@ -1,90 +1,96 @@
 #include "rrt_replanner/planning/nearest_neighbors.h"
 
-// nanoflann 1.4.3's dynamic index leaves a bounding box uninitialised until its first build,
-// which GCC 12 flags where the template is instantiated, here: the warning is about its code.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#include <nanoflann.hpp>
-
-#include <algorithm>
 #include <limits>
 
 namespace rrt_replanner {
-namespace {
 
-struct Cloud {
-  std::vector<Point2> points;
-  size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(const size_t i, const size_t dim) const {
-    return dim == 0 ? points[i].x : points[i].y;
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*box*/) const {
-    return false;  // let nanoflann compute it
-  }
-};
-
-using KdTree =
-    nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud,
-                                               2, size_t>;
-
-double squaredDistance(const Point2& a, const Point2& b) {
-  return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y);
-}
-
-}  // namespace
-
+// An incremental 2-d tree: each point is a node that splits its cell at its own coordinate, on x
+// at even depths and y at odd ones. No rebalancing: the RRT family inserts points in random order,
+// which keeps the expected depth logarithmic. (nanoflann's dynamic index, a forest of static
+// trees, was tried first; its queries cost three times as much at RRT* sizes.)
 struct NearestNeighbors::Index {
-  Cloud cloud;
-  std::unique_ptr<KdTree> tree;
-  void reset() {
-    cloud.points.clear();
-    tree = std::make_unique<KdTree>(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  struct Node {
+    Point2 p;
+    int child[2]{-1, -1};  // below, above the split
+  };
+  std::vector<Node> nodes;
+
+  void add(const Point2& p) {
+    const int id = static_cast<int>(nodes.size());
+    nodes.push_back(Node{p, {-1, -1}});
+    if (id == 0) return;
+    int current = 0;
+    for (int depth = 0;; ++depth) {
+      Node& n = nodes[current];
+      const bool above = depth % 2 == 0 ? p.x >= n.p.x : p.y >= n.p.y;
+      int& next = n.child[above ? 1 : 0];
+      if (next < 0) {
+        next = id;
+        return;
+      }
+      current = next;
+    }
+  }
+
+  void nearest(const int node, const int depth, const Point2& q, int& best,
+               double& best_squared) const {
+    if (node < 0) return;
+    const Node& n = nodes[node];
+    const double dx = q.x - n.p.x, dy = q.y - n.p.y;
+    const double squared = dx * dx + dy * dy;
+    if (squared < best_squared || (squared == best_squared && node < best)) {
+      best = node;
+      best_squared = squared;
+    }
+    const double offset = depth % 2 == 0 ? dx : dy;
+    const int near_side = offset >= 0.0 ? 1 : 0;
+    nearest(n.child[near_side], depth + 1, q, best, best_squared);
+    if (offset * offset <= best_squared) {
+      nearest(n.child[1 - near_side], depth + 1, q, best, best_squared);
+    }
+  }
+
+  void withinRadius(const int node, const int depth, const Point2& q, const double squared_radius,
+                    const double radius, std::vector<int>& out) const {
+    if (node < 0) return;
+    const Node& n = nodes[node];
+    const double dx = q.x - n.p.x, dy = q.y - n.p.y;
+    if (dx * dx + dy * dy < squared_radius) out.push_back(node);
+    const double offset = depth % 2 == 0 ? dx : dy;
+    if (offset >= -radius) withinRadius(n.child[1], depth + 1, q, squared_radius, radius, out);
+    if (offset < radius) withinRadius(n.child[0], depth + 1, q, squared_radius, radius, out);
   }
 };
 
-NearestNeighbors::NearestNeighbors() : index_(std::make_unique<Index>()) { index_->reset(); }
+NearestNeighbors::NearestNeighbors() : index_(std::make_unique<Index>()) {}
 NearestNeighbors::~NearestNeighbors() = default;
 
-void NearestNeighbors::clear() { index_->reset(); }
+void NearestNeighbors::clear() { index_->nodes.clear(); }
 
-void NearestNeighbors::add(const Point2& p) {
-  index_->cloud.points.push_back(p);
-  const size_t i = index_->cloud.points.size() - 1;
-  index_->tree->addPoints(i, i);
-}
+void NearestNeighbors::add(const Point2& p) { index_->add(p); }
 
-int NearestNeighbors::size() const { return static_cast<int>(index_->cloud.points.size()); }
+int NearestNeighbors::size() const { return static_cast<int>(index_->nodes.size()); }
 
 int NearestNeighbors::nearest(const Point2& p) const {
-  if (index_->cloud.points.empty()) return -1;
-  size_t index = 0;
-  double distance = 0.0;
-  nanoflann::KNNResultSet<double, size_t> result(1);
-  result.init(&index, &distance);
-  const double query[2] = {p.x, p.y};
-  index_->tree->findNeighbors(result, query, nanoflann::SearchParams());
-  return static_cast<int>(index);
+  int best = -1;
+  double best_squared = std::numeric_limits<double>::infinity();
+  if (!index_->nodes.empty()) index_->nearest(0, 0, p, best, best_squared);
+  return best;
 }
 
 void NearestNeighbors::withinRadius(const Point2& p, const double radius,
                                     std::vector<int>& out) const {
   out.clear();
-  if (index_->cloud.points.empty()) return;
-  std::vector<std::pair<size_t, double>> matches;
-  nanoflann::RadiusResultSet<double, size_t> result(radius * radius, matches);
-  const double query[2] = {p.x, p.y};
-  index_->tree->findNeighbors(result, query, nanoflann::SearchParams());
-  for (const auto& match : matches) out.push_back(static_cast<int>(match.first));
-  std::sort(out.begin(), out.end());
+  if (index_->nodes.empty()) return;
+  index_->withinRadius(0, 0, p, radius * radius, radius, out);
 }
 
 int NearestNeighbors::nearestByScan(const Point2& p) const {
   int best = -1;
-  double best_distance = std::numeric_limits<double>::infinity();
+  double best_squared = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
-    const double d = squaredDistance(p, index_->cloud.points[i]);
-    if (d < best_distance) best = i, best_distance = d;
+    const double dx = p.x - index_->nodes[i].p.x, dy = p.y - index_->nodes[i].p.y;
+    if (dx * dx + dy * dy < best_squared) best = i, best_squared = dx * dx + dy * dy;
   }
   return best;
 }
@@ -93,10 +99,9 @@ void NearestNeighbors::withinRadiusByScan(const Point2& p, const double radius,
                                           std::vector<int>& out) const {
   out.clear();
   for (int i = 0; i < size(); ++i) {
-    if (squaredDistance(p, index_->cloud.points[i]) < radius * radius) out.push_back(i);
+    const double dx = p.x - index_->nodes[i].p.x, dy = p.y - index_->nodes[i].p.y;
+    if (dx * dx + dy * dy < radius * radius) out.push_back(i);
   }
 }
 
 }  // namespace rrt_replanner
-
-#pragma GCC diagnostic pop

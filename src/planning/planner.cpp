@@ -40,16 +40,17 @@ void PlannerParams::validate() const {
   }
 }
 
-std::vector<std::string> staticPlannerNames() { return {"rrt", "rrt_star", "informed_rrt_star"}; }
+std::vector<std::string> staticPlannerNames() { return {"rrt", "rrt_star", "informed_rrt_star", "x1", "x2"}; }
 
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
                                      std::shared_ptr<const MotionChecker> checker,
                                      const PlanningProblem& problem, const PlannerParams& params,
                                      std::mt19937_64& rng) {
   if (algorithm == "rrt") return std::make_unique<Rrt>(std::move(checker), problem, params, rng);
-  if (algorithm == "rrt_star" || algorithm == "informed_rrt_star") {
+  if (algorithm == "rrt_star" || algorithm == "informed_rrt_star" || algorithm == "x1" || algorithm == "x2") {
     PlannerParams p = params;
-    p.informed = algorithm == "informed_rrt_star";
+    p.informed = algorithm == "informed_rrt_star" || algorithm == "x2";
+    p.shrinking_radius = algorithm == "x1" || algorithm == "x2";
     return std::make_unique<RrtStar>(std::move(checker), problem, p, rng);
   }
   std::string known;

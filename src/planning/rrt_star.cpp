@@ -13,7 +13,7 @@ void RrtStar::iterate() {
   if (planarDistance(from, steered) <= 1e-9) return;
   if (!edgeFree(from, steered)) return;  // the report's CollisionFree(x_nearest, x_new)
 
-  tree_.near(Point2{steered.x, steered.y}, params().search_radius, near_);
+  tree_.near(Point2{steered.x, steered.y}, searchRadius(), near_);
   const int parent = chooseParent(steered, nearest, near_);
   const Pose2& p = tree_.node(parent).pose;
   const int added = tree_.addNode(
@@ -21,6 +21,14 @@ void RrtStar::iterate() {
   rewire(added, near_);
   noteNode(added);
   updateBest();  // rewiring may have lowered the cost of goal nodes
+}
+
+double RrtStar::searchRadius() const {
+  if (!params().shrinking_radius) return params().search_radius;
+  const Arena& arena = checker().scene().arena();
+  const double gamma = 2.0 * std::sqrt(1.5) * std::sqrt(arena.size_x * arena.size_y / M_PI);
+  const double n = tree_.size() + 1.0;
+  return std::min(params().search_radius, gamma * std::sqrt(std::log(n) / n));
 }
 
 int RrtStar::chooseParent(const Pose2& new_pose, const int nearest,

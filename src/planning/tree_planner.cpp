@@ -79,7 +79,7 @@ void TreePlanner::clear() {
 
 Pose2 TreePlanner::steer(const Pose2& from, const Point2& target) const {
   const double dx = target.x - from.x, dy = target.y - from.y;
-  const double distance = std::hypot(dx, dy);
+  const double distance = norm(dx, dy);
   const double heading = std::atan2(dy, dx);
   if (distance <= params_.step_length) return Pose2{target.x, target.y, heading};
   const double f = params_.step_length / distance;
@@ -97,7 +97,7 @@ bool TreePlanner::rotationFree(const Pose2& at, const double yaw) const {
 
 void TreePlanner::noteNode(const int node) {
   const TreeNode& n = tree_.node(node);
-  if (std::hypot(n.pose.x - problem_.goal.x, n.pose.y - problem_.goal.y) <=
+  if (norm(n.pose.x - problem_.goal.x, n.pose.y - problem_.goal.y) <=
       params_.goal_tolerance) {
     goal_nodes_.push_back(node);
   }

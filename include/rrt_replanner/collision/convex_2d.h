@@ -41,6 +41,12 @@ int convexHull(const Point2* points, int n, Point2* hull);
 // Touching counts as overlapping.
 bool polygonOverlapsRect(const Point2* polygon, int n, double inflation, const AlignedRect& rect);
 
+// The same test for the convex hull of `points` when the hull's edge normals are known to be among
+// `axes` (for a translated rectangle: its two axes and the normal of the displacement), without
+// computing the hull. Exact under that condition; conservative otherwise.
+bool hullOverlapsRectOnAxes(const Point2* points, int n, const Point2* axes, int axis_count,
+                            double inflation, const AlignedRect& rect);
+
 // Distance from p to the rectangle (0 inside).
 double distanceToRect(const Point2& p, const AlignedRect& rect);
 

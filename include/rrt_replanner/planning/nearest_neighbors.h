@@ -1,4 +1,4 @@
-// Nearest and radius queries over a growing set of planar points: a dynamic kd-tree (nanoflann),
+// Nearest and radius queries over a growing set of planar points: an incremental kd-tree of our own,
 // with a linear scan as the reference the tests compare it with.
 #pragma once
 
@@ -20,9 +20,10 @@ class NearestNeighbors {
   // Points are numbered in the order they are added, from 0.
   void add(const Point2& p);
   int size() const;
-  // Index of the closest point; -1 when empty.
+  // Index of the closest point (the lowest index among equals); -1 when empty.
   int nearest(const Point2& p) const;
-  // Indices of the points closer than `radius`, sorted.
+  // Indices of the points closer than `radius`, in an order that depends only on the points
+  // added (deterministic). Not safe to call from several threads at once (a reused buffer).
   void withinRadius(const Point2& p, double radius, std::vector<int>& out) const;
 
   // The same queries by linear scan: the tests' reference.

@@ -42,6 +42,10 @@ struct PlannerParams {
   double goal_bias{0.05};      // probability of sampling the goal
   double goal_tolerance{0.5};  // m: the goal region's radius
   bool informed{false};        // RRT*: sample the informed ellipse once solved (Gammell 2014)
+  // RRT*: false, the report's fixed search_radius; true, Karaman & Frazzoli's shrinking radius
+  // min(gamma sqrt(log n / n), search_radius), gamma = 2 sqrt(1 + 1/2) sqrt(area / pi) (IJRR
+  // 2011, Theorem 38, with the arena's area).
+  bool shrinking_radius{false};
 
   // Throws std::invalid_argument naming the first bad parameter.
   void validate() const;

@@ -25,6 +25,7 @@ class RrtStar : public TreePlanner {
   void iterate() override;
 
  private:
+  double searchRadius() const;
   int chooseParent(const Pose2& new_pose, int nearest, const std::vector<int>& near) const;
   void rewire(int new_node, const std::vector<int>& near);
 

@@ -32,7 +32,7 @@ class Tree {
   bool empty() const { return nodes_.empty(); }
 
   int nearest(const Point2& p) const { return index_.nearest(p); }
-  // Indices within `radius` of p, in increasing index order (deterministic).
+  // Indices closer than `radius` to p (deterministic order).
   void near(const Point2& p, double radius, std::vector<int>& out) const {
     index_.withinRadius(p, radius, out);
   }

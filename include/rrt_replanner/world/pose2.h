@@ -22,6 +22,10 @@ double wrapAngle(double angle);
 // Signed shortest rotation from `from` to `to`, in [-pi, pi).
 double shortestRotation(double from, double to);
 
+// Length of (x, y). std::hypot guards against overflow and underflow at several times the cost;
+// our coordinates are metres, far from either, and this sits in the checker's inner loops.
+inline double norm(const double x, const double y) { return std::sqrt(x * x + y * y); }
+
 inline bool isFinite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
