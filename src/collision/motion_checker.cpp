@@ -65,7 +65,13 @@ CheckResult invalidInput(const double t0) {
   return result;
 }
 
-bool insideArena(const Arena& arena, const AlignedRect& robot, const Pose2& pose) {
+bool insideArena(const Arena& arena, const AlignedRect& robot, const double radius,
+                 const Pose2& pose) {
+  // Most poses are well inside: the circumscribed disk says so without the corners' sin and cos.
+  if (std::abs(pose.x) + radius <= 0.5 * arena.size_x &&
+      std::abs(pose.y) + radius <= 0.5 * arena.size_y) {
+    return true;
+  }
   for (const Point2& p : placedCorners(robot, pose)) {
     if (std::abs(p.x) > 0.5 * arena.size_x || std::abs(p.y) > 0.5 * arena.size_y) return false;
   }
@@ -133,24 +139,35 @@ CheckResult MotionChecker::checkMotion(const EdgeMotion& motion) const {
       !std::isfinite(motion.t0()) || !std::isfinite(motion.t1())) {
     return invalidInput(motion.t0());
   }
-  if (!insideArena(scene_->arena(), robot_, start)) record(result, motion.t0(), "arena");
+  if (!insideArena(scene_->arena(), robot_, robot_radius_, start))
+    record(result, motion.t0(), "arena");
   if (!result.collides) checkStatic(motion, result);
   for (const MovingObstacleModel& obstacle : moving_) checkMoving(motion, obstacle, result);
-  if (!result.collides &&
-      !insideArena(scene_->arena(), robot_, motion.phase(motion.phaseCount() - 1).end)) {
+  if (!result.collides && !insideArena(scene_->arena(), robot_, robot_radius_,
+                                       motion.phase(motion.phaseCount() - 1).end)) {
     record(result, motion.t1(), "arena");
   }
   return result;
 }
 
 void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) const {
+  // One broadphase query for the whole motion, then each phase against the candidates whose
+  // bounds meet its own.
+  std::array<Aabb2, 3> bounds{};
+  Aabb2 all = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
+  for (int i = 0; i < motion.phaseCount(); ++i) {
+    bounds[i] = phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon);
+    all = Aabb2{std::min(all.min_x, bounds[i].min_x), std::max(all.max_x, bounds[i].max_x),
+                std::min(all.min_y, bounds[i].min_y), std::max(all.max_y, bounds[i].max_y)};
+  }
   thread_local std::vector<int> candidates;
+  candidates.clear();
+  scene_->candidates(all, candidates);
+  if (candidates.empty()) return;
   for (int i = 0; i < motion.phaseCount(); ++i) {
     const MotionPhase& phase = motion.phase(i);
-    candidates.clear();
-    scene_->candidates(phaseBounds(phase, robot_, robot_radius_, sweep_.contact_epsilon),
-                       candidates);
     for (const int index : candidates) {
+      if (!overlap(bounds[i], scene_->bounds(index))) continue;
       const OrientedBox& box = scene_->boxes()[index];
       const double t = firstContact(robot_, robot_radius_, inFrame(box.center, phase.begin),
                                     phase.t_begin, inFrame(box.center, phase.end), phase.t_end,

@@ -9,8 +9,8 @@ namespace {
 // bounding box, and building a geometry per query would cost more than the query itself.
 class AabbQuery : public fcl::CollisionObjectd {
  public:
-  AabbQuery(const std::shared_ptr<fcl::CollisionGeometryd>& shape, const Aabb2& box)
-      : fcl::CollisionObjectd(shape) {
+  AabbQuery() : fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0)) {}
+  void setBounds(const Aabb2& box) {
     aabb = fcl::AABBd(fcl::Vector3d(box.min_x, box.min_y, -1.0),
                       fcl::Vector3d(box.max_x, box.max_y, 1.0));
   }
@@ -38,6 +38,11 @@ StaticScene::StaticScene(const Arena& arena, const std::vector<OrientedBox>& box
   std::vector<fcl::CollisionObjectd*> raw;
   for (size_t i = 0; i < boxes_.size(); ++i) {
     const OrientedBox& box = boxes_[i];
+    const double c = std::abs(std::cos(box.center.yaw)), s = std::abs(std::sin(box.center.yaw));
+    const double hx = 0.5 * (c * box.size_x + s * box.size_y);
+    const double hy = 0.5 * (s * box.size_x + c * box.size_y);
+    bounds_.push_back(
+        Aabb2{box.center.x - hx, box.center.x + hx, box.center.y - hy, box.center.y + hy});
     fcl::Transform3d pose = fcl::Transform3d::Identity();
     pose.translation() = fcl::Vector3d(box.center.x, box.center.y, 0.5 * box.height);
     pose.linear() = fcl::AngleAxisd(box.center.yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
@@ -53,11 +58,10 @@ StaticScene::StaticScene(const Arena& arena, const std::vector<OrientedBox>& box
 
 void StaticScene::candidates(const Aabb2& query, std::vector<int>& out) const {
   if (boxes_.empty()) return;
-  // The CollisionObject constructor writes to its geometry (computeLocalAABB), so each thread
-  // queries with a shape of its own.
-  thread_local const std::shared_ptr<fcl::CollisionGeometryd> shape =
-      std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
-  AabbQuery object(shape, query);
+  // One query object per thread, made once: constructing a CollisionObject writes to its geometry
+  // (computeLocalAABB) and costs more than the query.
+  thread_local AabbQuery object;
+  object.setBounds(query);
   CandidateList list{&out};
   manager_.collide(&object, &list, collectCandidate);
 }

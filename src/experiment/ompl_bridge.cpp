@@ -89,9 +89,8 @@ void seedOmpl(const unsigned long seed) {
 }
 
 OmplRun runOmpl(const std::string& planner_name,
-                const std::shared_ptr<const MotionChecker>& checker,
-                const PlanningProblem& problem, const PlannerParams& params,
-                const long iterations) {
+                const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
+                const PlannerParams& params, const long iterations) {
   const Arena& arena = checker->scene().arena();
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
@@ -102,9 +101,8 @@ OmplRun runOmpl(const std::string& planner_name,
   space->setBounds(bounds);
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([checker](const ob::State* state) {
-    return !checker->checkPose(poseOf(state)).collides;
-  });
+  si->setStateValidityChecker(
+      [checker](const ob::State* state) { return !checker->checkPose(poseOf(state)).collides; });
   si->setMotionValidator(std::make_shared<CheckerMotionValidator>(si, checker));
   si->setup();
 

@@ -11,8 +11,8 @@ namespace rrt_replanner::experiment {
 namespace {
 
 constexpr double kPixelsPerMetre = 24.0;
-constexpr double kBorder = 30.0;    // px around the arena
-constexpr double kLegend = 300.0;   // px to the right for the legend
+constexpr double kBorder = 30.0;   // px around the arena
+constexpr double kLegend = 300.0;  // px to the right for the legend
 
 struct SurfaceDeleter {
   void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }

@@ -80,13 +80,12 @@ int runPlan(const std::vector<std::string>& args) {
     picture.start = setup.problem.start;
     picture.goal = setup.problem.goal;
     picture.goal_tolerance = setup.params.goal_tolerance;
-    picture.legend = {setup.world.name + ": " + algorithm,
-                      "iterations " + std::to_string(planner->iterations()) + ", seed " +
-                          std::to_string(seed),
-                      solved ? "cost " + fixed(planner->bestCost(), 2) + " m" : toString(status),
-                      "optimum " + fixed(optimum.lower_bound, 2) + " .. " +
-                          fixed(optimum.achievable, 2) + " m",
-                      "nodes " + std::to_string(planner->tree().size())};
+    picture.legend = {
+        setup.world.name + ": " + algorithm,
+        "iterations " + std::to_string(planner->iterations()) + ", seed " + std::to_string(seed),
+        solved ? "cost " + fixed(planner->bestCost(), 2) + " m" : toString(status),
+        "optimum " + fixed(optimum.lower_bound, 2) + " .. " + fixed(optimum.achievable, 2) + " m",
+        "nodes " + std::to_string(planner->tree().size())};
     drawPicture(picture, arguments.text("picture"));
     std::cerr << "experiment: picture written to " << arguments.text("picture") << std::endl;
   }

@@ -6,8 +6,8 @@
 namespace rrt_replanner::experiment {
 
 std::set<std::string> staticPlanningOptions() {
-  return {"world", "start", "goal", "margin", "step-length", "search-radius", "goal-bias",
-          "goal-tolerance"};
+  return {"world",         "start",     "goal",           "margin",       "step-length",
+          "search-radius", "goal-bias", "goal-tolerance", "rewire-factor"};
 }
 
 StaticPlanning::StaticPlanning(const Arguments& arguments)
@@ -27,6 +27,7 @@ StaticPlanning::StaticPlanning(const Arguments& arguments)
   params.search_radius = arguments.number("search-radius", params.search_radius);
   params.goal_bias = arguments.number("goal-bias", params.goal_bias);
   params.goal_tolerance = arguments.number("goal-tolerance", params.goal_tolerance);
+  params.rewire_factor = arguments.number("rewire-factor", params.rewire_factor);
   try {
     params.validate();
   } catch (const std::invalid_argument& error) {
@@ -46,8 +47,8 @@ long integerOption(const Arguments& arguments, const std::string& name, const lo
   const double value = arguments.number(name);
   if (!(value >= static_cast<double>(minimum) && value < 9e15) ||
       value != static_cast<double>(static_cast<long>(value))) {
-    throw UsageError("--" + name + " must be an integer >= " + std::to_string(minimum) +
-                     ", got '" + arguments.text(name) + "'");
+    throw UsageError("--" + name + " must be an integer >= " + std::to_string(minimum) + ", got '" +
+                     arguments.text(name) + "'");
   }
   return static_cast<long>(value);
 }

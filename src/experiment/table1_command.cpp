@@ -47,6 +47,13 @@ void runOurs(const StaticPlanning& setup, const std::string& algorithm, const un
   }
 }
 
+// How many runs cost at most (1 + fraction) times the reference.
+int withinOf(const std::vector<double>& costs, const double reference, const double fraction) {
+  int count = 0;
+  for (const double c : costs) count += c <= (1.0 + fraction) * reference ? 1 : 0;
+  return count;
+}
+
 const char* omplPeer(const std::string& algorithm) {
   return algorithm == "rrt" ? "RRT" : "RRTstar";
 }
@@ -64,7 +71,8 @@ int runTable1(const std::vector<std::string>& args) {
     budgets.clear();
     for (const std::string& item : arguments.list("iterations")) {
       const double value = parseNumber(item, "--iterations");
-      if (!(value >= 1.0) || value != std::floor(value) || (!budgets.empty() && value <= budgets.back())) {
+      if (!(value >= 1.0) || value != std::floor(value) ||
+          (!budgets.empty() && value <= budgets.back())) {
         throw UsageError("--iterations expects increasing positive integers, got '" +
                          arguments.text("iterations") + "'");
       }
@@ -120,7 +128,9 @@ int runTable1(const std::vector<std::string>& args) {
           .add("time_ms_median", time.median)
           .add("optimum_lower_bound", optimum.lower_bound)
           .add("optimum_achievable", optimum.achievable)
-          .add("cost_over_achievable", cost.mean / optimum.achievable - 1.0);
+          .add("cost_over_achievable", cost.mean / optimum.achievable - 1.0)
+          .add("within_2pct", withinOf(ours[budget].costs, optimum.achievable, 0.02))
+          .add("within_5pct", withinOf(ours[budget].costs, optimum.achievable, 0.05));
       if (with_ompl) {
         const Summary ompl_cost = summarize(ompl[budget].costs);
         const Summary ompl_time = summarize(ompl[budget].times_ms);

@@ -1,95 +1,181 @@
 #include "rrt_replanner/planning/nearest_neighbors.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace rrt_replanner {
 
-// An incremental 2-d tree: each point is a node that splits its cell at its own coordinate, on x
-// at even depths and y at odd ones. No rebalancing: the RRT family inserts points in random order,
-// which keeps the expected depth logarithmic. (nanoflann's dynamic index, a forest of static
-// trees, was tried first; its queries cost three times as much at RRT* sizes.)
+// A bucket kd-tree with midpoint splits: each cell holds up to kBucket points and, when full,
+// splits in the middle of its longer side. Its depth depends on how close points are, not on the
+// order they arrive in, which matters here: a tree grows outwards from its root, an order that
+// degenerates a kd-tree that splits at the inserted points. (nanoflann's dynamic index, a forest of
+// static trees, was tried first; its queries cost about three times as much at RRT* sizes.)
+// When a point falls outside the root cell, the root doubles towards it.
 struct NearestNeighbors::Index {
-  struct Node {
-    Point2 p;
-    int child[2]{-1, -1};  // below, above the split
+  static constexpr size_t kBucket = 12;
+  struct Cell {
+    double min_x, max_x, min_y, max_y;
+    int child[2]{-1, -1};  // lower, upper half; -1: a leaf
+    bool split_x{true};
+    double split{0.0};
+    std::vector<int> points;  // leaves only
   };
-  std::vector<Node> nodes;
+  std::vector<Point2> points;
+  std::vector<Cell> cells;
+  int root{-1};
+
+  void clear() {
+    points.clear();
+    cells.clear();
+    root = -1;
+  }
+
+  static bool contains(const Cell& c, const Point2& p) {
+    return p.x >= c.min_x && p.x <= c.max_x && p.y >= c.min_y && p.y <= c.max_y;
+  }
+
+  static double squaredDistanceToCell(const Cell& c, const Point2& p) {
+    const double dx = std::max({c.min_x - p.x, 0.0, p.x - c.max_x});
+    const double dy = std::max({c.min_y - p.y, 0.0, p.y - c.max_y});
+    return dx * dx + dy * dy;
+  }
+
+  void growRootTowards(const Point2& p) {
+    while (!contains(cells[root], p)) {
+      const Cell old = cells[root];
+      const double w = old.max_x - old.min_x, h = old.max_y - old.min_y;
+      Cell parent{old.min_x, old.max_x, old.min_y, old.max_y, {-1, -1}, w <= h, 0.0, {}};
+      const bool grow_x = w <= h;
+      const bool towards_low = grow_x ? p.x < old.min_x : p.y < old.min_y;
+      if (grow_x) {
+        parent.min_x = towards_low ? old.min_x - w : old.min_x;
+        parent.max_x = towards_low ? old.max_x : old.max_x + w;
+        parent.split = towards_low ? old.min_x : old.max_x;
+      } else {
+        parent.min_y = towards_low ? old.min_y - h : old.min_y;
+        parent.max_y = towards_low ? old.max_y : old.max_y + h;
+        parent.split = towards_low ? old.min_y : old.max_y;
+      }
+      Cell sibling = parent;
+      sibling.child[0] = sibling.child[1] = -1;
+      if (grow_x) {
+        (towards_low ? sibling.max_x : sibling.min_x) = parent.split;
+      } else {
+        (towards_low ? sibling.max_y : sibling.min_y) = parent.split;
+      }
+      cells.push_back(sibling);
+      const int sibling_id = static_cast<int>(cells.size()) - 1;
+      parent.child[0] = towards_low ? sibling_id : root;
+      parent.child[1] = towards_low ? root : sibling_id;
+      cells.push_back(parent);
+      root = static_cast<int>(cells.size()) - 1;
+    }
+  }
+
+  void splitLeaf(const int id) {
+    Cell& c = cells[id];
+    const bool split_x = c.max_x - c.min_x >= c.max_y - c.min_y;
+    const double split = split_x ? 0.5 * (c.min_x + c.max_x) : 0.5 * (c.min_y + c.max_y);
+    if ((split_x ? c.max_x - c.min_x : c.max_y - c.min_y) < 1e-9) return;  // coincident points
+    Cell low{c.min_x, c.max_x, c.min_y, c.max_y, {-1, -1}, true, 0.0, {}};
+    Cell high = low;
+    (split_x ? low.max_x : low.max_y) = split;
+    (split_x ? high.min_x : high.min_y) = split;
+    for (const int i : c.points) {
+      ((split_x ? points[i].x : points[i].y) < split ? low : high).points.push_back(i);
+    }
+    cells.push_back(std::move(low));
+    cells.push_back(std::move(high));
+    Cell& parent = cells[id];  // the pushes may have moved it
+    parent.points.clear();
+    parent.points.shrink_to_fit();
+    parent.split_x = split_x;
+    parent.split = split;
+    parent.child[0] = static_cast<int>(cells.size()) - 2;
+    parent.child[1] = static_cast<int>(cells.size()) - 1;
+  }
 
   void add(const Point2& p) {
-    const int id = static_cast<int>(nodes.size());
-    nodes.push_back(Node{p, {-1, -1}});
-    if (id == 0) return;
-    int current = 0;
-    for (int depth = 0;; ++depth) {
-      Node& n = nodes[current];
-      const bool above = depth % 2 == 0 ? p.x >= n.p.x : p.y >= n.p.y;
-      int& next = n.child[above ? 1 : 0];
-      if (next < 0) {
-        next = id;
-        return;
+    const int id = static_cast<int>(points.size());
+    points.push_back(p);
+    if (root < 0) {
+      cells.push_back(Cell{p.x - 1.0, p.x + 1.0, p.y - 1.0, p.y + 1.0, {-1, -1}, true, 0.0, {}});
+      root = 0;
+    }
+    growRootTowards(p);
+    int cell = root;
+    while (cells[cell].child[0] >= 0) {
+      const Cell& c = cells[cell];
+      cell = c.child[(c.split_x ? p.x : p.y) < c.split ? 0 : 1];
+    }
+    cells[cell].points.push_back(id);
+    if (cells[cell].points.size() > kBucket) splitLeaf(cell);
+  }
+
+  void nearest(const int cell, const Point2& q, int& best, double& best_squared) const {
+    const Cell& c = cells[cell];
+    if (c.child[0] < 0) {
+      for (const int i : c.points) {
+        const double dx = q.x - points[i].x, dy = q.y - points[i].y;
+        const double squared = dx * dx + dy * dy;
+        if (squared < best_squared || (squared == best_squared && i < best)) {
+          best = i;
+          best_squared = squared;
+        }
       }
-      current = next;
+      return;
+    }
+    const int first = (c.split_x ? q.x : q.y) < c.split ? 0 : 1;
+    for (const int side : {first, 1 - first}) {
+      const Cell& child = cells[c.child[side]];
+      if (squaredDistanceToCell(child, q) <= best_squared)
+        nearest(c.child[side], q, best, best_squared);
     }
   }
 
-  void nearest(const int node, const int depth, const Point2& q, int& best,
-               double& best_squared) const {
-    if (node < 0) return;
-    const Node& n = nodes[node];
-    const double dx = q.x - n.p.x, dy = q.y - n.p.y;
-    const double squared = dx * dx + dy * dy;
-    if (squared < best_squared || (squared == best_squared && node < best)) {
-      best = node;
-      best_squared = squared;
+  void withinRadius(const int cell, const Point2& q, const double squared_radius,
+                    std::vector<int>& out) const {
+    const Cell& c = cells[cell];
+    if (squaredDistanceToCell(c, q) >= squared_radius) return;
+    if (c.child[0] < 0) {
+      for (const int i : c.points) {
+        const double dx = q.x - points[i].x, dy = q.y - points[i].y;
+        if (dx * dx + dy * dy < squared_radius) out.push_back(i);
+      }
+      return;
     }
-    const double offset = depth % 2 == 0 ? dx : dy;
-    const int near_side = offset >= 0.0 ? 1 : 0;
-    nearest(n.child[near_side], depth + 1, q, best, best_squared);
-    if (offset * offset <= best_squared) {
-      nearest(n.child[1 - near_side], depth + 1, q, best, best_squared);
-    }
-  }
-
-  void withinRadius(const int node, const int depth, const Point2& q, const double squared_radius,
-                    const double radius, std::vector<int>& out) const {
-    if (node < 0) return;
-    const Node& n = nodes[node];
-    const double dx = q.x - n.p.x, dy = q.y - n.p.y;
-    if (dx * dx + dy * dy < squared_radius) out.push_back(node);
-    const double offset = depth % 2 == 0 ? dx : dy;
-    if (offset >= -radius) withinRadius(n.child[1], depth + 1, q, squared_radius, radius, out);
-    if (offset < radius) withinRadius(n.child[0], depth + 1, q, squared_radius, radius, out);
+    withinRadius(c.child[0], q, squared_radius, out);
+    withinRadius(c.child[1], q, squared_radius, out);
   }
 };
 
 NearestNeighbors::NearestNeighbors() : index_(std::make_unique<Index>()) {}
 NearestNeighbors::~NearestNeighbors() = default;
 
-void NearestNeighbors::clear() { index_->nodes.clear(); }
+void NearestNeighbors::clear() { index_->clear(); }
 
 void NearestNeighbors::add(const Point2& p) { index_->add(p); }
 
-int NearestNeighbors::size() const { return static_cast<int>(index_->nodes.size()); }
+int NearestNeighbors::size() const { return static_cast<int>(index_->points.size()); }
 
 int NearestNeighbors::nearest(const Point2& p) const {
   int best = -1;
   double best_squared = std::numeric_limits<double>::infinity();
-  if (!index_->nodes.empty()) index_->nearest(0, 0, p, best, best_squared);
+  if (index_->root >= 0) index_->nearest(index_->root, p, best, best_squared);
   return best;
 }
 
 void NearestNeighbors::withinRadius(const Point2& p, const double radius,
                                     std::vector<int>& out) const {
   out.clear();
-  if (index_->nodes.empty()) return;
-  index_->withinRadius(0, 0, p, radius * radius, radius, out);
+  if (index_->root >= 0) index_->withinRadius(index_->root, p, radius * radius, out);
 }
 
 int NearestNeighbors::nearestByScan(const Point2& p) const {
   int best = -1;
   double best_squared = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
-    const double dx = p.x - index_->nodes[i].p.x, dy = p.y - index_->nodes[i].p.y;
+    const double dx = p.x - index_->points[i].x, dy = p.y - index_->points[i].y;
     if (dx * dx + dy * dy < best_squared) best = i, best_squared = dx * dx + dy * dy;
   }
   return best;
@@ -99,7 +185,7 @@ void NearestNeighbors::withinRadiusByScan(const Point2& p, const double radius,
                                           std::vector<int>& out) const {
   out.clear();
   for (int i = 0; i < size(); ++i) {
-    const double dx = p.x - index_->nodes[i].p.x, dy = p.y - index_->nodes[i].p.y;
+    const double dx = p.x - index_->points[i].x, dy = p.y - index_->points[i].y;
     if (dx * dx + dy * dy < radius * radius) out.push_back(i);
   }
 }

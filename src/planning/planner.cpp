@@ -35,22 +35,30 @@ void PlannerParams::validate() const {
   positive(step_length, "step_length");
   positive(search_radius, "search_radius");
   positive(goal_tolerance, "goal_tolerance");
+  positive(rewire_factor, "rewire_factor");
   if (!(goal_bias >= 0.0 && goal_bias < 1.0)) {
     throw std::invalid_argument("goal_bias must be in [0, 1)");
   }
 }
 
-std::vector<std::string> staticPlannerNames() { return {"rrt", "rrt_star", "informed_rrt_star", "x1", "x2"}; }
+std::vector<std::string> staticPlannerNames() { return {"rrt", "rrt_star", "informed_rrt_star"}; }
 
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
                                      std::shared_ptr<const MotionChecker> checker,
                                      const PlanningProblem& problem, const PlannerParams& params,
                                      std::mt19937_64& rng) {
   if (algorithm == "rrt") return std::make_unique<Rrt>(std::move(checker), problem, params, rng);
-  if (algorithm == "rrt_star" || algorithm == "informed_rrt_star" || algorithm == "x1" || algorithm == "x2") {
+  if (algorithm == "rrt_star") {
+    // The report's RRT*: uniform samples and the fixed search radius, whatever the params say.
     PlannerParams p = params;
-    p.informed = algorithm == "informed_rrt_star" || algorithm == "x2";
-    p.shrinking_radius = algorithm == "x1" || algorithm == "x2";
+    p.informed = false;
+    p.shrinking_radius = false;
+    return std::make_unique<RrtStar>(std::move(checker), problem, p, rng);
+  }
+  if (algorithm == "informed_rrt_star") {
+    PlannerParams p = params;
+    p.informed = true;
+    p.shrinking_radius = true;
     return std::make_unique<RrtStar>(std::move(checker), problem, p, rng);
   }
   std::string known;

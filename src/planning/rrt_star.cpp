@@ -25,18 +25,20 @@ void RrtStar::iterate() {
 
 double RrtStar::searchRadius() const {
   if (!params().shrinking_radius) return params().search_radius;
-  const Arena& arena = checker().scene().arena();
-  const double gamma = 2.0 * std::sqrt(1.5) * std::sqrt(arena.size_x * arena.size_y / M_PI);
+  // Informed sampling raises the density where samples fall: the measure is that of the region
+  // sampled, the ellipse once there is one.
+  const double gamma =
+      params().rewire_factor * std::sqrt(3.0) * std::sqrt(samplingMeasure() / M_PI);
   const double n = tree_.size() + 1.0;
   return std::min(params().search_radius, gamma * std::sqrt(std::log(n) / n));
 }
 
-int RrtStar::chooseParent(const Pose2& new_pose, const int nearest,
-                          const std::vector<int>& near) const {
-  // Candidates in order of the cost they would give; the first with a free edge wins, so only
-  // as many edges are checked as needed. The nearest node's edge is known to be free.
-  std::vector<std::pair<double, int>> candidates;
-  candidates.reserve(near.size() + 1);
+int RrtStar::chooseParent(const Pose2& new_pose, const int nearest, const std::vector<int>& near) {
+  // Candidates cheaper than through the nearest node (whose edge is known to be free), taken
+  // cheapest first; the first with a free edge wins, so only as many edges are checked as
+  // needed. Picking the minimum each time beats sorting: the first candidate usually wins.
+  std::vector<std::pair<double, int>>& candidates = candidates_;
+  candidates.clear();
   const double nearest_cost =
       tree_.node(nearest).cost + planarDistance(tree_.node(nearest).pose, new_pose);
   candidates.emplace_back(nearest_cost, nearest);
@@ -45,9 +47,12 @@ int RrtStar::chooseParent(const Pose2& new_pose, const int nearest,
     const double cost = tree_.node(n).cost + planarDistance(tree_.node(n).pose, new_pose);
     if (cost < nearest_cost) candidates.emplace_back(cost, n);
   }
-  std::sort(candidates.begin(), candidates.end());
-  for (const auto& [cost, n] : candidates) {
+  while (!candidates.empty()) {
+    const auto best = std::min_element(candidates.begin(), candidates.end());
+    const int n = best->second;
     if (n == nearest || edgeFree(tree_.node(n).pose, new_pose)) return n;
+    *best = candidates.back();
+    candidates.pop_back();
   }
   return nearest;
 }

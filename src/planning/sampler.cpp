@@ -1,5 +1,6 @@
 #include "rrt_replanner/planning/sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,6 +48,15 @@ Point2 Sampler::uniform(std::mt19937_64& rng) const {
   }
   const double px = x(rng);
   return Point2{px, y(rng)};
+}
+
+double Sampler::measure() const {
+  const double bounds_area = (bounds_.max_x - bounds_.min_x) * (bounds_.max_y - bounds_.min_y);
+  const double focal = norm(goal_.x - focus_.x, goal_.y - focus_.y);
+  if (!std::isfinite(major_axis_) || major_axis_ <= focal) return bounds_area;
+  const double a = 0.5 * major_axis_;
+  const double b = 0.5 * std::sqrt(major_axis_ * major_axis_ - focal * focal);
+  return std::min(bounds_area, M_PI * a * b);
 }
 
 Point2 Sampler::sample(std::mt19937_64& rng) const {

@@ -6,8 +6,6 @@
 
 namespace rrt_replanner {
 
-double planarDistance(const Pose2& a, const Pose2& b) { return norm(b.x - a.x, b.y - a.y); }
-
 void Tree::clear() {
   nodes_.clear();
   index_.clear();

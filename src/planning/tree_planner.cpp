@@ -97,8 +97,7 @@ bool TreePlanner::rotationFree(const Pose2& at, const double yaw) const {
 
 void TreePlanner::noteNode(const int node) {
   const TreeNode& n = tree_.node(node);
-  if (norm(n.pose.x - problem_.goal.x, n.pose.y - problem_.goal.y) <=
-      params_.goal_tolerance) {
+  if (norm(n.pose.x - problem_.goal.x, n.pose.y - problem_.goal.y) <= params_.goal_tolerance) {
     goal_nodes_.push_back(node);
   }
   updateBest();

@@ -35,11 +35,14 @@ class StaticScene {
   void candidates(const Aabb2& query, std::vector<int>& out) const;
 
   const std::vector<OrientedBox>& boxes() const { return boxes_; }
+  // The axis-aligned bounds of box i.
+  const Aabb2& bounds(int i) const { return bounds_[i]; }
   const Arena& arena() const { return arena_; }
 
  private:
   Arena arena_;
   std::vector<OrientedBox> boxes_;
+  std::vector<Aabb2> bounds_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;  // user data: index in boxes_
   fcl::DynamicAABBTreeCollisionManagerd manager_;
 };

@@ -1,5 +1,5 @@
-// Nearest and radius queries over a growing set of planar points: an incremental kd-tree of our own,
-// with a linear scan as the reference the tests compare it with.
+// Nearest and radius queries over a growing set of planar points: an incremental kd-tree of our
+// own, with a linear scan as the reference the tests compare it with.
 #pragma once
 
 #include <memory>

@@ -7,7 +7,9 @@
 // turns at it towards its children are checked again before the move.
 //
 // With PlannerParams::informed, once a solution exists samples come from its informed ellipse
-// (Gammell, Srinivasa & Barfoot, IROS 2014): the algorithm "informed_rrt_star".
+// (Gammell, Srinivasa & Barfoot, IROS 2014); with PlannerParams::shrinking_radius the neighbourhood
+// shrinks as Karaman & Frazzoli prescribe, over the area actually sampled. Both together are the
+// algorithm "informed_rrt_star".
 #pragma once
 
 #include <vector>
@@ -26,10 +28,12 @@ class RrtStar : public TreePlanner {
 
  private:
   double searchRadius() const;
-  int chooseParent(const Pose2& new_pose, int nearest, const std::vector<int>& near) const;
+  // The cheapest neighbour with a free edge to new_pose (the nearest node's edge is free).
+  int chooseParent(const Pose2& new_pose, int nearest, const std::vector<int>& near);
   void rewire(int new_node, const std::vector<int>& near);
 
   std::vector<int> near_;  // scratch, reused between iterations
+  std::vector<std::pair<double, int>> candidates_;
 };
 
 }  // namespace rrt_replanner

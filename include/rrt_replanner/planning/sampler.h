@@ -16,6 +16,9 @@ class Sampler {
 
   Point2 sample(std::mt19937_64& rng) const;
 
+  // Area of the region samples come from: the bounds, or the informed ellipse if smaller.
+  double measure() const;
+
   // From now on sample the ellipse with foci `start` and `goal` whose points x satisfy
   // |start - x| + |x - goal| <= major_axis (intersected with the bounds). Infinity: uniform.
   void setInformed(const Point2& start, double major_axis);

@@ -45,6 +45,6 @@ class Tree {
   NearestNeighbors index_;
 };
 
-double planarDistance(const Pose2& a, const Pose2& b);
+inline double planarDistance(const Pose2& a, const Pose2& b) { return norm(b.x - a.x, b.y - a.y); }
 
 }  // namespace rrt_replanner

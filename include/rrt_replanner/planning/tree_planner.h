@@ -28,6 +28,8 @@ class TreePlanner : public Planner {
   virtual void iterate() = 0;
 
   Point2 sample() { return sampler_.sample(rng_); }
+  // Area of the region samples currently come from (shrinks once informed sampling starts).
+  double samplingMeasure() const { return sampler_.measure(); }
   // The pose at most step_length from `from` towards `target`, facing the direction of travel.
   Pose2 steer(const Pose2& from, const Point2& target) const;
   // The edge from `from` to (to.x, to.y) arriving with the edge's heading; static worlds are
