@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -115,4 +117,81 @@ TEST(ExperimentCli, WorldFileErrorNamesFileLineField) {
   EXPECT_EQ(run.status, 2);
   EXPECT_NE(run.err.find(bad + ":3: arena.wall_height: expected a number"), std::string::npos)
       << run.err;
+}
+
+TEST(ExperimentCli, PlanPrintsThePathAndDrawsPictures) {
+  const std::string png = ::testing::TempDir() + "plan.png";
+  const std::string svg = ::testing::TempDir() + "plan.svg";
+  std::remove(png.c_str());
+  std::remove(svg.c_str());
+  const std::string plan = "plan --world " + kWorlds +
+                           "report_static.yaml --algorithm rrt_star --iterations 1500 --seed 4";
+  const Invocation run = experiment(plan + " --picture " + png);
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(lines(run.out), 1);
+  EXPECT_EQ(run.out.rfind("{\"solved\": true, \"status\": \"solved\", \"cost\": ", 0), 0u)
+      << run.out;
+  EXPECT_NE(run.out.find("\"path\": [[-12, 12, 0], "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"iterations\": 1500"), std::string::npos);
+  std::ifstream picture(png, std::ios::binary);
+  char magic[4] = {};
+  picture.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  // Same seed, same answer; an SVG too.
+  const Invocation again = experiment(plan + " --picture " + svg);
+  EXPECT_EQ(again.out.substr(0, again.out.find("\"time_ms\"")),
+            run.out.substr(0, run.out.find("\"time_ms\"")));
+  std::ifstream vector_picture(svg);
+  std::string head;
+  std::getline(vector_picture, head);
+  EXPECT_NE(head.find("<?xml"), std::string::npos);
+}
+
+TEST(ExperimentCli, PlanStatusesAndBadParameters) {
+  const std::string world = " --world " + kWorlds + "report_static.yaml";
+  // A start inside block_1: the JSON says so, and so do stderr and the exit status.
+  const Invocation blocked =
+      experiment("plan" + world + " --algorithm rrt --iterations 10 --start -6,10,0");
+  EXPECT_EQ(blocked.status, 2);
+  EXPECT_NE(blocked.out.find("\"status\": \"start_in_collision\""), std::string::npos)
+      << blocked.out;
+  EXPECT_EQ(lines(blocked.err), 1) << blocked.err;
+  for (const auto& [args, name] : std::vector<std::pair<std::string, std::string>>{
+           {" --algorithm rrt --iterations 0", "--iterations"},
+           {" --algorithm rrt --step-length 0", "step_length"},
+           {" --algorithm rrt --search-radius -2", "search_radius"},
+           {" --algorithm bogus", "bogus"},
+           {" --algorithm rrt --picture /tmp/x.gif", ".png or .svg"}}) {
+    const Invocation run = experiment("plan" + world + args);
+    EXPECT_EQ(run.status, 2) << args;
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_NE(run.err.find(name), std::string::npos) << run.err;
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+  }
+}
+
+TEST(ExperimentCli, Table1RowsPerAlgorithmAndBudget) {
+  const Invocation run = experiment("table1 --world " + kWorlds +
+                                    "report_static_diagonal.yaml --seeds 2 --iterations 300,600");
+  EXPECT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(lines(run.out), 4) << run.out;
+  EXPECT_NE(run.out.find("\"algorithm\": \"rrt\", \"iterations\": 300, \"seeds\": 2"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("\"algorithm\": \"rrt_star\", \"iterations\": 600"), std::string::npos);
+  EXPECT_NE(run.out.find("\"optimum_achievable\": 3"), std::string::npos) << run.out;
+  EXPECT_NE(run.err.find("table1:"), std::string::npos) << "progress goes to stderr";
+  EXPECT_EQ(
+      experiment("table1 --world " + kWorlds + "report_static.yaml --iterations 600,300").status,
+      2);
+}
+
+TEST(ExperimentCli, Table1WithOmplPrintsRatios) {
+  const Invocation run =
+      experiment("table1 --world " + kWorlds +
+                 "report_static.yaml --seeds 1 --iterations 400 --algorithms rrt_star --with-ompl");
+  EXPECT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("\"ompl_planner\": \"RRTstar\""), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"time_ratio_vs_ompl\": "), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("\"time_ratio_vs_ompl\": null"), std::string::npos) << run.out;
 }

@@ -38,6 +38,16 @@ int runPlan(const std::vector<std::string>& args) {
   const std::string algorithm = arguments.text("algorithm");
   const long iterations = integerOption(arguments, "iterations", 5000, 1);
   const long seed = integerOption(arguments, "seed", 0, 0);
+  if (arguments.has("picture")) {
+    const std::string file = arguments.text("picture");
+    const auto ends = [&file](const std::string& suffix) {
+      return file.size() > suffix.size() &&
+             file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
+    };
+    if (!ends(".png") && !ends(".svg")) {
+      throw UsageError("--picture '" + file + "': the name must end in .png or .svg");
+    }
+  }
 
   std::mt19937_64 rng(static_cast<unsigned long>(seed));
   std::unique_ptr<Planner> planner;
