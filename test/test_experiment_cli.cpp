@@ -156,6 +156,12 @@ TEST(ExperimentCli, PlanStatusesAndBadParameters) {
   EXPECT_NE(blocked.out.find("\"status\": \"start_in_collision\""), std::string::npos)
       << blocked.out;
   EXPECT_EQ(lines(blocked.err), 1) << blocked.err;
+  const Invocation unreachable = experiment("plan --world " + kWorlds +
+                                            "narrow_gap.yaml --algorithm rrt --iterations 300 "
+                                            "--margin 0.2");
+  EXPECT_EQ(unreachable.status, 2);
+  EXPECT_NE(unreachable.out.find("\"status\": \"goal_unreachable\""), std::string::npos)
+      << unreachable.out;
   for (const auto& [args, name] : std::vector<std::pair<std::string, std::string>>{
            {" --algorithm rrt --iterations 0", "--iterations"},
            {" --algorithm rrt --step-length 0", "step_length"},

@@ -60,6 +60,14 @@ TEST(Optimum, GapOpenForASmallDiskOnly) {
           .found);
 }
 
+TEST(Optimum, UnreachableGoalIsProven) {
+  const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/narrow_gap.yaml");
+  const Point2 start{-7, 0}, goal{7, 0};
+  // The 1 m gap: a Husky with 0.1 m margins (0.885 m wide) passes, with 0.2 m (1.085 m) it cannot.
+  EXPECT_FALSE(goalProvablyUnreachable(world, world.robot.footprint.inflated(0.1), start, goal));
+  EXPECT_TRUE(goalProvablyUnreachable(world, world.robot.footprint.inflated(0.2), start, goal));
+}
+
 TEST(Optimum, RotatedBlockIsHonoured) {
   // A 6 x 0.2 bar beside the diagonal from (-4, -4) to (4, 4): turned along it, the line passes;
   // turned across it, the line is blocked. Ignoring the yaw would get one of the two wrong.

@@ -57,10 +57,16 @@ int runPlan(const std::vector<std::string>& args) {
     throw UsageError(error.what());
   }
   const auto begin = std::chrono::steady_clock::now();
-  const PlannerStatus status = planner->solve(Termination{iterations});
+  PlannerStatus status = planner->solve(Termination{iterations});
   const double time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   const bool solved = status == PlannerStatus::kSolved;
+  if (status == PlannerStatus::kNoSolutionYet &&
+      goalProvablyUnreachable(
+          setup.world, setup.world.robot.footprint.inflated(setup.checker_params.margin),
+          Point2{setup.problem.start.x, setup.problem.start.y}, setup.problem.goal)) {
+    status = PlannerStatus::kGoalUnreachable;
+  }
 
   std::cout << JsonObject()
                    .add("solved", solved)

@@ -141,6 +141,23 @@ DiskPath shortestDiskPath(const Arena& arena, const std::vector<OrientedBox>& bl
   return result;
 }
 
+bool goalProvablyUnreachable(const World& world, const Footprint& footprint, const Point2& start,
+                             const Point2& goal) {
+  const bool centred = std::abs(footprint.min_x + footprint.max_x) < 1e-9 &&
+                       std::abs(footprint.min_y + footprint.max_y) < 1e-9;
+  if (!centred) return false;
+  const double radius = 0.5 * footprint.width();
+  const auto fits = [&](const Point2& p) {
+    return shortestDiskPath(world.arena, world.blocks, p, p, radius, ArcApproximation::kInside)
+        .found;
+  };
+  // Where the disk does not fit at all, nothing is proven about the rectangle's turns there.
+  if (!fits(start) || !fits(goal)) return false;
+  return !shortestDiskPath(world.arena, world.blocks, start, goal, radius,
+                           ArcApproximation::kInside)
+              .found;
+}
+
 OptimumReference optimumReference(const World& world, const Footprint& footprint,
                                   const Point2& start, const Point2& goal,
                                   const double goal_tolerance) {

@@ -20,6 +20,8 @@ const char* toString(const PlannerStatus status) {
       return "goal_in_collision";
     case PlannerStatus::kOutOfBounds:
       return "out_of_bounds";
+    case PlannerStatus::kGoalUnreachable:
+      return "goal_unreachable";
     case PlannerStatus::kInvalidInput:
       return "invalid_input";
   }

@@ -1,6 +1,6 @@
 // The narrowphase through FCL: the swept hull as a convex prism against the obstacle as a box,
 // with FCL's own GJK (GST_INDEP; FACTS.md: GST_LIBCCD misses touching contacts). Same answer as
-// polygonOverlapsRect (a test checks they agree), 15 to 20 times slower because FCL builds
+// polygonOverlapsRect (a test checks they agree), about 20 times slower because FCL builds
 // its convex's adjacency on every construction; selectable with Narrowphase::kFclGjk.
 #pragma once
 

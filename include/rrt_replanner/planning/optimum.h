@@ -38,6 +38,13 @@ struct OptimumReference {
   DiskPath achievable_path;
 };
 
+// True when no path can exist: a disk of half the footprint's width (which the footprint, centred
+// on base_link, contains) finds no way from start to goal, with the blocks' rounded corners
+// approximated from inside so that "no way" is certain. For a footprint off base_link's centre it
+// proves nothing and returns false. `footprint` as planned with (margin included).
+bool goalProvablyUnreachable(const World& world, const Footprint& footprint, const Point2& start,
+                             const Point2& goal);
+
 // `footprint` as planned with (margin included).
 OptimumReference optimumReference(const World& world, const Footprint& footprint,
                                   const Point2& start, const Point2& goal, double goal_tolerance);

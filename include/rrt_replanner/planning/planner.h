@@ -24,6 +24,8 @@ enum class PlannerStatus {
   kStartInCollision,  // the footprint at the start touches an obstacle
   kGoalInCollision,   // no footprint at the goal, whatever its yaw, is free
   kOutOfBounds,       // start or goal outside the arena
+  kGoalUnreachable,   // proven: not even a disk of half the footprint's width gets there
+                      // (goalProvablyUnreachable; planners themselves cannot prove it)
   kInvalidInput,      // non-finite start or goal
 };
 
