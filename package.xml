@@ -17,7 +17,6 @@
   <depend>urdfdom</depend>
   <depend>urdfdom_headers</depend>
   <depend>yaml-cpp</depend>
-  <depend>libnanoflann-dev</depend>
   <depend>ompl</depend>
   <depend>cairo</depend>
   <depend>pkg-config</depend>

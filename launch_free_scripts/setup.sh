@@ -19,7 +19,7 @@ DEBIAN_PACKAGES=(
   libsensor-msgs-dev libvisualization-msgs-dev librosbag-dev python3-rosbag
   ros-message-generation ros-robot-state-publisher
   libode-dev libfcl-dev liburdfdom-dev liburdf-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-  libompl-dev libnanoflann-dev libcairo2-dev pkg-config
+  libompl-dev libcairo2-dev pkg-config
   colcon python3-colcon-ros python3-colcon-cmake
   cmake g++ make
 )

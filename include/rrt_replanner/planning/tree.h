@@ -1,5 +1,5 @@
 // A search tree of poses: parents, children, costs from the root, and a kd-tree over the
-// positions for nearest and radius queries (nanoflann). Costs are path lengths in the plane.
+// positions for nearest and radius queries. Costs are path lengths in the plane.
 #pragma once
 
 #include <memory>
