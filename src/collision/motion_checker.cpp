@@ -37,9 +37,12 @@ Aabb2 phaseBounds(const MotionPhase& phase, const AlignedRect& robot, const doub
     box = Aabb2{phase.begin.x - radius, phase.begin.x + radius, phase.begin.y - radius,
                 phase.begin.y + radius};
   } else {
+    // A translation: the bounds of the rectangle at the start, stretched by the displacement.
     const auto a = placedCorners(robot, phase.begin);
-    box = boundsOf(placedCorners(robot, phase.end),
-                   boundsOf(a, Aabb2{a[0].x, a[0].x, a[0].y, a[0].y}));
+    box = boundsOf(a, Aabb2{a[0].x, a[0].x, a[0].y, a[0].y});
+    const double dx = phase.end.x - phase.begin.x, dy = phase.end.y - phase.begin.y;
+    box = Aabb2{box.min_x + std::min(dx, 0.0), box.max_x + std::max(dx, 0.0),
+                box.min_y + std::min(dy, 0.0), box.max_y + std::max(dy, 0.0)};
   }
   return Aabb2{box.min_x - epsilon, box.max_x + epsilon, box.min_y - epsilon, box.max_y + epsilon};
 }

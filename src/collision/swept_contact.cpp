@@ -18,8 +18,13 @@ double firstContact(const AlignedRect& robot, const double robot_radius, const P
   std::copy(a.begin(), a.end(), points.begin());
   int n = 4;
   if (!stationary) {
-    const std::array<Point2, 4> b = placedCorners(robot, qb);
-    std::copy(b.begin(), b.end(), points.begin() + 4);
+    if (rotation == 0.0) {  // the same rectangle moved: no second sin and cos
+      const double dx = qb.x - qa.x, dy = qb.y - qa.y;
+      for (int i = 0; i < 4; ++i) points[4 + i] = Point2{a[i].x + dx, a[i].y + dy};
+    } else {
+      const std::array<Point2, 4> b = placedCorners(robot, qb);
+      std::copy(b.begin(), b.end(), points.begin() + 4);
+    }
     n = 8;
   }
   const double inflation = settings.contact_epsilon + robot_radius * rotation * rotation / 8.0;
@@ -39,8 +44,10 @@ double firstContact(const AlignedRect& robot, const double robot_radius, const P
   if (rotation == 0.0 && settings.overlaps == &polygonOverlapsRect) {
     // A translation (or standing still): the hull's edges are the rectangle's sides and the two
     // lines along the displacement, so its normals are known and the hull need not be built.
-    const double c = std::cos(qa.yaw), s = std::sin(qa.yaw);
-    const Point2 axes[3] = {{c, s}, {-s, c}, {qa.y - qb.y, qb.x - qa.x}};
+    // The rectangle's axes from its placed corners (corner 0 to 1 runs along its x axis).
+    const Point2 axes[3] = {{a[1].x - a[0].x, a[1].y - a[0].y},
+                            {a[0].y - a[1].y, a[1].x - a[0].x},
+                            {qa.y - qb.y, qb.x - qa.x}};
     if (!hullOverlapsRectOnAxes(points.data(), n, axes, stationary ? 2 : 3, inflation, obstacle)) {
       return kFree;
     }

@@ -11,10 +11,15 @@ void RrtStar::iterate() {
   const Pose2& from = tree_.node(nearest).pose;
   const Pose2 steered = steer(from, target);
   if (planarDistance(from, steered) <= 1e-9) return;
-  if (!edgeFree(from, steered)) return;  // the report's CollisionFree(x_nearest, x_new)
+  // The report checks CollisionFree(x_nearest, x_new) first. Lazily, the cheaper candidates are
+  // tried first and the nearest node's edge only when none of them is free; a new pose that is
+  // itself in collision is dropped before any edge.
+  const bool lazy = params().informed;
+  if (lazy ? checker().checkPose(steered).collides : !edgeFree(from, steered)) return;
 
   tree_.near(Point2{steered.x, steered.y}, searchRadius(), near_);
-  const int parent = chooseParent(steered, nearest, near_);
+  const int parent = chooseParent(steered, nearest, !lazy, near_);
+  if (parent < 0) return;
   const Pose2& p = tree_.node(parent).pose;
   const int added = tree_.addNode(
       Pose2{steered.x, steered.y, std::atan2(steered.y - p.y, steered.x - p.x)}, parent);
@@ -33,7 +38,8 @@ double RrtStar::searchRadius() const {
   return std::min(params().search_radius, gamma * std::sqrt(std::log(n) / n));
 }
 
-int RrtStar::chooseParent(const Pose2& new_pose, const int nearest, const std::vector<int>& near) {
+int RrtStar::chooseParent(const Pose2& new_pose, const int nearest, const bool nearest_free,
+                          const std::vector<int>& near) {
   // Candidates cheaper than through the nearest node (whose edge is known to be free), taken
   // cheapest first; the first with a free edge wins, so only as many edges are checked as
   // needed. Picking the minimum each time beats sorting: the first candidate usually wins.
@@ -50,11 +56,11 @@ int RrtStar::chooseParent(const Pose2& new_pose, const int nearest, const std::v
   while (!candidates.empty()) {
     const auto best = std::min_element(candidates.begin(), candidates.end());
     const int n = best->second;
-    if (n == nearest || edgeFree(tree_.node(n).pose, new_pose)) return n;
+    if ((n == nearest && nearest_free) || edgeFree(tree_.node(n).pose, new_pose)) return n;
     *best = candidates.back();
     candidates.pop_back();
   }
-  return nearest;
+  return nearest_free ? nearest : -1;
 }
 
 void RrtStar::rewire(const int new_node, const std::vector<int>& near) {

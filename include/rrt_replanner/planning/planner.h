@@ -49,10 +49,10 @@ struct PlannerParams {
   // gamma = rewire_factor (2 (1 + 1/d))^(1/d) (area / unit disk)^(1/d), the bound of their IJRR
   // 2011 paper in the form OMPL's RRTstar uses, with the arena's area.
   bool shrinking_radius{false};
-  // 1.1 is OMPL's default; measured on report_static.yaml with informed_rrt_star at 5000
-  // iterations, 20 seeds: 1.1 gives 3.1 % over the achievable optimum, 1.5 gives 0.5 %, 2.0 gives
-  // 0.0 % at 1.4 times the time.
-  double rewire_factor{1.5};
+  // 1.1 is OMPL's default. Measured with informed_rrt_star at 5000 iterations, 20 seeds, on
+  // report_static.yaml: 1.2 gives 0.4 % over the achievable optimum, 1.5 about the same cost at
+  // 1.2 times the time, 2.0 0.0 % at 1.6 times the time (README, "Table 1").
+  double rewire_factor{1.2};
 
   // Throws std::invalid_argument naming the first bad parameter.
   void validate() const;

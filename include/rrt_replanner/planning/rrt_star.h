@@ -9,7 +9,8 @@
 // With PlannerParams::informed, once a solution exists samples come from its informed ellipse
 // (Gammell, Srinivasa & Barfoot, IROS 2014); with PlannerParams::shrinking_radius the neighbourhood
 // shrinks as Karaman & Frazzoli prescribe, over the area actually sampled. Both together are the
-// algorithm "informed_rrt_star".
+// algorithm "informed_rrt_star", which also checks lazily: a new pose in collision is dropped
+// at once, and the edge from the nearest node is checked only if no cheaper parent is free.
 #pragma once
 
 #include <vector>
@@ -28,8 +29,10 @@ class RrtStar : public TreePlanner {
 
  private:
   double searchRadius() const;
-  // The cheapest neighbour with a free edge to new_pose (the nearest node's edge is free).
-  int chooseParent(const Pose2& new_pose, int nearest, const std::vector<int>& near);
+  // The cheapest neighbour with a free edge to new_pose; -1 if none. The nearest node's edge is
+  // checked only if it is not known to be free.
+  int chooseParent(const Pose2& new_pose, int nearest, bool nearest_free,
+                   const std::vector<int>& near);
   void rewire(int new_node, const std::vector<int>& near);
 
   std::vector<int> near_;  // scratch, reused between iterations
