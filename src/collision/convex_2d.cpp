@@ -53,20 +53,22 @@ int convexHull(const Point2* points, const int count, Point2* hull) {
   return size;
 }
 
+bool boundsApart(const Point2* points, const int n, const double inflation,
+                 const AlignedRect& rect) {
+  double min_x = points[0].x, max_x = points[0].x, min_y = points[0].y, max_y = points[0].y;
+  for (int i = 1; i < n; ++i) {
+    min_x = std::min(min_x, points[i].x);
+    max_x = std::max(max_x, points[i].x);
+    min_y = std::min(min_y, points[i].y);
+    max_y = std::max(max_y, points[i].y);
+  }
+  return min_x > rect.max_x + inflation || max_x < rect.min_x - inflation ||
+         min_y > rect.max_y + inflation || max_y < rect.min_y - inflation;
+}
+
 bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflation,
                          const AlignedRect& rect) {
-  // Axes of the rectangle: compare bounding boxes.
-  double min_x = polygon[0].x, max_x = polygon[0].x, min_y = polygon[0].y, max_y = polygon[0].y;
-  for (int i = 1; i < n; ++i) {
-    min_x = std::min(min_x, polygon[i].x);
-    max_x = std::max(max_x, polygon[i].x);
-    min_y = std::min(min_y, polygon[i].y);
-    max_y = std::max(max_y, polygon[i].y);
-  }
-  if (min_x > rect.max_x + inflation || max_x < rect.min_x - inflation ||
-      min_y > rect.max_y + inflation || max_y < rect.min_y - inflation) {
-    return false;
-  }
+  if (boundsApart(polygon, n, inflation, rect)) return false;  // the rectangle's axes
   if (n < 3)
     return true;  // a point or a segment: its normals are covered by the box test
                   // only approximately, which errs on the side of overlapping
@@ -86,17 +88,7 @@ bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflat
 
 bool hullOverlapsRectOnAxes(const Point2* points, const int n, const Point2* axes,
                             const int axis_count, const double inflation, const AlignedRect& rect) {
-  double min_x = points[0].x, max_x = points[0].x, min_y = points[0].y, max_y = points[0].y;
-  for (int i = 1; i < n; ++i) {
-    min_x = std::min(min_x, points[i].x);
-    max_x = std::max(max_x, points[i].x);
-    min_y = std::min(min_y, points[i].y);
-    max_y = std::max(max_y, points[i].y);
-  }
-  if (min_x > rect.max_x + inflation || max_x < rect.min_x - inflation ||
-      min_y > rect.max_y + inflation || max_y < rect.min_y - inflation) {
-    return false;
-  }
+  if (boundsApart(points, n, inflation, rect)) return false;
   for (int k = 0; k < axis_count; ++k) {
     const Point2& a = axes[k];
     double lo = a.x * points[0].x + a.y * points[0].y, hi = lo;

@@ -30,17 +30,7 @@ double firstContact(const AlignedRect& robot, const double robot_radius, const P
   const double inflation = settings.contact_epsilon + robot_radius * rotation * rotation / 8.0;
   // The bounding box of the end positions first: most pieces are told apart by it alone, before
   // any hull is built.
-  double min_x = points[0].x, max_x = points[0].x, min_y = points[0].y, max_y = points[0].y;
-  for (int i = 1; i < n; ++i) {
-    min_x = std::min(min_x, points[i].x);
-    max_x = std::max(max_x, points[i].x);
-    min_y = std::min(min_y, points[i].y);
-    max_y = std::max(max_y, points[i].y);
-  }
-  if (min_x > obstacle.max_x + inflation || max_x < obstacle.min_x - inflation ||
-      min_y > obstacle.max_y + inflation || max_y < obstacle.min_y - inflation) {
-    return kFree;
-  }
+  if (boundsApart(points.data(), n, inflation, obstacle)) return kFree;
   if (rotation == 0.0 && settings.overlaps == &polygonOverlapsRect) {
     // A translation (or standing still): the hull's edges are the rectangle's sides and the two
     // lines along the displacement, so its normals are known and the hull need not be built.

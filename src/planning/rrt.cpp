@@ -3,12 +3,10 @@
 namespace rrt_replanner {
 
 void Rrt::iterate() {
-  const Point2 target = sample();
-  const int nearest = tree_.nearest(target);
-  const Pose2& from = tree_.node(nearest).pose;
-  const Pose2 to = steer(from, target);
-  if (planarDistance(from, to) <= 1e-9) return;  // the sample is a node already
-  if (!edgeFree(from, to)) return;
+  int nearest = -1;
+  Pose2 to;
+  if (!sampleAndSteer(nearest, to)) return;
+  if (!edgeFree(tree_.node(nearest).pose, to)) return;
   noteNode(tree_.addNode(to, nearest));
 }
 

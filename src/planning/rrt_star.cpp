@@ -6,11 +6,10 @@
 namespace rrt_replanner {
 
 void RrtStar::iterate() {
-  const Point2 target = sample();
-  const int nearest = tree_.nearest(target);
+  int nearest = -1;
+  Pose2 steered;
+  if (!sampleAndSteer(nearest, steered)) return;
   const Pose2& from = tree_.node(nearest).pose;
-  const Pose2 steered = steer(from, target);
-  if (planarDistance(from, steered) <= 1e-9) return;
   // The report checks CollisionFree(x_nearest, x_new) first. Lazily, the cheaper candidates are
   // tried first and the nearest node's edge only when none of them is free; a new pose that is
   // itself in collision is dropped before any edge.

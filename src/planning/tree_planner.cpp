@@ -77,6 +77,13 @@ void TreePlanner::clear() {
                        std::numeric_limits<double>::infinity());
 }
 
+bool TreePlanner::sampleAndSteer(int& nearest, Pose2& steered) {
+  const Point2 target = sample();
+  nearest = tree_.nearest(target);
+  steered = steer(tree_.node(nearest).pose, target);
+  return planarDistance(tree_.node(nearest).pose, steered) > 1e-9;
+}
+
 Pose2 TreePlanner::steer(const Pose2& from, const Point2& target) const {
   const double dx = target.x - from.x, dy = target.y - from.y;
   const double distance = norm(dx, dy);

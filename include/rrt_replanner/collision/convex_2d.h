@@ -35,6 +35,10 @@ std::array<Point2, 4> placedCorners(const AlignedRect& rect, const Pose2& pose);
 // points; writes it to `hull` and returns its size (1 or 2 for degenerate input).
 int convexHull(const Point2* points, int n, Point2* hull);
 
+// True when the bounding box of the points and `rect`, both grown by `inflation`, do not meet:
+// the separating-axis test on the rectangle's own two axes.
+bool boundsApart(const Point2* points, int n, double inflation, const AlignedRect& rect);
+
 // True unless a separating axis proves that the convex polygon (counter-clockwise) and `rect`
 // (in the same frame), both grown by `inflation`, are apart. Exact for inflation 0; for
 // inflation > 0 it tests a superset of the polygon grown by a disk, so it is conservative.

@@ -30,6 +30,9 @@ class TreePlanner : public Planner {
   Point2 sample() { return sampler_.sample(rng_); }
   // Area of the region samples currently come from (shrinks once informed sampling starts).
   double samplingMeasure() const { return sampler_.measure(); }
+  // One sample, its nearest node and the pose steered from it towards the sample. False when the
+  // sample is a node already (nothing to add).
+  bool sampleAndSteer(int& nearest, Pose2& steered);
   // The pose at most step_length from `from` towards `target`, facing the direction of travel.
   Pose2 steer(const Pose2& from, const Point2& target) const;
   // The edge from `from` to (to.x, to.y) arriving with the edge's heading; static worlds are
