@@ -200,4 +200,13 @@ TEST(ExperimentCli, Table1WithOmplPrintsRatios) {
   EXPECT_NE(run.out.find("\"ompl_planner\": \"RRTstar\""), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("\"time_ratio_vs_ompl\": "), std::string::npos) << run.out;
   EXPECT_EQ(run.out.find("\"time_ratio_vs_ompl\": null"), std::string::npos) << run.out;
+  // OMPL is seeded per run too: the same command gives the same OMPL cost.
+  const Invocation again =
+      experiment("table1 --world " + kWorlds +
+                 "report_static.yaml --seeds 1 --iterations 400 --algorithms rrt_star --with-ompl");
+  const auto cost = [](const std::string& out) {
+    const size_t at = out.find("\"ompl_cost_mean\": ");
+    return out.substr(at, out.find(',', at) - at);
+  };
+  EXPECT_EQ(cost(again.out), cost(run.out));
 }

@@ -11,8 +11,12 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
 namespace rrt_replanner::experiment {
@@ -83,12 +87,9 @@ class PlanarLength : public ob::PathLengthOptimizationObjective {
 
 }  // namespace
 
-void seedOmpl(const unsigned long seed) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed) + 1);  // OMPL refuses seed 0
-}
+namespace {
 
-OmplRun runOmpl(const std::string& planner_name,
+OmplRun runHere(const std::string& planner_name,
                 const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
                 const PlannerParams& params, const long iterations) {
   const Arena& arena = checker->scene().arena();
@@ -145,6 +146,45 @@ OmplRun runOmpl(const std::string& planner_name,
       const Pose2 a = poseOf(path->getState(i - 1)), b = poseOf(path->getState(i));
       run.cost += std::hypot(b.x - a.x, b.y - a.y);
     }
+  }
+  return run;
+}
+
+}  // namespace
+
+OmplRun runOmpl(const std::string& planner_name,
+                const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
+                const PlannerParams& params, const long iterations, const unsigned long seed) {
+  if (planner_name != "RRT" && planner_name != "RRTstar") {
+    throw std::invalid_argument("unknown OMPL planner '" + planner_name + "'");
+  }
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("OMPL run: cannot create a pipe");
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t child = fork();
+  if (child < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    throw std::runtime_error("OMPL run: cannot fork");
+  }
+  if (child == 0) {
+    close(fds[0]);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed) + 1);  // OMPL refuses seed 0
+    const OmplRun run = runHere(planner_name, checker, problem, params, iterations);
+    const bool written = write(fds[1], &run, sizeof(run)) == static_cast<ssize_t>(sizeof(run));
+    _exit(written ? 0 : 1);
+  }
+  close(fds[1]);
+  OmplRun run;
+  const ssize_t got = read(fds[0], &run, sizeof(run));
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (got != static_cast<ssize_t>(sizeof(run)) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("OMPL run failed (" + planner_name + ", seed " + std::to_string(seed) +
+                             ")");
   }
   return run;
 }

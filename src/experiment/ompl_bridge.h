@@ -17,13 +17,13 @@ struct OmplRun {
   double time_ms{0.0};  // OMPL's solve() only
 };
 
-// Seeds OMPL's global generator; call once, before the first run (OMPL seeds every planner's
-// and sampler's generator from it, so a sequence of runs is reproducible as a whole).
-void seedOmpl(unsigned long seed);
-
 // `planner`: "RRT" or "RRTstar". Range = step_length; RRTstar keeps OMPL's rewiring radius rule
 // (it caps the radius at the range). RRT stops at its first solution, as OMPL's RRT does.
+// OMPL's seed is global to the process and can be set only before its first random number, so
+// each run happens in a child process seeded with `seed`: same seed, same OMPL run.
+// Throws std::runtime_error if the child cannot be started or fails.
 OmplRun runOmpl(const std::string& planner, const std::shared_ptr<const MotionChecker>& checker,
-                const PlanningProblem& problem, const PlannerParams& params, long iterations);
+                const PlanningProblem& problem, const PlannerParams& params, long iterations,
+                unsigned long seed);
 
 }  // namespace rrt_replanner::experiment

@@ -91,7 +91,6 @@ int runTable1(const std::vector<std::string>& args) {
   const OptimumReference optimum = setup.optimum();
   std::cerr << "table1: " << setup.world.name << ", optimum " << optimum.lower_bound << " .. "
             << optimum.achievable << " m, " << seeds << " seeds" << std::endl;
-  if (with_ompl) seedOmpl(1);
 
   for (const std::string& algorithm : algorithms) {
     std::map<long, Samples> ours, ompl;
@@ -99,8 +98,8 @@ int runTable1(const std::vector<std::string>& args) {
       runOurs(setup, algorithm, static_cast<unsigned long>(seed), budgets, ours);
       if (with_ompl) {
         for (const long budget : budgets) {
-          const OmplRun run =
-              runOmpl(omplPeer(algorithm), setup.checker, setup.problem, setup.params, budget);
+          const OmplRun run = runOmpl(omplPeer(algorithm), setup.checker, setup.problem,
+                                      setup.params, budget, static_cast<unsigned long>(seed));
           Samples& s = ompl[budget];
           s.times_ms.push_back(run.time_ms);
           if (run.solved) ++s.solved, s.costs.push_back(run.cost);
