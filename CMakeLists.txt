@@ -35,6 +35,7 @@ add_library(rrt_replanner_world
   src/world/footprint.cpp
   src/world/path_trajectory.cpp
   src/world/urdf_footprint.cpp
+  src/world/urdf_robot.cpp
   src/world/world.cpp
   src/world/world_loader.cpp
 )

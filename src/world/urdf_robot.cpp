@@ -1,0 +1,143 @@
+#include "rrt_replanner/world/urdf_robot.h"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <urdf_parser/urdf_parser.h>
+
+namespace rrt_replanner {
+namespace {
+
+Eigen::Isometry3d toEigen(const urdf::Pose& pose) {
+  Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+  transform.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  transform.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
+  return transform;
+}
+
+UrdfShape shapeOf(const urdf::Geometry& geometry, const std::string& link_name) {
+  UrdfShape shape;
+  switch (geometry.type) {
+    case urdf::Geometry::BOX: {
+      const auto& box = static_cast<const urdf::Box&>(geometry);
+      shape.type = UrdfShape::Type::kBox;
+      shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
+      return shape;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      shape.type = UrdfShape::Type::kCylinder;
+      shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
+      return shape;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
+      shape.type = UrdfShape::Type::kSphere;
+      shape.size = Eigen::Vector3d(sphere.radius, 0.0, 0.0);
+      return shape;
+    }
+    case urdf::Geometry::MESH:
+    default:
+      throw std::runtime_error("link '" + link_name +
+                               "' has mesh collision geometry, which is not supported (use "
+                               "boxes, cylinders or spheres)");
+  }
+}
+
+}  // namespace
+
+Eigen::Vector3d UrdfShape::halfExtents() const {
+  switch (type) {
+    case Type::kBox: return 0.5 * size;
+    case Type::kCylinder: return Eigen::Vector3d(size.x(), size.x(), 0.5 * size.y());
+    case Type::kSphere: return Eigen::Vector3d::Constant(size.x());
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+const UrdfLink* UrdfRobot::link(const std::string& name) const {
+  for (const UrdfLink& l : links) {
+    if (l.name == name) return &l;
+  }
+  return nullptr;
+}
+
+const UrdfLink* UrdfRobot::linkOfJoint(const std::string& joint) const {
+  for (const UrdfLink& l : links) {
+    if (l.joint == joint) return &l;
+  }
+  return nullptr;
+}
+
+UrdfRobot loadUrdfRobot(const std::string& file) {
+  std::ifstream stream(file);
+  if (!stream) throw std::runtime_error("cannot open URDF '" + file + "'");
+  std::stringstream text;
+  text << stream.rdbuf();
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model) throw std::runtime_error("cannot parse URDF '" + file + "'");
+
+  // Poses in the root frame at zero joint positions: a joint's origin is the child link's frame
+  // in the parent's frame when the joint is at zero.
+  std::map<std::string, Eigen::Isometry3d> in_root;
+  std::vector<urdf::LinkConstSharedPtr> pending{model->getRoot()};
+  in_root[model->getRoot()->name] = Eigen::Isometry3d::Identity();
+  while (!pending.empty()) {
+    const urdf::LinkConstSharedPtr link = pending.back();
+    pending.pop_back();
+    for (const urdf::JointSharedPtr& joint : link->child_joints) {
+      in_root[joint->child_link_name] =
+          in_root[link->name] * toEigen(joint->parent_to_joint_origin_transform);
+    }
+    for (const urdf::LinkSharedPtr& child : link->child_links) pending.push_back(child);
+  }
+  const auto base = in_root.find("base_link");
+  if (base == in_root.end()) {
+    throw std::runtime_error("URDF '" + file + "' has no link named base_link");
+  }
+  const Eigen::Isometry3d root_in_base = base->second.inverse();
+
+  UrdfRobot robot;
+  robot.file = file;
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  for (const urdf::LinkSharedPtr& link : links) {
+    UrdfLink out;
+    out.name = link->name;
+    out.pose = root_in_base * in_root[link->name];
+    if (link->inertial) {
+      out.mass = link->inertial->mass;
+      const Eigen::Isometry3d inertial = out.pose * toEigen(link->inertial->origin);
+      out.com = inertial.translation();
+      const auto& i = *link->inertial;
+      Eigen::Matrix3d local;
+      local << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+      out.inertia = inertial.linear() * local * inertial.linear().transpose();
+    }
+    for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
+      if (!collision || !collision->geometry) continue;
+      UrdfShape shape = shapeOf(*collision->geometry, link->name);
+      shape.pose = out.pose * toEigen(collision->origin);
+      out.shapes.push_back(shape);
+    }
+    if (const urdf::JointConstSharedPtr joint = link->parent_joint) {
+      out.joint = joint->name;
+      out.parent = joint->parent_link_name;
+      switch (joint->type) {
+        case urdf::Joint::FIXED: out.joint_type = "fixed"; break;
+        case urdf::Joint::CONTINUOUS: out.joint_type = "continuous"; break;
+        case urdf::Joint::REVOLUTE: out.joint_type = "revolute"; break;
+        default: out.joint_type = "other"; break;
+      }
+      out.axis = out.pose.linear() * Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
+    }
+    robot.links.push_back(std::move(out));
+  }
+  return robot;
+}
+
+}  // namespace rrt_replanner
