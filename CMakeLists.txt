@@ -20,7 +20,7 @@ pkg_check_modules(CAIRO REQUIRED cairo)  # experiment's pictures
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
+  LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning rrt_replanner_sim
 )
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
@@ -73,6 +73,19 @@ add_library(rrt_replanner_planning
 target_compile_options(rrt_replanner_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(rrt_replanner_planning rrt_replanner_collision rrt_replanner_world)
 
+# --- sim/: the ODE simulation core --------------------------------------------------------------
+pkg_check_modules(ODE REQUIRED ode)
+add_library(rrt_replanner_sim
+  src/sim/ode_handles.cpp
+  src/sim/simulation.cpp
+  src/sim/skid_steer.cpp
+  src/sim/vehicle.cpp
+  src/sim/vehicle_model.cpp
+)
+target_compile_options(rrt_replanner_sim PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_include_directories(rrt_replanner_sim SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
+target_link_libraries(rrt_replanner_sim rrt_replanner_world ${ODE_LIBRARIES})
+
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
   src/experiment/main.cpp
@@ -97,7 +110,8 @@ target_compile_options(check_benchmark PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
-install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning experiment
+install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
+  rrt_replanner_sim experiment
   check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -140,6 +154,13 @@ if(CATKIN_ENABLE_TESTING)
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_planning rrt_replanner_planning rrt_replanner_collision
     rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+
+  catkin_add_gtest(test_simulation test/test_simulation.cpp)
+  target_compile_options(test_simulation PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_compile_definitions(test_simulation PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_simulation rrt_replanner_sim rrt_replanner_world
+    ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE

@@ -19,6 +19,7 @@
   <depend>yaml-cpp</depend>
   <depend>ompl</depend>
   <depend>cairo</depend>
+  <depend>libode-dev</depend>
   <depend>pkg-config</depend>
 
   <test_depend>gtest</test_depend>

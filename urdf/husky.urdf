@@ -130,7 +130,10 @@
     <axis xyz="0 1 0"/>
   </joint>
 
-  <!-- A planar laser on a small mount at the front of the top plate. -->
+  <!-- A planar laser in a slot of the front bumper, inside the chassis outline, 0.23 m above the
+       ground: low enough that its plane cuts other Huskies' chassis (their top is at 0.32 m),
+       which a laser on the top plate would look over. No collision element: it sits inside the
+       chassis box, which already bounds it. -->
   <link name="laser">
     <inertial>
       <mass value="0.2"/>
@@ -141,13 +144,10 @@
       <geometry><cylinder radius="0.04" length="0.06"/></geometry>
       <material name="laser_grey"><color rgba="0.3 0.3 0.35 1.0"/></material>
     </visual>
-    <collision>
-      <geometry><cylinder radius="0.04" length="0.06"/></geometry>
-    </collision>
   </link>
   <joint name="laser_joint" type="fixed">
     <parent link="base_link"/>
     <child link="laser"/>
-    <origin xyz="0.3 0 0.2156" rpy="0 0 0"/>
+    <origin xyz="0.44 0 0.1" rpy="0 0 0"/>
   </joint>
 </robot>
