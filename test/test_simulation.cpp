@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -71,4 +72,124 @@ TEST(Simulation, NonFiniteCommandsAreIgnored) {
   sim.advance(0.5);
   EXPECT_TRUE(sim.healthy());
   EXPECT_NEAR(sim.robotPose().x, -8.0, 1e-3);
+}
+
+namespace {
+
+// Distance from `o` along angle `a` to the inside of an arena of half sizes hx, hy.
+double toWalls(const Point2& o, const double a, const double hx, const double hy) {
+  const double c = std::cos(a), s = std::sin(a);
+  double t = 1e9;
+  if (c > 1e-12) t = std::min(t, (hx - o.x) / c);
+  if (c < -1e-12) t = std::min(t, (-hx - o.x) / c);
+  if (s > 1e-12) t = std::min(t, (hy - o.y) / s);
+  if (s < -1e-12) t = std::min(t, (-hy - o.y) / s);
+  return t;
+}
+
+}  // namespace
+
+TEST(Simulation, LaserRangesToWallsAndABlock) {
+  // The empty 20 x 20 m arena, robot at (-8, -8) facing +x; then a 1 x 1 m block 3 m ahead.
+  for (const bool with_block : {false, true}) {
+    std::string text =
+        "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+        "robot: {urdf: husky.urdf, start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n";
+    if (with_block)
+      text += "blocks: [{name: b, center: [-4.0, -8.0], size: [1.0, 1.0], height: 1.0}]\n";
+    Simulation sim(parseWorld(text, "t.yaml"), SimParams{});
+    sim.advance(0.2);  // settle on the wheels
+    const std::vector<float> ranges = sim.scan();
+    const LaserParams& laser = sim.laser();
+    ASSERT_EQ(static_cast<int>(ranges.size()), laser.rays);
+    const Eigen::Isometry3d base = Eigen::Translation3d(sim.robotPose().x, sim.robotPose().y, 0) *
+                                   Eigen::AngleAxisd(sim.robotPose().yaw, Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d o = base * sim.laserInBase().translation();
+    for (int i = 0; i < laser.rays; i += 7) {
+      const double a = sim.robotPose().yaw + laser.angleMin() + i * laser.angleIncrement();
+      double expected = toWalls(Point2{o.x(), o.y()}, a, 10.0, 10.0);
+      if (with_block) {  // slab intersection with the block [-4.5, -3.5] x [-8.5, -7.5]
+        const double c = std::cos(a), s = std::sin(a);
+        double enter = 0.0, leave = 1e9;
+        const double lo[2] = {-4.5, -8.5}, hi[2] = {-3.5, -7.5}, p[2] = {o.x(), o.y()};
+        const double d[2] = {c, s};
+        for (int k = 0; k < 2; ++k) {
+          if (std::abs(d[k]) < 1e-12) {
+            if (p[k] < lo[k] || p[k] > hi[k]) enter = 1e9;
+            continue;
+          }
+          const double t1 = (lo[k] - p[k]) / d[k], t2 = (hi[k] - p[k]) / d[k];
+          enter = std::max(enter, std::min(t1, t2));
+          leave = std::min(leave, std::max(t1, t2));
+        }
+        if (enter <= leave && enter < expected) expected = enter;
+      }
+      EXPECT_NEAR(ranges[i], expected, 0.01) << "ray " << i;
+    }
+  }
+}
+
+TEST(Simulation, KinematicObstaclesFollowTheirExactPose) {
+  const World world = loadWorld(kWorlds + "report.yaml");
+  Simulation sim(world, SimParams{});
+  for (const double t : {0.5, 3.3, 10.7, 31.1}) {
+    sim.advance(t - sim.time());
+    const std::vector<ObstacleState> states = sim.obstacles();
+    ASSERT_EQ(states.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+      const Pose2 expected = world.moving_obstacles[i].trajectory->pose(sim.time());
+      EXPECT_NEAR(states[i].pose.x, expected.x, 1e-6) << states[i].name << " t " << t;
+      EXPECT_NEAR(states[i].pose.y, expected.y, 1e-6) << states[i].name << " t " << t;
+      EXPECT_NEAR(std::abs(shortestRotation(states[i].pose.yaw, expected.yaw)), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(Simulation, DrivingIntoABlockIsACollisionEventAndNoNan) {
+  Simulation sim(loadWorld(kWorlds + "report_static.yaml"), SimParams{});
+  drive(sim, 1.0, 0.0, 8.0);  // from (-12, 12) straight into block_1 (x from -7)
+  const std::vector<CollisionEvent> events = sim.takeCollisionEvents();
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front().obstacle, "block_1");
+  EXPECT_NEAR(events.front().position.x, -7.0, 0.05);
+  EXPECT_TRUE(sim.healthy());
+  EXPECT_LT(sim.robotPose().x, -7.0 - 0.45) << "stopped by the block, not through it";
+  drive(sim, -1.0, 2.0, 3.0);  // and away again, spinning
+  EXPECT_TRUE(sim.healthy());
+  EXPECT_TRUE(std::isfinite(sim.robotPose().x) && std::isfinite(sim.robotTwist().wz));
+}
+
+TEST(Simulation, SameSeedSameTrajectoryBitForBit) {
+  const World world = loadWorld(kWorlds + "report.yaml");
+  std::vector<Pose2> runs[2];
+  for (auto& poses : runs) {
+    Simulation sim(world, SimParams{});
+    for (int i = 0; i < 40; ++i) {
+      sim.command(0.8, i % 10 < 5 ? 0.7 : -0.4);
+      sim.advance(0.1);
+      poses.push_back(sim.robotPose());
+    }
+  }
+  for (size_t i = 0; i < runs[0].size(); ++i) {
+    EXPECT_EQ(runs[0][i].x, runs[1][i].x);
+    EXPECT_EQ(runs[0][i].y, runs[1][i].y);
+    EXPECT_EQ(runs[0][i].yaw, runs[1][i].yaw);
+  }
+}
+
+TEST(Simulation, UrdfWithoutWheelJointsIsRefused) {
+  const std::string urdf = ::testing::TempDir() + "no_wheels.urdf";
+  std::ofstream(urdf) << R"(<robot name="r"><link name="base_link"><inertial><mass value="1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <collision><geometry><box size="1 1 1"/></geometry></collision></link></robot>)";
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: " +
+      urdf + ", start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n";
+  try {
+    Simulation sim(parseWorld(text, "t.yaml"), SimParams{});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("front_left_wheel"), std::string::npos) << e.what();
+  }
 }
