@@ -97,11 +97,12 @@ add_executable(experiment
   src/experiment/plan_command.cpp
   src/experiment/static_planning.cpp
   src/experiment/statistics.cpp
+  src/experiment/sim_bench_command.cpp
   src/experiment/table1_command.cpp
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(experiment SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
-target_link_libraries(experiment rrt_replanner_planning rrt_replanner_collision
+target_link_libraries(experiment rrt_replanner_planning rrt_replanner_collision rrt_replanner_sim
   rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES})
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).

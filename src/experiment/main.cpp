@@ -48,6 +48,12 @@ verbs:
                mean/median, optimum_lower_bound, optimum_achievable, cost_over_achievable,
                with --with-ompl also ompl_* figures, time_ratio_vs_ompl, cost_ratio_vs_ompl
 
+  sim-bench  the ODE simulation in-process, laser on, the robot driving a fixed slalom
+            --world FILE [--seconds S] (default 60) [--physics-hz H] (default 1000)
+            [--laser-hz R] (default 20) [--seed N]
+            -> {"sim_seconds", "wall_seconds", "real_time_factor", "physics_hz", "scans",
+                "collisions", "healthy"}
+
   --help  this text
 )";
 
@@ -71,6 +77,7 @@ int main(int argc, char** argv) {
     if (verb == "check") return rrt_replanner::experiment::runCheck(args);
     if (verb == "plan") return rrt_replanner::experiment::runPlan(args);
     if (verb == "table1") return rrt_replanner::experiment::runTable1(args);
+    if (verb == "sim-bench") return rrt_replanner::experiment::runSimBench(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {
