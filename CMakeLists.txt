@@ -7,7 +7,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(catkin REQUIRED)
+# ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
+set(RRT_REPLANNER_ROS_COMPONENTS
+  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
+  tf2 tf2_ros message_generation)
+find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
+
+add_message_files(FILES Collision.msg ObstacleStates.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.
 find_package(Eigen3 REQUIRED)
@@ -21,6 +28,7 @@ pkg_check_modules(CAIRO REQUIRED cairo)  # experiment's pictures
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning rrt_replanner_sim
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs
 )
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
@@ -86,6 +94,12 @@ target_compile_options(rrt_replanner_sim PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(rrt_replanner_sim SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
 target_link_libraries(rrt_replanner_sim rrt_replanner_world ${ODE_LIBRARIES})
 
+# --- nodes: thin translators between ROS and the cores ------------------------------------------
+add_executable(sim_node src/ros/sim_node.cpp src/ros/sim_publisher.cpp)
+target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
+add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
+
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
   src/experiment/main.cpp
@@ -112,7 +126,7 @@ target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${P
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
 install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-  rrt_replanner_sim experiment
+  rrt_replanner_sim sim_node experiment
   check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -162,6 +176,13 @@ if(CATKIN_ENABLE_TESTING)
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_simulation rrt_replanner_sim rrt_replanner_world
     ${GTEST_MAIN_LIBRARIES})
+
+  # rostests: sim_node under a master.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_sim_node_topics test/sim_node.test test/test_sim_node_topics.cpp)
+  target_link_libraries(test_sim_node_topics ${catkin_LIBRARIES})
+  add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
+  add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
 
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE

@@ -22,5 +22,20 @@
   <depend>libode-dev</depend>
   <depend>pkg-config</depend>
 
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

@@ -17,7 +17,8 @@ DEBIAN_PACKAGES=(
   ros-base-dev catkin libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev python3-rostest
   librostest-dev python3-roslaunch ros-core rosbash libnav-msgs-dev libgeometry-msgs-dev
   libsensor-msgs-dev libvisualization-msgs-dev librosbag-dev python3-rosbag
-  ros-message-generation ros-robot-state-publisher
+  ros-message-generation ros-robot-state-publisher libstd-srvs-dev libros-rosgraph-msgs-dev
+  libtf2-dev libstd-msgs-dev
   libode-dev libfcl-dev liburdfdom-dev liburdf-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
   libompl-dev libcairo2-dev pkg-config
   colcon python3-colcon-ros python3-colcon-cmake

@@ -1,0 +1,156 @@
+// sim_node: the ODE Husky simulator as a ROS node. A thin translator: parameters into SimParams,
+// /cmd_vel into Simulation::command, the core's state into messages (SimPublisher). It drives
+// the clock: /use_sim_time nodes follow /clock.
+//
+// Private parameters (defaults are the core's): world (file, required), physics_rate (1000 Hz),
+// real_time_factor (1.0; 0 = as fast as possible), laser_rays (720), laser_fov (4.712 rad),
+// laser_range_max (30 m), laser_rate (20 Hz), seed (0), state_rate (50 Hz: odom, tf, joints,
+// ground truth), obstacle_rate (10 Hz), paused (false).
+// Services: ~reset (std_srvs/Empty), ~pause (std_srvs/SetBool), ~step (std_srvs/Trigger: one
+// laser period while paused).
+#include <geometry_msgs/Twist.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <thread>
+
+#include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/world_loader.h"
+#include "sim_publisher.h"
+
+namespace {
+
+using rrt_replanner::Simulation;
+
+// Publishing schedule in sim time: each stream at its own period.
+struct Schedule {
+  double period;
+  double next{0.0};
+  bool due(const double now) {
+    if (now + 1e-9 < next) return false;
+    next = std::max(next + period, now);
+    return true;
+  }
+};
+
+template <typename T>
+T param(ros::NodeHandle& pnh, const std::string& name, const T fallback) {
+  T value = fallback;
+  pnh.param(name, value, fallback);
+  return value;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_node");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+
+  std::string world_file;
+  if (!pnh.getParam("world", world_file)) {
+    ROS_FATAL("sim_node: parameter ~world (a world file) is required");
+    return 2;
+  }
+  rrt_replanner::SimParams params;
+  params.physics_rate = param(pnh, "physics_rate", params.physics_rate);
+  params.laser.rays = param(pnh, "laser_rays", params.laser.rays);
+  params.laser.fov = param(pnh, "laser_fov", params.laser.fov);
+  params.laser.range_max = param(pnh, "laser_range_max", params.laser.range_max);
+  params.laser.rate = param(pnh, "laser_rate", params.laser.rate);
+  params.seed = static_cast<unsigned long>(param(pnh, "seed", 0));
+  const double real_time_factor = param(pnh, "real_time_factor", 1.0);
+  const double state_rate = param(pnh, "state_rate", 50.0);
+  const double obstacle_rate = param(pnh, "obstacle_rate", 10.0);
+  bool paused = param(pnh, "paused", false);
+  if (!(real_time_factor >= 0.0) || !(state_rate > 0.0) || !(obstacle_rate > 0.0)) {
+    ROS_FATAL("sim_node: real_time_factor must be >= 0, state_rate and obstacle_rate > 0");
+    return 2;
+  }
+
+  std::unique_ptr<Simulation> sim;
+  try {
+    sim = std::make_unique<Simulation>(rrt_replanner::loadWorld(world_file), params);
+  } catch (const std::exception& error) {
+    ROS_FATAL("sim_node: %s", error.what());
+    return 2;
+  }
+  rrt_replanner::SimPublisher publisher(nh, *sim);
+
+  const ros::Subscriber cmd_vel = nh.subscribe<geometry_msgs::Twist>(
+      "/cmd_vel", 10, [&sim](const geometry_msgs::Twist::ConstPtr& msg) {
+        if (!sim->command(msg->linear.x, msg->angular.z)) {
+          ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
+        }
+      });
+  long step_request = 0;
+  // ROS time never runs backwards: a reset restarts the simulation at 0, the clock goes on.
+  double offset = 0.0;
+  const ros::ServiceServer reset =
+      pnh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+          "reset", [&sim, &offset](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+            offset += sim->time();
+            sim->reset();
+            return true;
+          });
+  const ros::ServiceServer pause =
+      pnh.advertiseService<std_srvs::SetBool::Request, std_srvs::SetBool::Response>(
+          "pause", [&paused](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+            paused = req.data;
+            res.success = true;
+            return true;
+          });
+  const ros::ServiceServer step =
+      pnh.advertiseService<std_srvs::Trigger::Request, std_srvs::Trigger::Response>(
+          "step", [&](std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+            step_request += std::max(1L, std::lround(params.physics_rate / params.laser.rate));
+            res.success = true;
+            return true;
+          });
+
+  publisher.publishStaticMarkers(*sim);
+  Schedule clock{0.01}, state{1.0 / state_rate}, scan{1.0 / params.laser.rate},
+      obstacles{1.0 / obstacle_rate}, callbacks{0.005};
+  bool warned_unhealthy = false;
+  sim->step();  // /clock is never 0: a zero time means "no time yet" to ROS
+  auto wall_start = std::chrono::steady_clock::now();
+  double paced_from = sim->time();
+  while (ros::ok()) {
+    if (paused && step_request == 0) {
+      publisher.publishClock(ros::Time(offset + sim->time()));
+      ros::WallDuration(0.01).sleep();
+      ros::spinOnce();
+      wall_start = std::chrono::steady_clock::now();  // pace from where the pause ended
+      paced_from = offset + sim->time();
+      continue;
+    }
+    if (step_request > 0) --step_request;
+    const double now = offset + sim->time();
+    const ros::Time stamp(now);
+    if (clock.due(now)) publisher.publishClock(stamp);
+    if (state.due(now)) publisher.publishState(*sim, stamp);
+    if (scan.due(now)) publisher.publishScan(sim->scan(), *sim, stamp);
+    if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
+    publisher.publishCollisions(sim->takeCollisionEvents(), offset);
+    if (callbacks.due(now)) ros::spinOnce();
+    if (!sim->healthy() && !warned_unhealthy) {
+      ROS_ERROR("sim_node: the simulation produced a non-finite state; it is frozen");
+      warned_unhealthy = true;
+    }
+    sim->step();
+    if (real_time_factor > 0.0) {
+      // Keep sim time at real_time_factor times the wall time since the start.
+      const double target = (offset + sim->time() - paced_from) / real_time_factor;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      if (target > elapsed)
+        std::this_thread::sleep_for(std::chrono::duration<double>(target - elapsed));
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+// Translates the simulation core's state into standard ROS messages (DESIGN.md, "ROS
+// interface"): /clock, /odom and odom -> base_link from wheel odometry, map -> odom so that
+// map -> base_link is exact, /ground_truth/odom, /joint_states, /scan, /world/markers,
+// /obstacles/ground_truth, /collisions. No decisions here: the core makes them.
+#pragma once
+
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+
+#include "rrt_replanner/sim/simulation.h"
+
+namespace rrt_replanner {
+
+class SimPublisher {
+ public:
+  SimPublisher(ros::NodeHandle& nh, const Simulation& sim);
+
+  // The stamp of everything published now: sim time.
+  void publishClock(const ros::Time& now);
+  void publishState(const Simulation& sim, const ros::Time& now);  // odom, tf, joints, truth
+  void publishScan(const std::vector<float>& ranges, const Simulation& sim, const ros::Time& now);
+  void publishObstacles(const Simulation& sim, const ros::Time& now);  // truth and markers
+  // `offset`: sim time of the core's t = 0 (the node's clock goes on across resets).
+  void publishCollisions(const std::vector<CollisionEvent>& events, double offset);
+  void publishStaticMarkers(const Simulation& sim);
+
+ private:
+  ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_;
+  tf2_ros::TransformBroadcaster tf_;
+  visualization_msgs::MarkerArray static_markers_;  // walls and blocks, sent with every update
+                                                    // so the latched message is complete
+};
+
+}  // namespace rrt_replanner
