@@ -193,3 +193,24 @@ TEST(Simulation, UrdfWithoutWheelJointsIsRefused) {
     EXPECT_NE(std::string(e.what()).find("front_left_wheel"), std::string::npos) << e.what();
   }
 }
+
+TEST(Simulation, WheelDrivenObstacleTracksItsPath) {
+  // A patrol driven by the obstacle's own motors (`drive: wheels`): it reverses at the ends.
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[-5.0, 3.0], [5.0, 3.0]], mode: patrol, "
+      "speed: 0.5, drive: wheels}\n";
+  const World world = parseWorld(text, "t.yaml");
+  Simulation sim(world, SimParams{});
+  double worst = 0.0;
+  for (int i = 0; i < 600; ++i) {  // 60 s: three reversals
+    sim.advance(0.1);
+    const Pose2 expected = world.moving_obstacles[0].trajectory->pose(sim.time());
+    const Pose2 actual = sim.obstacles()[0].pose;
+    worst = std::max(worst, std::hypot(actual.x - expected.x, actual.y - expected.y));
+  }
+  EXPECT_TRUE(sim.healthy());
+  EXPECT_LT(worst, 0.3) << "tracking error";
+}

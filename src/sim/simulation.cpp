@@ -51,6 +51,7 @@ Simulation::Simulation(const World& world, const SimParams& params)
     : world_(world),
       params_((params.validate(), params)),
       ode_world_(dWorldCreate()),
+      ground_space_(dSimpleSpaceCreate(nullptr)),
       static_space_(dHashSpaceCreate(nullptr)),
       dynamic_space_(dHashSpaceCreate(nullptr)),
       ray_space_(dSimpleSpaceCreate(nullptr)),
@@ -66,7 +67,7 @@ Simulation::Simulation(const World& world, const SimParams& params)
   dWorldSetAutoDisableFlag(ode_world_.get(), 0);
 
   // The static world: ground, walls, blocks.
-  dGeomID ground = dCreatePlane(static_space_.get(), 0, 0, 1, 0);
+  dGeomID ground = dCreatePlane(ground_space_.get(), 0, 0, 1, 0);
   dGeomSetData(ground, const_cast<GeomTag*>(tag("ground", -1, true, false)));
   std::vector<OrientedBox> boxes = world.walls();
   boxes.insert(boxes.end(), world.blocks.begin(), world.blocks.end());
@@ -87,10 +88,6 @@ Simulation::Simulation(const World& world, const SimParams& params)
   for (const MovingObstacle& obstacle : world.moving_obstacles) {
     const int owner = static_cast<int>(vehicles_.size());
     const bool kinematic = obstacle.drive == DriveMode::kKinematic;
-    if (!kinematic) {
-      throw std::runtime_error("moving obstacle '" + obstacle.name +
-                               "': drive 'wheels' is not simulated yet (use 'kinematic')");
-    }
     vehicles_.push_back(std::make_unique<Vehicle>(
         ode_world_.get(), dynamic_space_.get(), loadVehicle(obstacle.urdf_file),
         obstacle.trajectory->pose(0.0), kinematic, tag(obstacle.name, owner, false, false),
@@ -98,6 +95,10 @@ Simulation::Simulation(const World& world, const SimParams& params)
   }
 
   drive_ = SkidSteerDrive(robot.track(), robot.wheels[0].radius, params.drive);
+  for (size_t i = 1; i < vehicles_.size(); ++i) {
+    const VehicleModel& m = vehicles_[i]->model();
+    obstacle_drives_.emplace_back(m.track(), m.wheels[0].radius, params.drive);
+  }
   odometry_ = WheelOdometry(drive_.effectiveTrack(), robot.wheels[0].radius);
 
   // The laser's rays, in their own space: never collided with the world for contacts.
@@ -121,6 +122,26 @@ void Simulation::moveObstacles() {
     const Trajectory& trajectory = *world_.moving_obstacles[i].trajectory;
     const Pose2 now = trajectory.pose(time_);
     const Pose2 next = trajectory.pose(time_ + dt);
+    if (!vehicles_[i + 1]->kinematic()) {
+      // `drive: wheels`: the obstacle's own motors track pose(t), as the report's Huskies did.
+      // Speed along the path plus corrections of the along-track, cross-track and heading
+      // errors; at a corner it turns on the spot (heading error first), then catches up.
+      const Pose2 q = vehicles_[i + 1]->pose();
+      const double c = std::cos(q.yaw), s = std::sin(q.yaw);
+      const double ex = c * (now.x - q.x) + s * (now.y - q.y);
+      const double ey = -s * (now.x - q.x) + c * (now.y - q.y);
+      const double heading_error = shortestRotation(q.yaw, now.yaw);
+      const double vx = (next.x - now.x) / dt, vy = (next.y - now.y) / dt;
+      const double along = c * vx + s * vy;  // negative on a patrol's way back
+      const double direction = along >= 0.0 ? 1.0 : -1.0;
+      const double alignment = std::max(0.0, std::cos(heading_error));
+      const double linear = alignment * (along + 1.5 * ex);
+      const double angular = 3.0 * heading_error + 2.0 * direction * ey;
+      SkidSteerDrive& drive = obstacle_drives_[i];
+      drive.command(linear, angular, time_);
+      vehicles_[i + 1]->applyWheelSpeeds(drive.update(time_, dt), params_.motor_torque);
+      continue;
+    }
     // Heading jumps at the path's corners happen between steps: no spin in the velocity.
     vehicles_[i + 1]->setKinematic(now,
                                    PlanarTwist{(next.x - now.x) / dt, (next.y - now.y) / dt, 0.0});
@@ -206,6 +227,8 @@ void Simulation::step() {
 
   touching_.clear();
   dSpaceCollide(dynamic_space_.get(), this, &Simulation::nearCallback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space_.get()),
+                 reinterpret_cast<dGeomID>(ground_space_.get()), this, &Simulation::nearCallback);
   dSpaceCollide2(reinterpret_cast<dGeomID>(dynamic_space_.get()),
                  reinterpret_cast<dGeomID>(static_space_.get()), this, &Simulation::nearCallback);
   dWorldQuickStep(ode_world_.get(), dt);

@@ -110,6 +110,7 @@ class Simulation {
   SimParams params_;
   OdeLibrary library_;
   OdeWorld ode_world_;
+  OdeSpace ground_space_;  // the floor alone: the laser's horizontal rays never test it
   OdeSpace static_space_;
   OdeSpace dynamic_space_;
   OdeSpace ray_space_;
@@ -119,6 +120,7 @@ class Simulation {
   std::vector<dGeomID> rays_;
   std::vector<float> ranges_;  // scratch for the ray callback
   SkidSteerDrive drive_;
+  std::vector<SkidSteerDrive> obstacle_drives_;  // for `drive: wheels` obstacles
   WheelOdometry odometry_;
   double time_{0.0};
   bool healthy_{true};
