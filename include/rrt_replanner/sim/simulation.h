@@ -101,7 +101,6 @@ class Simulation {
 
  private:
   static void nearCallback(void* data, dGeomID a, dGeomID b);
-  static void rayCallback(void* data, dGeomID a, dGeomID b);
   void contact(dGeomID a, dGeomID b);
   void moveObstacles();
   const GeomTag* tag(const std::string& name, int owner, bool ground, bool wheel);
