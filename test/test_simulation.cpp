@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <random>
 
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -213,4 +215,62 @@ TEST(Simulation, WheelDrivenObstacleTracksItsPath) {
   }
   EXPECT_TRUE(sim.healthy());
   EXPECT_LT(worst, 0.3) << "tracking error";
+}
+
+TEST(Simulation, LaserSeesAnotherHusky) {
+  // A kinematic Husky 3.5 m ahead, side on (heading +y): the ray along the robot's x axis passes
+  // between its wheels and meets its chassis side, 0.285 m from its centre.
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[-4.0, -8.0], [-4.0, 2.0]], mode: patrol, "
+      "speed: 0.001, drive: kinematic}\n";
+  Simulation sim(parseWorld(text, "t.yaml"), SimParams{});
+  sim.advance(0.1);
+  const std::vector<float> ranges = sim.scan();
+  const double laser_x = sim.robotPose().x + sim.laserInBase().translation().x();
+  const double expected = (-4.0 - 0.5709 / 2) - laser_x;
+  EXPECT_NEAR(ranges[359], expected, 0.01);
+  EXPECT_NEAR(ranges[360], expected, 0.01);
+}
+
+TEST(Simulation, RandomCommandsAndCrashesNeverBlowUp) {
+  Simulation sim(loadWorld(kWorlds + "report.yaml"), SimParams{});
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> v(-1.5, 1.5), w(-3.0, 3.0);
+  long collisions = 0;
+  for (int i = 0; i < 600; ++i) {  // 60 s of random commands at 10 Hz, limits exceeded on purpose
+    sim.command(v(rng), w(rng));
+    sim.advance(0.1);
+    collisions += static_cast<long>(sim.takeCollisionEvents().size());
+    ASSERT_TRUE(sim.healthy()) << "at " << sim.time();
+    const PlanarTwist t = sim.robotTwist();
+    ASSERT_LT(std::hypot(t.vx, t.vy), 2.0) << "runaway at " << sim.time();
+    ASSERT_LT(std::abs(t.wz), 6.0) << "runaway spin at " << sim.time();
+  }
+  // And a variable step keeps it sane too.
+  sim.step(0.004);
+  sim.step(std::numeric_limits<double>::quiet_NaN());  // ignored
+  EXPECT_TRUE(sim.healthy());
+  EXPECT_TRUE(std::isfinite(sim.robotPose().x));
+}
+
+TEST(Simulation, ZeroMassUrdfIsRefused) {
+  const std::string urdf = ::testing::TempDir() + "zero_mass.urdf";
+  std::ifstream husky(std::string(RRT_REPLANNER_SOURCE_DIR) + "/urdf/husky.urdf");
+  std::string text((std::istreambuf_iterator<char>(husky)), std::istreambuf_iterator<char>());
+  const std::string from = "<mass value=\"2.637\"/>";
+  text.replace(text.find(from), from.size(), "<mass value=\"0\"/>");  // the front left wheel
+  std::ofstream(urdf) << text;
+  const std::string world =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: " +
+      urdf + ", start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n";
+  try {
+    Simulation sim(parseWorld(world, "t.yaml"), SimParams{});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mass"), std::string::npos) << e.what();
+  }
 }

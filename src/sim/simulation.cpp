@@ -107,7 +107,7 @@ Simulation::Simulation(const World& world, const SimParams& params)
     dGeomSetData(ray, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
     rays_.push_back(ray);
   }
-  moveObstacles();
+  moveObstacles(stepSize());
 }
 
 Simulation::~Simulation() = default;
@@ -116,8 +116,7 @@ bool Simulation::command(const double linear, const double angular) {
   return drive_.command(linear, angular, time_);
 }
 
-void Simulation::moveObstacles() {
-  const double dt = stepSize();
+void Simulation::moveObstacles(const double dt) {
   for (size_t i = 0; i < world_.moving_obstacles.size(); ++i) {
     const Trajectory& trajectory = *world_.moving_obstacles[i].trajectory;
     const Pose2 now = trajectory.pose(time_);
@@ -219,11 +218,10 @@ void Simulation::contact(dGeomID a, dGeomID b) {
   }
 }
 
-void Simulation::step() {
-  if (!healthy_) return;
-  const double dt = stepSize();
+void Simulation::step(const double dt) {
+  if (!healthy_ || !(dt > 0.0 && std::isfinite(dt))) return;
   vehicles_[0]->applyWheelSpeeds(drive_.update(time_, dt), params_.motor_torque);
-  moveObstacles();
+  moveObstacles(dt);
 
   touching_.clear();
   dSpaceCollide(dynamic_space_.get(), this, &Simulation::nearCallback);
@@ -260,7 +258,7 @@ void Simulation::reset() {
   events_.clear();
   vehicles_[0]->reset(world_.robot.start);
   vehicles_[0]->applyWheelSpeeds(WheelSpeeds{}, params_.motor_torque);
-  moveObstacles();
+  moveObstacles(stepSize());
   dRandSetSeed(params_.seed);
 }
 

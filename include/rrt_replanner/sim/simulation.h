@@ -75,9 +75,10 @@ class Simulation {
 
   // A (v, w) command for the robot at the current sim time. False (ignored) when not finite.
   bool command(double linear, double angular);
-  void step();                   // one physics step of 1 / physics_rate seconds
-  void advance(double seconds);  // whole steps until `seconds` more have passed
-  void reset();                  // back to time 0 and the start poses
+  void step() { step(stepSize()); }  // one physics step of 1 / physics_rate seconds
+  void step(double dt);              // one step of dt seconds (ignored unless positive, finite)
+  void advance(double seconds);      // whole steps until `seconds` more have passed
+  void reset();                      // back to time 0 and the start poses
 
   double time() const { return time_; }
   double stepSize() const { return 1.0 / params_.physics_rate; }
@@ -102,7 +103,7 @@ class Simulation {
  private:
   static void nearCallback(void* data, dGeomID a, dGeomID b);
   void contact(dGeomID a, dGeomID b);
-  void moveObstacles();
+  void moveObstacles(double dt);
   const GeomTag* tag(const std::string& name, int owner, bool ground, bool wheel);
 
   World world_;
