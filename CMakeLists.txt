@@ -70,6 +70,7 @@ target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
 # --- planning/: the RRT family, the optimum reference --------------------------------------------
 add_library(rrt_replanner_planning
   src/planning/nearest_neighbors.cpp
+  src/planning/obstacle_tracker.cpp
   src/planning/optimum.cpp
   src/planning/planner.cpp
   src/planning/rrt.cpp
@@ -183,6 +184,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_node_topics ${catkin_LIBRARIES})
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
+
+  catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp)
+  target_compile_options(test_perception PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_compile_definitions(test_perception PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_perception rrt_replanner_planning rrt_replanner_sim
+    rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE

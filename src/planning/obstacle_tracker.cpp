@@ -1,0 +1,163 @@
+#include "rrt_replanner/planning/obstacle_tracker.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rrt_replanner/world/constant_velocity_trajectory.h"
+
+namespace rrt_replanner {
+namespace {
+
+double distanceToBox(const OrientedBox& box, const Point2& p) {
+  const double c = std::cos(box.center.yaw), s = std::sin(box.center.yaw);
+  const double dx = p.x - box.center.x, dy = p.y - box.center.y;
+  const double lx = std::abs(c * dx + s * dy) - 0.5 * box.size_x;
+  const double ly = std::abs(-s * dx + c * dy) - 0.5 * box.size_y;
+  return norm(std::max(lx, 0.0), std::max(ly, 0.0));
+}
+
+}  // namespace
+
+ObstacleTracker::ObstacleTracker(const World& world, const TrackerParams& params)
+    : static_boxes_(world.walls()), params_(params) {
+  static_boxes_.insert(static_boxes_.end(), world.blocks.begin(), world.blocks.end());
+}
+
+bool ObstacleTracker::isStatic(const Point2& p) const {
+  for (const OrientedBox& box : static_boxes_) {
+    if (distanceToBox(box, p) <= params_.static_tolerance) return true;
+  }
+  return false;
+}
+
+void ObstacleTracker::update(const LaserScanData& scan) {
+  // 1. Points in the map frame that the static world does not explain, in scan order.
+  dynamic_points_.clear();
+  const double c = std::cos(scan.sensor.yaw), s = std::sin(scan.sensor.yaw);
+  for (size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
+    const double a = scan.angle_min + i * scan.angle_increment;
+    const Point2 p{scan.sensor.x + r * (c * std::cos(a) - s * std::sin(a)),
+                   scan.sensor.y + r * (s * std::cos(a) + c * std::sin(a))};
+    if (!isStatic(p)) dynamic_points_.push_back(p);
+  }
+
+  // 2. Clusters: consecutive points closer than cluster_distance (a scan is ordered by angle).
+  struct Cluster {
+    Point2 sum{0, 0};
+    int count{0};
+  };
+  std::vector<Cluster> clusters;
+  for (size_t i = 0; i < dynamic_points_.size(); ++i) {
+    const Point2& p = dynamic_points_[i];
+    if (i == 0 || norm(p.x - dynamic_points_[i - 1].x, p.y - dynamic_points_[i - 1].y) >
+                      params_.cluster_distance) {
+      clusters.emplace_back();
+    }
+    clusters.back().sum.x += p.x;
+    clusters.back().sum.y += p.y;
+    ++clusters.back().count;
+  }
+  std::vector<Point2> centres;
+  for (const Cluster& cluster : clusters) {
+    if (cluster.count < params_.min_points) continue;
+    Point2 centroid{cluster.sum.x / cluster.count, cluster.sum.y / cluster.count};
+    // The laser sees the near face: the centre lies about half a size farther away.
+    const double dx = centroid.x - scan.sensor.x, dy = centroid.y - scan.sensor.y;
+    const double d = norm(dx, dy);
+    if (d > 1e-6) {
+      const double shift = 0.35 * params_.obstacle_size;
+      centroid = Point2{centroid.x + shift * dx / d, centroid.y + shift * dy / d};
+    }
+    centres.push_back(centroid);
+  }
+
+  // 3. Predict every track to the scan's time (constant velocity, white acceleration noise).
+  const double dt = tracks_.empty() ? 0.0 : std::max(0.0, scan.time - last_time_);
+  last_time_ = scan.time;
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = F(1, 3) = dt;
+  const double q = params_.accel_noise * params_.accel_noise;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  const double dt2 = dt * dt, dt3 = dt2 * dt / 2.0, dt4 = dt2 * dt2 / 4.0;
+  Q(0, 0) = Q(1, 1) = dt4 * q;
+  Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = dt3 * q;
+  Q(2, 2) = Q(3, 3) = dt2 * q;
+  for (TrackedObstacle& track : tracks_) {
+    Eigen::Vector4d x(track.position.x, track.position.y, track.velocity.x, track.velocity.y);
+    x = F * x;
+    track.covariance = F * track.covariance * F.transpose() + Q;
+    track.position = Point2{x(0), x(1)};
+    track.velocity = Point2{x(2), x(3)};
+  }
+
+  // 4. Associate: greedily, the closest (track, cluster) pairs within the gate first.
+  std::vector<std::tuple<double, size_t, size_t>> pairs;
+  for (size_t t = 0; t < tracks_.size(); ++t) {
+    for (size_t k = 0; k < centres.size(); ++k) {
+      const double d =
+          norm(centres[k].x - tracks_[t].position.x, centres[k].y - tracks_[t].position.y);
+      if (d <= params_.gate) pairs.emplace_back(d, t, k);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> track_used(tracks_.size(), false), centre_used(centres.size(), false);
+  const double r = params_.measurement_noise * params_.measurement_noise;
+  for (const auto& [d, t, k] : pairs) {
+    if (track_used[t] || centre_used[k]) continue;
+    track_used[t] = centre_used[k] = true;
+    TrackedObstacle& track = tracks_[t];
+    // Kalman update with a position measurement.
+    Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+    H(0, 0) = H(1, 1) = 1.0;
+    const Eigen::Matrix2d S =
+        H * track.covariance * H.transpose() + r * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix<double, 4, 2> K = track.covariance * H.transpose() * S.inverse();
+    Eigen::Vector4d x(track.position.x, track.position.y, track.velocity.x, track.velocity.y);
+    x += K * (Eigen::Vector2d(centres[k].x, centres[k].y) - H * x);
+    track.covariance = (Eigen::Matrix4d::Identity() - K * H) * track.covariance;
+    track.position = Point2{x(0), x(1)};
+    track.velocity = Point2{x(2), x(3)};
+    track.last_seen = scan.time;
+    ++track.hits;
+  }
+  // 5. New tracks for unmatched clusters; drop tracks unseen for too long.
+  for (size_t k = 0; k < centres.size(); ++k) {
+    if (centre_used[k]) continue;
+    TrackedObstacle track;
+    track.id = next_id_++;
+    track.position = centres[k];
+    track.covariance = Eigen::Matrix4d::Zero();
+    track.covariance(0, 0) = track.covariance(1, 1) = r;
+    track.covariance(2, 2) = track.covariance(3, 3) = 1.0;  // speed unknown: about 1 m/s
+    track.last_seen = scan.time;
+    track.hits = 1;
+    tracks_.push_back(track);
+  }
+  tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                               [&](const TrackedObstacle& t) {
+                                 return scan.time - t.last_seen > params_.max_age;
+                               }),
+                tracks_.end());
+}
+
+std::vector<MovingObstacleModel> ObstacleTracker::predictions() const {
+  std::vector<MovingObstacleModel> models;
+  for (const TrackedObstacle& track : tracks_) {
+    // A square as large as the obstacle's longest side, grown by two standard deviations of
+    // the position: it covers the obstacle whatever its heading.
+    const double sigma = std::sqrt(std::max(track.covariance(0, 0), track.covariance(1, 1)));
+    const double side = params_.obstacle_size + 4.0 * sigma;
+    models.push_back(MovingObstacleModel{
+        "track_" + std::to_string(track.id), Footprint::centered(side, side),
+        // Every estimate refers to the time of the last scan (unseen tracks were predicted).
+        std::make_shared<const ConstantVelocityTrajectory>(track.position, track.velocity,
+                                                           last_time_)});
+  }
+  return models;
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,79 @@
+// Perception against ground truth in the simulator: the tracker finds the moving Husky, with its
+// position and velocity, and nothing in a static world.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/world_loader.h"
+
+using namespace rrt_replanner;
+
+namespace {
+
+LaserScanData scanOf(Simulation& sim) {
+  LaserScanData scan;
+  scan.ranges = sim.scan();
+  scan.angle_min = sim.laser().angleMin();
+  scan.angle_increment = sim.laser().angleIncrement();
+  scan.range_min = sim.laser().range_min;
+  scan.range_max = sim.laser().range_max;
+  const Pose2 base = sim.robotPose();
+  const Eigen::Vector3d offset = sim.laserInBase().translation();
+  scan.sensor =
+      Pose2{base.x + std::cos(base.yaw) * offset.x() - std::sin(base.yaw) * offset.y(),
+            base.y + std::sin(base.yaw) * offset.x() + std::cos(base.yaw) * offset.y(), base.yaw};
+  scan.time = sim.time();
+  return scan;
+}
+
+}  // namespace
+
+TEST(ObstacleTracker, TracksACrossingHuskyAgainstGroundTruth) {
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-6.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "blocks: [{name: b, center: [3.0, 6.0], size: [1.0, 1.0], height: 1.0}]\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[0.0, -6.0], [0.0, 6.0]], mode: patrol, "
+      "speed: 0.5, drive: kinematic}\n";
+  const World world = parseWorld(text, "t.yaml");
+  Simulation sim(world, SimParams{});
+  ObstacleTracker tracker(world, TrackerParams{});
+  for (int i = 0; i < 100; ++i) {  // 5 s at the laser's 20 Hz
+    sim.advance(0.05);
+    tracker.update(scanOf(sim));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u) << "one Husky, and the block is static";
+  const TrackedObstacle& track = tracker.tracks()[0];
+  const ObstacleState truth = sim.obstacles()[0];
+  EXPECT_NEAR(track.position.x, truth.pose.x, 0.3);
+  EXPECT_NEAR(track.position.y, truth.pose.y, 0.3);
+  EXPECT_NEAR(track.velocity.x, 0.0, 0.15);
+  EXPECT_NEAR(track.velocity.y, 0.5, 0.15);
+  EXPECT_GT(track.hits, 50);
+  // Its prediction one second ahead is where the Husky then is.
+  const std::vector<MovingObstacleModel> models = tracker.predictions();
+  ASSERT_EQ(models.size(), 1u);
+  const Pose2 predicted = models[0].trajectory->pose(sim.time() + 1.0);
+  sim.advance(1.0);
+  const Pose2 later = sim.obstacles()[0].pose;
+  EXPECT_NEAR(predicted.x, later.x, 0.4);
+  EXPECT_NEAR(predicted.y, later.y, 0.4);
+  EXPECT_GE(models[0].footprint.length(), 1.0) << "covers the Husky whatever its heading";
+}
+
+TEST(ObstacleTracker, StaticWorldGivesNoTracks) {
+  const World world =
+      loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report_static.yaml");
+  Simulation sim(world, SimParams{});
+  ObstacleTracker tracker(world, TrackerParams{});
+  for (int i = 0; i < 40; ++i) {
+    sim.command(0.0, 0.8);  // turning on the spot: the laser sweeps walls and blocks
+    sim.advance(0.05);
+    tracker.update(scanOf(sim));
+  }
+  EXPECT_TRUE(tracker.tracks().empty()) << tracker.tracks().size() << " phantom tracks";
+  EXPECT_TRUE(tracker.dynamicPoints().empty());
+}
