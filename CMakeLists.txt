@@ -72,6 +72,7 @@ add_library(rrt_replanner_planning
   src/planning/nearest_neighbors.cpp
   src/planning/obstacle_tracker.cpp
   src/planning/optimum.cpp
+  src/planning/path_follower.cpp
   src/planning/planner.cpp
   src/planning/rrt.cpp
   src/planning/rrt_star.cpp
@@ -185,7 +186,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
 
-  catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp)
+  catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp test/test_path_follower.cpp)
   target_compile_options(test_perception PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_perception PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
