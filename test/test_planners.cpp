@@ -36,7 +36,8 @@ void expectTreeInvariants(const Tree& tree, const MotionChecker& checker) {
     EXPECT_NEAR(n.cost, p.cost + planarDistance(p.pose, n.pose), 1e-9) << "node " << i;
     // The node's yaw is the heading of its edge, and the edge is free.
     EXPECT_NEAR(std::cos(n.pose.yaw), (n.pose.x - p.pose.x) / planarDistance(p.pose, n.pose), 1e-9);
-    EXPECT_FALSE(checker.checkEdge(p.pose, n.pose).collides) << "edge into node " << i;
+    EXPECT_NEAR(n.time, p.time + checker.edgeDuration(p.pose, n.pose), 1e-9) << "node " << i;
+    EXPECT_FALSE(checker.checkEdge(p.pose, n.pose, p.time).collides) << "edge into node " << i;
     // The parent lists it as a child.
     const auto& siblings = p.children;
     EXPECT_NE(std::find(siblings.begin(), siblings.end(), i), siblings.end());
@@ -175,4 +176,21 @@ TEST(Planners, RrtStarImprovesOnRrt) {
     star += q->bestCost();
   }
   EXPECT_LT(star, 0.9 * rrt);
+}
+
+TEST(Planners, PlansAroundMovingObstaclesAtTheTimesItMeetsThem) {
+  // report.yaml with its two Huskies' exact trajectories in the checker: every edge is free at
+  // the time the robot drives it, starting at t = 20 s.
+  const World world = loadWorld(kWorlds + "report.yaml");
+  auto checker = std::make_shared<const MotionChecker>(
+      makeWorldChecker(world, CheckerParams{}, WorldObstacles::kWithMoving));
+  PlanningProblem problem{Pose2{-6.0, 3.0, 0.0}, Point2{6.0, -3.0}, 20.0};
+  for (const std::string& algorithm : staticPlannerNames()) {
+    SCOPED_TRACE(algorithm);
+    std::mt19937_64 rng(4);
+    auto planner = makePlanner(algorithm, checker, problem, PlannerParams{}, rng);
+    ASSERT_EQ(planner->solve(Termination{3000}), PlannerStatus::kSolved);
+    EXPECT_DOUBLE_EQ(planner->tree().node(0).time, 20.0);
+    expectTreeInvariants(planner->tree(), *checker);
+  }
 }

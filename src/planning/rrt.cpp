@@ -6,7 +6,7 @@ void Rrt::iterate() {
   int nearest = -1;
   Pose2 to;
   if (!sampleAndSteer(nearest, to)) return;
-  if (!edgeFree(tree_.node(nearest).pose, to)) return;
+  if (!edgeFree(nearest, to)) return;
   noteNode(tree_.addNode(to, nearest));
 }
 

@@ -9,12 +9,14 @@ void RrtStar::iterate() {
   int nearest = -1;
   Pose2 steered;
   if (!sampleAndSteer(nearest, steered)) return;
-  const Pose2& from = tree_.node(nearest).pose;
   // The report checks CollisionFree(x_nearest, x_new) first. Lazily, the cheaper candidates are
   // tried first and the nearest node's edge only when none of them is free; a new pose that is
   // itself in collision is dropped before any edge.
   const bool lazy = params().informed;
-  if (lazy ? checker().checkPose(steered).collides : !edgeFree(from, steered)) return;
+  if (lazy ? checker().checkPose(steered, tree_.arrival(nearest, steered)).collides
+           : !edgeFree(nearest, steered)) {
+    return;
+  }
 
   tree_.near(Point2{steered.x, steered.y}, searchRadius(), near_);
   const int parent = chooseParent(steered, nearest, !lazy, near_);
@@ -55,11 +57,27 @@ int RrtStar::chooseParent(const Pose2& new_pose, const int nearest, const bool n
   while (!candidates.empty()) {
     const auto best = std::min_element(candidates.begin(), candidates.end());
     const int n = best->second;
-    if ((n == nearest && nearest_free) || edgeFree(tree_.node(n).pose, new_pose)) return n;
+    if ((n == nearest && nearest_free) || edgeFree(n, new_pose)) return n;
     *best = candidates.back();
     candidates.pop_back();
   }
   return nearest_free ? nearest : -1;
+}
+
+bool RrtStar::subtreeFreeFrom(const int node, const Pose2& pose, const double time) const {
+  // Depth first over the subtree with the times it would have: each edge from its parent's new
+  // pose (only the subtree's root changes heading) at its parent's new time.
+  std::vector<std::tuple<int, Pose2, double>> pending{{node, pose, time}};
+  while (!pending.empty()) {
+    const auto [n, at, t] = pending.back();
+    pending.pop_back();
+    for (const int child : tree_.node(n).children) {
+      const Pose2& c = tree_.node(child).pose;
+      if (!edgeFreeAt(at, t, c)) return false;
+      pending.emplace_back(child, c, t + checker().edgeDuration(at, c));
+    }
+  }
+  return true;
 }
 
 void RrtStar::rewire(const int new_node, const std::vector<int>& near) {
@@ -69,20 +87,26 @@ void RrtStar::rewire(const int new_node, const std::vector<int>& near) {
     if (n == tree_.node(new_node).parent) continue;
     const TreeNode& neighbour = tree_.node(n);
     if (!(cost_new + planarDistance(x_new, neighbour.pose) < neighbour.cost)) continue;
-    if (!edgeFree(x_new, neighbour.pose)) continue;
-    // Under its new parent the neighbour arrives with a new heading: the turns it then makes
-    // towards its own children must be free too.
+    if (!edgeFree(new_node, neighbour.pose)) continue;
+    // Under its new parent the neighbour arrives with a new heading, and earlier: the turns it
+    // then makes towards its children must be free, and with moving obstacles every edge below
+    // it, which the robot would now drive at other times.
     const double heading = std::atan2(neighbour.pose.y - x_new.y, neighbour.pose.x - x_new.x);
     const Pose2 turned{neighbour.pose.x, neighbour.pose.y, heading};
-    bool turns_free = true;
-    for (const int child : neighbour.children) {
-      const Pose2& c = tree_.node(child).pose;
-      if (!rotationFree(turned, std::atan2(c.y - turned.y, c.x - turned.x))) {
-        turns_free = false;
-        break;
+    const double arrival = tree_.arrival(new_node, turned);
+    bool free = true;
+    if (checker().movingObstacles().empty()) {
+      for (const int child : neighbour.children) {
+        const Pose2& c = tree_.node(child).pose;
+        if (!rotationFree(turned, arrival, std::atan2(c.y - turned.y, c.x - turned.x))) {
+          free = false;
+          break;
+        }
       }
+    } else {
+      free = subtreeFreeFrom(n, turned, arrival);
     }
-    if (turns_free) tree_.reparent(n, new_node, heading);
+    if (free) tree_.reparent(n, new_node, heading);
   }
 }
 

@@ -11,17 +11,22 @@ void Tree::clear() {
   index_.clear();
 }
 
-int Tree::addRoot(const Pose2& pose) {
+int Tree::addRoot(const Pose2& pose, const double time) {
   clear();
-  nodes_.push_back(TreeNode{pose, -1, 0.0, {}});
+  nodes_.push_back(TreeNode{pose, -1, 0.0, time, {}});
   index_.add(Point2{pose.x, pose.y});
   return 0;
 }
 
+double Tree::arrival(const int from, const Pose2& to) const {
+  return nodes_[from].time + EdgeMotion::naturalDuration(nodes_[from].pose, to, timing_);
+}
+
 int Tree::addNode(const Pose2& pose, const int parent) {
   const int id = size();
+  const TreeNode& p = nodes_[parent];
   nodes_.push_back(
-      TreeNode{pose, parent, nodes_[parent].cost + planarDistance(nodes_[parent].pose, pose), {}});
+      TreeNode{pose, parent, p.cost + planarDistance(p.pose, pose), arrival(parent, pose), {}});
   nodes_[parent].children.push_back(id);
   index_.add(Point2{pose.x, pose.y});
   return id;
@@ -42,6 +47,7 @@ void Tree::reparent(const int node, const int new_parent, const double new_yaw) 
     TreeNode& child = nodes_[i];
     const TreeNode& parent = nodes_[child.parent];
     child.cost = parent.cost + planarDistance(parent.pose, child.pose);
+    child.time = parent.time + EdgeMotion::naturalDuration(parent.pose, child.pose, timing_);
     pending.insert(pending.end(), child.children.begin(), child.children.end());
   }
 }

@@ -22,6 +22,7 @@ TreePlanner::TreePlanner(std::shared_ptr<const MotionChecker> checker,
       params_(params),
       rng_(rng),
       sampler_(arenaBounds(checker_->scene().arena()), problem.goal, params.goal_bias) {
+  tree_.setTiming(checker_->params().timing);
   params_.validate();
 }
 
@@ -35,7 +36,9 @@ PlannerStatus TreePlanner::checkProblem() const {
   if (!arena.contains(Point2{start.x, start.y}) || !arena.contains(goal)) {
     return PlannerStatus::kOutOfBounds;
   }
-  if (checker_->checkPose(start).collides) return PlannerStatus::kStartInCollision;
+  if (checker_->checkPose(start, problem_.start_time).collides) {
+    return PlannerStatus::kStartInCollision;
+  }
   // The goal is a position: it is in collision only if no heading fits there.
   for (int k = 0; k < 16; ++k) {
     if (!checker_->checkPose(Pose2{goal.x, goal.y, k * M_PI / 8.0}).collides) {
@@ -52,7 +55,7 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
   }
   if (problem_status_ != PlannerStatus::kNoSolutionYet) return problem_status_;
   if (tree_.empty()) {
-    tree_.addRoot(problem_.start);
+    tree_.addRoot(problem_.start, problem_.start_time);
     noteNode(0);
   }
   const auto begin = std::chrono::steady_clock::now();
@@ -93,13 +96,17 @@ Pose2 TreePlanner::steer(const Pose2& from, const Point2& target) const {
   return Pose2{from.x + f * dx, from.y + f * dy, heading};
 }
 
-bool TreePlanner::edgeFree(const Pose2& from, const Pose2& to) const {
+bool TreePlanner::edgeFreeAt(const Pose2& from, const double t, const Pose2& to) const {
   const double heading = std::atan2(to.y - from.y, to.x - from.x);
-  return !checker_->checkEdge(from, Pose2{to.x, to.y, heading}, 0.0).collides;
+  return !checker_->checkEdge(from, Pose2{to.x, to.y, heading}, t).collides;
 }
 
-bool TreePlanner::rotationFree(const Pose2& at, const double yaw) const {
-  return !checker_->checkEdge(at, Pose2{at.x, at.y, yaw}, 0.0).collides;
+bool TreePlanner::edgeFree(const int from, const Pose2& to) const {
+  return edgeFreeAt(tree_.node(from).pose, tree_.node(from).time, to);
+}
+
+bool TreePlanner::rotationFree(const Pose2& at, const double t, const double yaw) const {
+  return !checker_->checkEdge(at, Pose2{at.x, at.y, yaw}, t).collides;
 }
 
 void TreePlanner::noteNode(const int node) {

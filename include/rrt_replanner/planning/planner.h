@@ -35,6 +35,7 @@ const char* toString(PlannerStatus status);
 struct PlanningProblem {
   Pose2 start;
   Point2 goal;
+  double start_time{0.0};  // s: when the robot is at the start (edges meet moving obstacles then)
 };
 
 // The report's values as defaults (DESIGN.md, "Planning problem").

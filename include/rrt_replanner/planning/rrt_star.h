@@ -34,6 +34,8 @@ class RrtStar : public TreePlanner {
   int chooseParent(const Pose2& new_pose, int nearest, bool nearest_free,
                    const std::vector<int>& near);
   void rewire(int new_node, const std::vector<int>& near);
+  // Whether every edge below `node` is free when the robot is at `node` with `pose` at `time`.
+  bool subtreeFreeFrom(int node, const Pose2& pose, double time) const;
 
   std::vector<int> near_;  // scratch, reused between iterations
   std::vector<std::pair<double, int>> candidates_;

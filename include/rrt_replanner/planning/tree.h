@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "rrt_replanner/collision/edge_motion.h"
 #include "rrt_replanner/planning/nearest_neighbors.h"
 #include "rrt_replanner/world/pose2.h"
 
@@ -14,18 +15,26 @@ struct TreeNode {
   Pose2 pose;        // yaw: the heading of the edge that reaches it (the root: the start's)
   int parent{-1};    // -1 for the root
   double cost{0.0};  // length of the path from the root
+  double time{0.0};  // when the robot gets there driving the tree's edges (moving obstacles)
   std::vector<int> children;
 };
 
 class Tree {
  public:
+  explicit Tree(const EdgeTiming& timing = {}) : timing_(timing) {}
+  // The speeds that time edges (those of the checker the tree is checked with).
+  void setTiming(const EdgeTiming& timing) { timing_ = timing; }
+
   void clear();
-  int addRoot(const Pose2& pose);
-  // Adds a node reached from `parent`; its cost is the parent's plus the planar distance.
+  int addRoot(const Pose2& pose, double time = 0.0);
+  // Adds a node reached from `parent`; its cost is the parent's plus the planar distance, its
+  // time the parent's plus the edge's duration at the timing speeds.
   int addNode(const Pose2& pose, int parent);
   // Moves `node` under `new_parent`, with the yaw of the new edge, and propagates the change of
-  // cost to every descendant (RRT*'s rewire).
+  // cost and time to every descendant (RRT*'s rewire).
   void reparent(int node, int new_parent, double new_yaw);
+  // When a robot leaving `from` at its time reaches `to`.
+  double arrival(int from, const Pose2& to) const;
 
   const TreeNode& node(int i) const { return nodes_[i]; }
   int size() const { return static_cast<int>(nodes_.size()); }
@@ -41,6 +50,7 @@ class Tree {
   std::vector<Pose2> pathTo(int node) const;
 
  private:
+  EdgeTiming timing_;
   std::vector<TreeNode> nodes_;
   NearestNeighbors index_;
 };

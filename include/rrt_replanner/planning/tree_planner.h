@@ -35,11 +35,13 @@ class TreePlanner : public Planner {
   bool sampleAndSteer(int& nearest, Pose2& steered);
   // The pose at most step_length from `from` towards `target`, facing the direction of travel.
   Pose2 steer(const Pose2& from, const Point2& target) const;
-  // The edge from `from` to (to.x, to.y) arriving with the edge's heading; static worlds are
-  // checked at t = 0.
-  bool edgeFree(const Pose2& from, const Pose2& to) const;
-  // Whether turning in place at `at` from its yaw to `yaw` is free.
-  bool rotationFree(const Pose2& at, double yaw) const;
+  // The edge from node `from` to (to.x, to.y), arriving with the edge's heading, leaving at the
+  // node's time (what moving obstacles are checked at).
+  bool edgeFree(int from, const Pose2& to) const;
+  // The same leaving `from` (a pose, not a node) at time t.
+  bool edgeFreeAt(const Pose2& from, double t, const Pose2& to) const;
+  // Whether turning in place at `at` from its yaw to `yaw`, from time t, is free.
+  bool rotationFree(const Pose2& at, double t, double yaw) const;
   // Records `node` if it lies in the goal region, and refreshes the best solution.
   void noteNode(int node);
   // Refreshes the best solution after costs changed (rewiring).
