@@ -74,6 +74,7 @@ add_library(rrt_replanner_planning
   src/planning/optimum.cpp
   src/planning/path_follower.cpp
   src/planning/planner.cpp
+  src/planning/replanner.cpp
   src/planning/rrt.cpp
   src/planning/rrt_star.cpp
   src/planning/sampler.cpp
@@ -107,6 +108,7 @@ add_executable(experiment
   src/experiment/main.cpp
   src/experiment/arguments.cpp
   src/experiment/check_command.cpp
+  src/experiment/episode_command.cpp
   src/experiment/json_writer.cpp
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
@@ -186,7 +188,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
 
-  catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp test/test_path_follower.cpp)
+  catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp test/test_path_follower.cpp
+    test/test_replanner.cpp)
   target_compile_options(test_perception PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_perception PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

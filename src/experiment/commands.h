@@ -11,5 +11,6 @@ int runCheck(const std::vector<std::string>& args);
 int runPlan(const std::vector<std::string>& args);
 int runTable1(const std::vector<std::string>& args);
 int runSimBench(const std::vector<std::string>& args);
+int runEpisode(const std::vector<std::string>& args);
 
 }  // namespace rrt_replanner::experiment

@@ -54,6 +54,14 @@ verbs:
             -> {"sim_seconds", "wall_seconds", "real_time_factor", "physics_hz", "scans",
                 "collisions", "healthy"}
 
+  episode  the simulator and the replanner in one process at sim time (no master): perception
+           from the laser, Modified RRT* replanning, path following
+            --world FILE [--algorithm modified_rrt_star|modified_informed_rrt_star]
+            [--iterations N] (per plan, default 1000) [--seed S] [--max-sim-time S] (300)
+            [--margin M] [--horizon S] (8 s of path checked against predictions)
+            -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
+                "replans", "replan_ms": {"median", "p99", "max"}, ...}
+
   --help  this text
 )";
 
@@ -78,6 +86,7 @@ int main(int argc, char** argv) {
     if (verb == "plan") return rrt_replanner::experiment::runPlan(args);
     if (verb == "table1") return rrt_replanner::experiment::runTable1(args);
     if (verb == "sim-bench") return rrt_replanner::experiment::runSimBench(args);
+    if (verb == "episode") return rrt_replanner::experiment::runEpisode(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {

@@ -148,9 +148,12 @@ std::vector<MovingObstacleModel> ObstacleTracker::predictions() const {
   std::vector<MovingObstacleModel> models;
   for (const TrackedObstacle& track : tracks_) {
     // A square as large as the obstacle's longest side, grown by two standard deviations of
-    // the position: it covers the obstacle whatever its heading.
+    // the position, and by how far the obstacle could stray from constant velocity within
+    // `manoeuvre_time` (turning back at the end of a path, say): it covers the obstacle whatever
+    // its heading.
     const double sigma = std::sqrt(std::max(track.covariance(0, 0), track.covariance(1, 1)));
-    const double side = params_.obstacle_size + 4.0 * sigma;
+    const double speed = norm(track.velocity.x, track.velocity.y);
+    const double side = params_.obstacle_size + 4.0 * sigma + 2.0 * speed * params_.manoeuvre_time;
     models.push_back(MovingObstacleModel{
         "track_" + std::to_string(track.id), Footprint::centered(side, side),
         // Every estimate refers to the time of the last scan (unseen tracks were predicted).

@@ -26,6 +26,7 @@ struct TrackerParams {
   double measurement_noise{0.1};  // m: cluster centre noise
   double max_age{1.0};            // s: tracks unseen longer are dropped
   double obstacle_size{1.0};      // m: expected obstacle extent (a Husky is 0.99 x 0.69 m)
+  double manoeuvre_time{0.5};     // s: predictions grow by speed times this on every side
 };
 
 struct LaserScanData {

@@ -1,0 +1,80 @@
+// Replanning among moving obstacles, the report's "Modified RRT*" (its Algorithms 3-4): follow a
+// path; at every control cycle check the rest of it, time-parameterised from the robot's pose,
+// against the tracked obstacles' predicted motion with the swept checker; when it is no longer
+// safe, discard the tree and plan again with RRT* from where the robot is, at the current time,
+// against the same predictions. Pure C++: the episode runner and planner_node feed it scans and
+// poses and send its commands.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/collision/motion_checker.h"
+#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/planning/path_follower.h"
+#include "rrt_replanner/planning/planner.h"
+#include "rrt_replanner/world/world.h"
+
+namespace rrt_replanner {
+
+struct ReplannerParams {
+  std::string planner{"rrt_star"};  // the planner each (re)plan runs
+  long iterations{1000};            // per (re)plan
+  PlannerParams planning;
+  CheckerParams checker;
+  TrackerParams tracker;
+  FollowerParams follower;
+  double horizon{8.0};         // s of the remaining path checked against predictions
+  double goal_tolerance{0.5};  // m: reached
+};
+
+enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached, kFailed };
+const char* toString(ReplannerState state);
+
+struct ReplannerStats {
+  long replans{0};              // plans after the first
+  std::vector<double> plan_ms;  // wall time of every plan
+  std::string last_reason;
+};
+
+class Replanner {
+ public:
+  // `rng` is the caller's and must outlive the replanner.
+  Replanner(const World& world, const Footprint& robot, const ReplannerParams& params,
+            std::mt19937_64& rng);
+
+  void setGoal(const Point2& goal);
+  void onScan(const LaserScanData& scan) { tracker_.update(scan); }
+  // The command for the robot at `pose` at time `now` (planning first if needed).
+  FollowerCommand control(const Pose2& pose, double now);
+
+  ReplannerState state() const { return state_; }
+  const ReplannerStats& stats() const { return stats_; }
+  const std::vector<Pose2>& path() const { return follower_.path(); }
+  const ObstacleTracker& tracker() const { return tracker_; }
+
+ private:
+  std::shared_ptr<const MotionChecker> checkerWithPredictions(double margin) const;
+  // Empty when the rest of the path is safe over the horizon, else why not.
+  std::string unsafe(const MotionChecker& checker, const Pose2& pose, double now) const;
+  // Plans from `pose` at `now`; if the robot stands inside the safety margin of something (path
+  // following cut a corner), it plans with no margin to get out, and restores the margin later.
+  bool plan(const Pose2& pose, double now);
+
+  ReplannerParams params_;
+  std::mt19937_64& rng_;
+  std::shared_ptr<const StaticScene> scene_;
+  Footprint robot_;
+  ObstacleTracker tracker_;
+  PathFollower follower_;
+  Point2 goal_;
+  bool has_goal_{false};
+  ReplannerState state_{ReplannerState::kIdle};
+  ReplannerStats stats_;
+  long plans_{0};
+  double path_margin_{0.0};  // the margin the current path was planned with
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,54 @@
+// The closed loop in the cores: simulator, perception, Modified RRT* replanning and path following
+// on the report's world with its two moving Huskies. The goal is reached without a collision.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/world_loader.h"
+
+using namespace rrt_replanner;
+
+namespace {
+
+LaserScanData scanOf(Simulation& sim) {
+  LaserScanData scan;
+  scan.ranges = sim.scan();
+  scan.angle_min = sim.laser().angleMin();
+  scan.angle_increment = sim.laser().angleIncrement();
+  scan.range_min = sim.laser().range_min;
+  scan.range_max = sim.laser().range_max;
+  const Pose2 base = sim.robotPose();
+  const double x = sim.laserInBase().translation().x();
+  scan.sensor = Pose2{base.x + std::cos(base.yaw) * x, base.y + std::sin(base.yaw) * x, base.yaw};
+  scan.time = sim.time();
+  return scan;
+}
+
+}  // namespace
+
+TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
+  const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml");
+  for (const unsigned long seed : {0ul, 6ul}) {  // seed 6 crossed husky_obs_1 at its turn
+    SCOPED_TRACE(seed);
+    Simulation sim(world, SimParams{});
+    std::mt19937_64 rng(seed);
+    Replanner replanner(world, world.robot.footprint, ReplannerParams{}, rng);
+    replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+    long collisions = 0;
+    bool reached = false;
+    while (sim.time() < 120.0 && !reached) {
+      replanner.onScan(scanOf(sim));  // 20 Hz: the laser's rate and the control rate
+      const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+      reached = command.reached;
+      sim.command(command.linear, command.angular);
+      sim.advance(0.05);
+      collisions += static_cast<long>(sim.takeCollisionEvents().size());
+    }
+    EXPECT_TRUE(reached) << "at " << sim.robotPose().x << ", " << sim.robotPose().y;
+    EXPECT_EQ(collisions, 0);
+    EXPECT_EQ(replanner.state(), ReplannerState::kReached);
+    EXPECT_GT(replanner.stats().replans, 0) << "the Huskies made it replan";
+  }
+}
