@@ -52,3 +52,34 @@ TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
     EXPECT_GT(replanner.stats().replans, 0) << "the Huskies made it replan";
   }
 }
+
+TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
+  // One iteration per plan never reaches the far goal, so the robot would stand still; a Husky
+  // drives straight at it. It must get out of the way. (Head-on at 0.6 m/s the 3 s trigger comes
+  // too late for a robot that turns before it drives: a known limit, see the README.)
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[6.0, 0.0], [-8.0, 0.0]], mode: patrol, "
+      "speed: 0.3, drive: kinematic}\n";
+  const World world = parseWorld(text, "t.yaml");
+  Simulation sim(world, SimParams{});
+  std::mt19937_64 rng(1);
+  ReplannerParams params;
+  params.iterations = 1;
+  Replanner replanner(world, world.robot.footprint, params, rng);
+  replanner.setGoal(Point2{8.0, 8.0});
+  long collisions = 0;
+  bool escaped = false;
+  while (sim.time() < 30.0) {
+    replanner.onScan(scanOf(sim));
+    const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+    escaped = escaped || replanner.stats().last_reason == "escape";
+    sim.command(command.linear, command.angular);
+    sim.advance(0.05);
+    collisions += static_cast<long>(sim.takeCollisionEvents().size());
+  }
+  EXPECT_TRUE(escaped);
+  EXPECT_EQ(collisions, 0) << "the Husky passed where the robot stood";
+}

@@ -37,8 +37,8 @@ LaserScanData scanOf(Simulation& sim) {
 }  // namespace
 
 int runEpisode(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"world", "algorithm", "iterations", "seed", "max-sim-time", "margin", "horizon"});
+  const Arguments arguments(args, {"world", "algorithm", "iterations", "seed", "max-sim-time",
+                                   "margin", "horizon", "latency"});
   const World world = loadWorld(arguments.text("world"));
   const std::string algorithm =
       arguments.has("algorithm") ? arguments.text("algorithm") : "modified_rrt_star";
@@ -57,6 +57,14 @@ int runEpisode(const std::vector<std::string>& args) {
   params.horizon = arguments.number("horizon", params.horizon);
   const double max_sim_time = arguments.number("max-sim-time", 300.0);
   const auto seed = static_cast<unsigned long>(arguments.number("seed", 0));
+  // "measured": the world moves on while the planner thinks, for as long as it thought (the
+  // issue's contract; runs then depend on the machine). "zero": planning takes no sim time, and
+  // the same seed gives the same episode bit for bit.
+  const std::string latency_model =
+      arguments.has("latency") ? arguments.text("latency") : "measured";
+  if (latency_model != "measured" && latency_model != "zero") {
+    throw UsageError("--latency expects 'measured' or 'zero', got '" + latency_model + "'");
+  }
 
   SimParams sim_params;
   sim_params.seed = seed;
@@ -86,7 +94,7 @@ int runEpisode(const std::vector<std::string>& args) {
       break;
     }
     // Planning took `cost` seconds of wall time: the world went on meanwhile.
-    if (cost > 0.01) sim.advance(std::min(cost, 1.0));
+    if (latency_model == "measured" && cost > 0.01) sim.advance(std::min(cost, 1.0));
     sim.command(command.linear, command.angular);
     sim.advance(control_period);
     for (const CollisionEvent& event : sim.takeCollisionEvents()) {

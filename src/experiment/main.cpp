@@ -59,6 +59,8 @@ verbs:
             --world FILE [--algorithm modified_rrt_star|modified_informed_rrt_star]
             [--iterations N] (per plan, default 1000) [--seed S] [--max-sim-time S] (300)
             [--margin M] [--horizon S] (8 s of path checked against predictions)
+            [--latency measured|zero] (planning time passes in the sim, or not: zero is
+                                     reproducible bit for bit)
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "replan_ms": {"median", "p99", "max"}, ...}
 

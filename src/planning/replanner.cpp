@@ -1,5 +1,6 @@
 #include "rrt_replanner/planning/replanner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -89,6 +90,34 @@ bool Replanner::plan(const Pose2& pose, const double now) {
   return true;
 }
 
+bool Replanner::escape(const Pose2& pose, const double now) {
+  // Standing still is fine unless something is coming at the robot.
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(0.0);
+  if (!checker->checkEdge(pose, pose, now, now + params_.escape_trigger).collides) return false;
+  // Somewhere close by where the robot can go now and then wait safely; nearest the goal first.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::pair<double, Pose2>> candidates;
+  for (int i = 0; i < params_.escape_candidates; ++i) {
+    const double r = params_.escape_radius * std::sqrt(unit(rng_));
+    const double a = 2.0 * M_PI * unit(rng_);
+    const Pose2 to{pose.x + r * std::cos(a), pose.y + r * std::sin(a), a};
+    candidates.emplace_back(norm(goal_.x - to.x, goal_.y - to.y), to);
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const auto& l, const auto& r) { return l.first < r.first; });
+  for (const auto& [distance, to] : candidates) {
+    if (checker->checkEdge(pose, to, now).collides) continue;
+    const double arrival = now + checker->edgeDuration(pose, to);
+    const Pose2 there{to.x, to.y, std::atan2(to.y - pose.y, to.x - pose.x)};
+    if (checker->checkEdge(there, there, arrival, arrival + params_.escape_wait).collides) continue;
+    follower_.setPath({pose, there});
+    path_margin_ = 0.0;  // replanned at full margin once it is safe again
+    stats_.last_reason = "escape";
+    return true;
+  }
+  return false;
+}
+
 FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   FollowerCommand stop;
   if (!has_goal_) return stop;
@@ -99,7 +128,7 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   }
   if (follower_.path().empty()) {
     state_ = plans_ == 0 ? ReplannerState::kPlanning : ReplannerState::kReplanning;
-    if (!plan(pose, now)) return stop;  // try again next cycle
+    if (!plan(pose, now) && !escape(pose, now)) return stop;  // try again next cycle
   } else {
     std::string reason = unsafe(*checkerWithPredictions(path_margin_), pose, now);
     if (reason.empty() && path_margin_ < params_.checker.margin &&
@@ -109,7 +138,7 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
     if (!reason.empty()) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
-      if (!plan(pose, now)) return stop;
+      if (!plan(pose, now) && !escape(pose, now)) return stop;
     }
   }
   state_ = ReplannerState::kFollowing;

@@ -28,6 +28,13 @@ struct ReplannerParams {
   FollowerParams follower;
   double horizon{8.0};         // s of the remaining path checked against predictions
   double goal_tolerance{0.5};  // m: reached
+  // When no plan is found and something will reach the standing robot within escape_trigger
+  // seconds: move to a close pose where it can wait escape_wait seconds safely (sampled within
+  // escape_radius, nearest the goal first).
+  double escape_trigger{3.0};
+  double escape_wait{3.0};
+  double escape_radius{2.5};
+  int escape_candidates{40};
 };
 
 enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached, kFailed };
@@ -62,6 +69,8 @@ class Replanner {
   // Plans from `pose` at `now`; if the robot stands inside the safety margin of something (path
   // following cut a corner), it plans with no margin to get out, and restores the margin later.
   bool plan(const Pose2& pose, double now);
+  // The escape above; false when the robot may stand still or nowhere is safe.
+  bool escape(const Pose2& pose, double now);
 
   ReplannerParams params_;
   std::mt19937_64& rng_;
