@@ -210,3 +210,27 @@ TEST(ExperimentCli, Table1WithOmplPrintsRatios) {
   };
   EXPECT_EQ(cost(again.out), cost(run.out));
 }
+
+TEST(ExperimentCli, SimBenchAndEpisodeContracts) {
+  const Invocation bench =
+      experiment("sim-bench --world " + kWorlds + "report.yaml --seconds 1 --physics-hz 240");
+  EXPECT_EQ(bench.status, 0) << bench.err;
+  EXPECT_EQ(bench.out.rfind("{\"sim_seconds\": 1", 0), 0u) << bench.out;
+  EXPECT_NE(bench.out.find("\"real_time_factor\": "), std::string::npos);
+  EXPECT_NE(bench.out.find("\"physics_hz\": 240"), std::string::npos);
+  const Invocation episode = experiment("episode --world " + kWorlds +
+                                        "report.yaml --seed 3 --max-sim-time 3 --latency zero");
+  EXPECT_EQ(episode.status, 0) << episode.err;
+  for (const char* key : {"\"reached_goal\": false", "\"collisions\": 0", "\"sim_time_s\": 3",
+                          "\"replans\": ", "\"replan_ms\": {\"median\": "}) {
+    EXPECT_NE(episode.out.find(key), std::string::npos) << key << " in " << episode.out;
+  }
+  for (const std::string& bad :
+       {std::string("episode --world ") + kWorlds + "report.yaml --algorithm drrt_typo",
+        std::string("episode --world ") + kWorlds + "report.yaml --latency sometimes",
+        std::string("sim-bench --world ") + kWorlds + "report.yaml --physics-hz 1"}) {
+    const Invocation run = experiment(bad);
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+  }
+}
