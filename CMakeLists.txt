@@ -109,6 +109,7 @@ add_executable(experiment
   src/experiment/arguments.cpp
   src/experiment/check_command.cpp
   src/experiment/episode_command.cpp
+  src/experiment/episode_runner.cpp
   src/experiment/json_writer.cpp
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp

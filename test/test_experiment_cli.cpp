@@ -234,3 +234,16 @@ TEST(ExperimentCli, SimBenchAndEpisodeContracts) {
     EXPECT_EQ(lines(run.err), 1) << run.err;
   }
 }
+
+TEST(ExperimentCli, Table2RowsPerBudget) {
+  const Invocation run =
+      experiment("table2 --world " + kWorlds +
+                 "report.yaml --seeds 1 --iterations 200,400 --max-sim-time 4 --latency zero");
+  EXPECT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(lines(run.out), 2) << run.out;
+  EXPECT_NE(run.out.find("\"table\": 2, \"world\": \"report\", \"algorithm\": "
+                         "\"modified_rrt_star\", \"iterations\": 200"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("\"episodes_with_collisions\": "), std::string::npos);
+}

@@ -12,5 +12,6 @@ int runPlan(const std::vector<std::string>& args);
 int runTable1(const std::vector<std::string>& args);
 int runSimBench(const std::vector<std::string>& args);
 int runEpisode(const std::vector<std::string>& args);
+int runTable2(const std::vector<std::string>& args);
 
 }  // namespace rrt_replanner::experiment

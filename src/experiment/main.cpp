@@ -64,6 +64,12 @@ verbs:
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "replan_ms": {"median", "p99", "max"}, ...}
 
+  table2   the report's Table 2: episodes at each iteration budget per plan, over K seeds
+            --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]
+            [--algorithms modified_rrt_star] and episode's options
+            -> one line per (algorithm, iterations): reached, collisions, time to goal mean/sd,
+               plan latency median/p99 (Dynamic RRT is not implemented yet)
+
   --help  this text
 )";
 
@@ -89,6 +95,7 @@ int main(int argc, char** argv) {
     if (verb == "table1") return rrt_replanner::experiment::runTable1(args);
     if (verb == "sim-bench") return rrt_replanner::experiment::runSimBench(args);
     if (verb == "episode") return rrt_replanner::experiment::runEpisode(args);
+    if (verb == "table2") return rrt_replanner::experiment::runTable2(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {

@@ -1,0 +1,101 @@
+// One closed-loop episode (episode_runner.h): sensing at the laser rate, control at 20 Hz,
+// planning between steps with its measured wall-clock cost (the robot keeps its last command).
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+#include "arguments.h"
+#include "commands.h"
+#include "episode_runner.h"
+#include "json_writer.h"
+#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/world_loader.h"
+#include "statistics.h"
+
+namespace rrt_replanner::experiment {
+namespace {
+
+LaserScanData scanOf(Simulation& sim) {
+  LaserScanData scan;
+  scan.ranges = sim.scan();
+  const LaserParams& laser = sim.laser();
+  scan.angle_min = laser.angleMin();
+  scan.angle_increment = laser.angleIncrement();
+  scan.range_min = laser.range_min;
+  scan.range_max = laser.range_max;
+  const Pose2 base = sim.robotPose();
+  const Eigen::Vector3d offset = sim.laserInBase().translation();
+  const double c = std::cos(base.yaw), s = std::sin(base.yaw);
+  scan.sensor = Pose2{base.x + c * offset.x() - s * offset.y(),
+                      base.y + s * offset.x() + c * offset.y(), base.yaw};
+  scan.time = sim.time();
+  return scan;
+}
+
+}  // namespace
+
+void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm) {
+  if (algorithm == "modified_rrt_star") {
+    settings.replanner.planner = "rrt_star";
+  } else if (algorithm == "modified_informed_rrt_star") {
+    settings.replanner.planner = "informed_rrt_star";
+  } else {
+    throw UsageError("unknown episode algorithm '" + algorithm +
+                     "' (modified_rrt_star, modified_informed_rrt_star)");
+  }
+  settings.algorithm = algorithm;
+}
+
+EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings) {
+  SimParams sim_params;
+  sim_params.seed = settings.seed;
+  Simulation sim(world, sim_params);
+  std::mt19937_64 rng(settings.seed);
+  Replanner replanner(world, world.robot.footprint, settings.replanner, rng);
+  replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+
+  const double control_period = 0.05, scan_period = 1.0 / sim.laser().rate;
+  double next_scan = 0.0;
+  EpisodeResult result;
+  Pose2 last = sim.robotPose();
+  const auto wall_begin = std::chrono::steady_clock::now();
+  while (sim.time() < settings.max_sim_time && sim.healthy()) {
+    if (sim.time() + 1e-9 >= next_scan) {
+      replanner.onScan(scanOf(sim));
+      next_scan += scan_period;
+    }
+    const auto begin = std::chrono::steady_clock::now();
+    const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+    const double cost =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (command.reached) {
+      result.reached_goal = true;
+      break;
+    }
+    // Planning took `cost` seconds of wall time: the world went on meanwhile.
+    if (settings.measured_latency && cost > 0.01) sim.advance(std::min(cost, 1.0));
+    sim.command(command.linear, command.angular);
+    sim.advance(control_period);
+    for (const CollisionEvent& event : sim.takeCollisionEvents()) {
+      ++result.collisions;
+      if (settings.log_collisions) {
+        std::cerr << "episode: collision with " << event.obstacle << " at t = " << event.time
+                  << " s, (" << event.position.x << ", " << event.position.y << ")" << std::endl;
+      }
+    }
+    const Pose2 now = sim.robotPose();
+    result.path_length += std::hypot(now.x - last.x, now.y - last.y);
+    last = now;
+  }
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_begin).count();
+  result.sim_time = sim.time();
+  result.replans = replanner.stats().replans;
+  result.plan_ms = replanner.stats().plan_ms;
+  result.last_reason = replanner.stats().last_reason;
+  return result;
+}
+
+}  // namespace rrt_replanner::experiment

@@ -1,0 +1,38 @@
+// One closed-loop episode: the simulator core and the replanner core in one process at sim time
+// (what `experiment episode` prints and `experiment table2` sums up).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/world/world.h"
+
+namespace rrt_replanner::experiment {
+
+struct EpisodeSettings {
+  std::string algorithm{"modified_rrt_star"};  // or modified_informed_rrt_star
+  ReplannerParams replanner;
+  unsigned long seed{0};
+  double max_sim_time{300.0};
+  bool measured_latency{true};  // the world moves on while the planner thinks
+  bool log_collisions{true};    // one stderr line per collision event
+};
+
+struct EpisodeResult {
+  bool reached_goal{false};
+  long collisions{0};
+  double sim_time{0.0};
+  double wall_time{0.0};
+  double path_length{0.0};
+  long replans{0};
+  std::vector<double> plan_ms;
+  std::string last_reason;
+};
+
+// The algorithms an episode knows; throws UsageError for others.
+void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm);
+
+EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings);
+
+}  // namespace rrt_replanner::experiment
