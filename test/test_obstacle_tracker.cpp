@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "../src/experiment/scan_from_sim.h"
 #include "rrt_replanner/planning/obstacle_tracker.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -12,21 +13,8 @@ using namespace rrt_replanner;
 
 namespace {
 
-LaserScanData scanOf(Simulation& sim) {
-  LaserScanData scan;
-  scan.ranges = sim.scan();
-  scan.angle_min = sim.laser().angleMin();
-  scan.angle_increment = sim.laser().angleIncrement();
-  scan.range_min = sim.laser().range_min;
-  scan.range_max = sim.laser().range_max;
-  const Pose2 base = sim.robotPose();
-  const Eigen::Vector3d offset = sim.laserInBase().translation();
-  scan.sensor =
-      Pose2{base.x + std::cos(base.yaw) * offset.x() - std::sin(base.yaw) * offset.y(),
-            base.y + std::sin(base.yaw) * offset.x() + std::cos(base.yaw) * offset.y(), base.yaw};
-  scan.time = sim.time();
-  return scan;
-}
+// The same glue experiment uses.
+LaserScanData scanOf(Simulation& sim) { return experiment::scanFromSimulation(sim); }
 
 }  // namespace
 

@@ -12,29 +12,10 @@
 #include "rrt_replanner/planning/replanner.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
+#include "scan_from_sim.h"
 #include "statistics.h"
 
 namespace rrt_replanner::experiment {
-namespace {
-
-LaserScanData scanOf(Simulation& sim) {
-  LaserScanData scan;
-  scan.ranges = sim.scan();
-  const LaserParams& laser = sim.laser();
-  scan.angle_min = laser.angleMin();
-  scan.angle_increment = laser.angleIncrement();
-  scan.range_min = laser.range_min;
-  scan.range_max = laser.range_max;
-  const Pose2 base = sim.robotPose();
-  const Eigen::Vector3d offset = sim.laserInBase().translation();
-  const double c = std::cos(base.yaw), s = std::sin(base.yaw);
-  scan.sensor = Pose2{base.x + c * offset.x() - s * offset.y(),
-                      base.y + s * offset.x() + c * offset.y(), base.yaw};
-  scan.time = sim.time();
-  return scan;
-}
-
-}  // namespace
 
 void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm) {
   if (algorithm == "modified_rrt_star") {
@@ -63,7 +44,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   const auto wall_begin = std::chrono::steady_clock::now();
   while (sim.time() < settings.max_sim_time && sim.healthy()) {
     if (sim.time() + 1e-9 >= next_scan) {
-      replanner.onScan(scanOf(sim));
+      replanner.onScan(scanFromSimulation(sim));
       next_scan += scan_period;
     }
     const auto begin = std::chrono::steady_clock::now();

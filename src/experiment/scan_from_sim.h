@@ -1,0 +1,29 @@
+// Glue between the two cores that do not include each other (DESIGN.md, "Layers"): a scan of the
+// simulator as the perception core takes it, with the laser's pose in the map frame.
+#pragma once
+
+#include <cmath>
+
+#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/sim/simulation.h"
+
+namespace rrt_replanner::experiment {
+
+inline LaserScanData scanFromSimulation(Simulation& sim) {
+  LaserScanData scan;
+  scan.ranges = sim.scan();
+  const LaserParams& laser = sim.laser();
+  scan.angle_min = laser.angleMin();
+  scan.angle_increment = laser.angleIncrement();
+  scan.range_min = laser.range_min;
+  scan.range_max = laser.range_max;
+  const Pose2 base = sim.robotPose();
+  const Eigen::Vector3d offset = sim.laserInBase().translation();
+  const double c = std::cos(base.yaw), s = std::sin(base.yaw);
+  scan.sensor = Pose2{base.x + c * offset.x() - s * offset.y(),
+                      base.y + s * offset.x() + c * offset.y(), base.yaw};
+  scan.time = sim.time();
+  return scan;
+}
+
+}  // namespace rrt_replanner::experiment
