@@ -67,14 +67,18 @@ add_library(rrt_replanner_collision
 target_compile_options(rrt_replanner_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
 
-# --- planning/: the RRT family, the optimum reference --------------------------------------------
+# --- planning/: the RRT family, the optimum reference, replanning --------------------------------------------
 add_library(rrt_replanner_planning
+  src/planning/dynamic_rrt.cpp
+  src/planning/modified_rrt_star.cpp
   src/planning/nearest_neighbors.cpp
   src/planning/obstacle_tracker.cpp
   src/planning/optimum.cpp
+  src/planning/path_check.cpp
   src/planning/path_follower.cpp
   src/planning/planner.cpp
   src/planning/replanner.cpp
+  src/planning/replanning_planner.cpp
   src/planning/rrt.cpp
   src/planning/rrt_star.cpp
   src/planning/sampler.cpp
@@ -167,6 +171,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_planning
     test/test_nearest_neighbors.cpp
     test/test_optimum.cpp
+    test/test_dynamic_rrt.cpp
     test/test_planners.cpp
   )
   target_compile_options(test_planning PRIVATE ${RRT_REPLANNER_WARNINGS})

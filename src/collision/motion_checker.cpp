@@ -135,7 +135,16 @@ CheckResult MotionChecker::checkEdge(const Pose2& from, const Pose2& to, const d
   return checkMotion(EdgeMotion(from, to, t0, t1, params_.timing));
 }
 
+CheckResult MotionChecker::checkStaticEdge(const Pose2& from, const Pose2& to) const {
+  if (!isFinite(from) || !isFinite(to)) return invalidInput(0.0);
+  return checkMotion(EdgeMotion(from, to, 0.0, params_.timing), false);
+}
+
 CheckResult MotionChecker::checkMotion(const EdgeMotion& motion) const {
+  return checkMotion(motion, true);
+}
+
+CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const bool with_moving) const {
   CheckResult result;
   const Pose2 start = motion.phase(0).begin;
   if (!isFinite(start) || !isFinite(motion.phase(motion.phaseCount() - 1).end) ||
@@ -145,7 +154,9 @@ CheckResult MotionChecker::checkMotion(const EdgeMotion& motion) const {
   if (!insideArena(scene_->arena(), robot_, robot_radius_, start))
     record(result, motion.t0(), "arena");
   if (!result.collides) checkStatic(motion, result);
-  for (const MovingObstacleModel& obstacle : moving_) checkMoving(motion, obstacle, result);
+  if (with_moving) {
+    for (const MovingObstacleModel& obstacle : moving_) checkMoving(motion, obstacle, result);
+  }
   if (!result.collides && !insideArena(scene_->arena(), robot_, robot_radius_,
                                        motion.phase(motion.phaseCount() - 1).end)) {
     record(result, motion.t1(), "arena");

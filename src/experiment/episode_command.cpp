@@ -55,7 +55,7 @@ int runEpisode(const std::vector<std::string>& args) {
                                             .add("p99", quantile(r.plan_ms, 0.99))
                                             .add("max", latency.max)
                                             .str())
-                   .add("algorithm", settings.algorithm)
+                   .add("algorithm", settings.replanner.algorithm)
                    .add("seed", static_cast<long>(settings.seed))
                    .add("last_replan_reason", r.last_reason)
                    .str()

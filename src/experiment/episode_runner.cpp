@@ -1,5 +1,6 @@
 // One closed-loop episode (episode_runner.h): sensing at the laser rate, control at 20 Hz,
 // planning between steps with its measured wall-clock cost (the robot keeps its last command).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -18,15 +19,13 @@
 namespace rrt_replanner::experiment {
 
 void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm) {
-  if (algorithm == "modified_rrt_star") {
-    settings.replanner.planner = "rrt_star";
-  } else if (algorithm == "modified_informed_rrt_star") {
-    settings.replanner.planner = "informed_rrt_star";
-  } else {
-    throw UsageError("unknown episode algorithm '" + algorithm +
-                     "' (modified_rrt_star, modified_informed_rrt_star)");
+  const std::vector<std::string> names = replanningPlannerNames();
+  if (std::find(names.begin(), names.end(), algorithm) == names.end()) {
+    std::string known;
+    for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
+    throw UsageError("unknown episode algorithm '" + algorithm + "' (" + known + ")");
   }
-  settings.algorithm = algorithm;
+  settings.replanner.algorithm = algorithm;
 }
 
 EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings) {

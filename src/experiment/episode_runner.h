@@ -11,8 +11,7 @@
 namespace rrt_replanner::experiment {
 
 struct EpisodeSettings {
-  std::string algorithm{"modified_rrt_star"};  // or modified_informed_rrt_star
-  ReplannerParams replanner;
+  ReplannerParams replanner;  // replanner.algorithm: replanningPlannerNames()
   unsigned long seed{0};
   double max_sim_time{300.0};
   bool measured_latency{true};  // the world moves on while the planner thinks

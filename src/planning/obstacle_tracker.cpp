@@ -144,7 +144,7 @@ void ObstacleTracker::update(const LaserScanData& scan) {
                 tracks_.end());
 }
 
-std::vector<MovingObstacleModel> ObstacleTracker::predictions() const {
+std::vector<MovingObstacleModel> ObstacleTracker::predictions(const bool grown) const {
   std::vector<MovingObstacleModel> models;
   for (const TrackedObstacle& track : tracks_) {
     // A square as large as the obstacle's longest side, grown by two standard deviations of
@@ -153,7 +153,10 @@ std::vector<MovingObstacleModel> ObstacleTracker::predictions() const {
     // its heading.
     const double sigma = std::sqrt(std::max(track.covariance(0, 0), track.covariance(1, 1)));
     const double speed = norm(track.velocity.x, track.velocity.y);
-    const double side = params_.obstacle_size + 4.0 * sigma + 2.0 * speed * params_.manoeuvre_time;
+    // Not grown: a square that holds the obstacle whatever its heading, grown by 2 sigma only.
+    const double side =
+        grown ? params_.obstacle_size + 4.0 * sigma + 2.0 * speed * params_.manoeuvre_time
+              : std::sqrt(2.0) * params_.obstacle_size + 2.0 * sigma;
     models.push_back(MovingObstacleModel{
         "track_" + std::to_string(track.id), Footprint::centered(side, side),
         // Every estimate refers to the time of the last scan (unseen tracks were predicted).

@@ -1,5 +1,6 @@
 #include "rrt_replanner/planning/planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -26,6 +27,35 @@ const char* toString(const PlannerStatus status) {
       return "invalid_input";
   }
   return "unknown";
+}
+
+PlannerStatus checkProblem(const MotionChecker& checker, const PlanningProblem& problem) {
+  const Pose2& start = problem.start;
+  const Point2& goal = problem.goal;
+  if (!isFinite(start) || !std::isfinite(goal.x) || !std::isfinite(goal.y) ||
+      !std::isfinite(problem.start_time)) {
+    return PlannerStatus::kInvalidInput;
+  }
+  const Arena& arena = checker.scene().arena();
+  if (!arena.contains(Point2{start.x, start.y}) || !arena.contains(goal)) {
+    return PlannerStatus::kOutOfBounds;
+  }
+  if (checker.checkPose(start, problem.start_time).collides) {
+    return PlannerStatus::kStartInCollision;
+  }
+  // The goal is a position: it is in collision only if no heading fits there.
+  for (int k = 0; k < 16; ++k) {
+    if (!checker.checkStaticPose(Pose2{goal.x, goal.y, k * M_PI / 8.0}).collides) {
+      return PlannerStatus::kNoSolutionYet;
+    }
+  }
+  return PlannerStatus::kGoalInCollision;
+}
+
+double shrinkingRadius(const PlannerParams& params, const double measure, const int n) {
+  const double gamma = params.rewire_factor * std::sqrt(3.0) * std::sqrt(measure / M_PI);
+  const double count = n + 1.0;
+  return std::min(params.search_radius, gamma * std::sqrt(std::log(count) / count));
 }
 
 void PlannerParams::validate() const {

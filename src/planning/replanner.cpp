@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "rrt_replanner/planning/optimum.h"
+#include "rrt_replanner/planning/path_check.h"
+
 namespace rrt_replanner {
 
 const char* toString(const ReplannerState state) {
@@ -28,71 +31,89 @@ Replanner::Replanner(const World& world, const Footprint& robot, const Replanner
                      std::mt19937_64& rng)
     : params_(params),
       rng_(rng),
+      world_(world),
       scene_(std::make_shared<const StaticScene>(world)),
       robot_(robot),
       tracker_(world, params.tracker),
-      follower_(params.follower) {
+      follower_(params.follower),
+      planner_(makeReplanningPlanner(params.algorithm, params.planning, params.horizon, rng)) {
   params_.planning.validate();
 }
 
 void Replanner::setGoal(const Point2& goal) {
   goal_ = goal;
   has_goal_ = true;
+  unreachable_checked_ = false;
+  planner_->reset();
   follower_.setPath({});
   state_ = ReplannerState::kPlanning;
 }
 
-std::shared_ptr<const MotionChecker> Replanner::checkerWithPredictions(const double margin) const {
+std::shared_ptr<const MotionChecker> Replanner::checkerWithPredictions(
+    const Caution caution) const {
   CheckerParams params = params_.checker;
-  params.margin = margin;
-  return std::make_shared<const MotionChecker>(scene_, robot_, tracker_.predictions(), params);
+  if (caution != Caution::kFull) params.margin = 0.0;
+  return std::make_shared<const MotionChecker>(
+      scene_, robot_, tracker_.predictions(caution != Caution::kTight), params);
 }
 
 std::string Replanner::unsafe(const MotionChecker& checker, const Pose2& pose,
                               const double now) const {
-  const std::vector<Pose2>& path = follower_.path();
   // From the robot to the next waypoint, then along the path, as long as the horizon lasts.
-  Pose2 from = pose;
-  double t = now;
-  for (size_t i = follower_.segment() + 1; i < path.size() && t < now + params_.horizon; ++i) {
-    const CheckResult result = checker.checkEdge(from, path[i], t);
-    if (result.collides) {
-      return result.obstacle + " at t+" + std::to_string(result.time_of_contact - now) + " s";
-    }
-    t += checker.edgeDuration(from, path[i]);
-    from = path[i];
-  }
-  return "";
+  const PathContact contact = firstContactOnPath(checker, pose, now, follower_.path(),
+                                                 follower_.segment() + 1, params_.horizon);
+  if (!contact.result.collides) return "";
+  return contact.result.obstacle + " at t+" + std::to_string(contact.result.time_of_contact - now) +
+         " s";
 }
 
 bool Replanner::plan(const Pose2& pose, const double now) {
   const auto begin = std::chrono::steady_clock::now();
   const PlanningProblem problem{pose, goal_, now};
-  path_margin_ = params_.checker.margin;
-  auto planner = makePlanner(params_.planner, checkerWithPredictions(path_margin_), problem,
-                             params_.planning, rng_);
-  PlannerStatus status = planner->solve(Termination{params_.iterations});
-  if (status == PlannerStatus::kStartInCollision && path_margin_ > 0.0) {
-    path_margin_ = 0.0;
-    planner =
-        makePlanner(params_.planner, checkerWithPredictions(0.0), problem, params_.planning, rng_);
-    status = planner->solve(Termination{params_.iterations});
+  const Termination budget{params_.iterations};
+  PlannerStatus status = PlannerStatus::kStartInCollision;
+  for (const Caution caution : {Caution::kFull, Caution::kNoMargin, Caution::kTight}) {
+    path_caution_ = caution;
+    status = planner_->replan(problem, checkerWithPredictions(caution), budget);
+    if (status != PlannerStatus::kStartInCollision) break;
   }
-  stats_.plan_ms.push_back(
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
-  if (plans_++ > 0) ++stats_.replans;
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  if (getenv("RR_DEBUG"))
+    fprintf(stderr, "plan t=%.2f caution=%d status=%s ms=%.3f nodes=%d reason=%s\n", now,
+            (int)path_caution_, toString(status), ms,
+            planner_->tree() ? planner_->tree()->size() : 0, stats_.last_reason.c_str());
+  if (status == PlannerStatus::kSolved || status == PlannerStatus::kNoSolutionYet) {
+    stats_.plan_ms.push_back(ms);
+    if (plans_++ > 0) ++stats_.replans;
+  } else {
+    ++stats_.rejected;
+  }
+  if (status == PlannerStatus::kNoSolutionYet && !unreachable_checked_) {
+    // Once per goal: a search that fails may just need more time, or the goal is walled off.
+    unreachable_checked_ = true;
+    if (goalProvablyUnreachable(world_, robot_, Point2{pose.x, pose.y}, goal_)) {
+      status = PlannerStatus::kGoalUnreachable;
+    }
+  }
   if (status != PlannerStatus::kSolved) {
     stats_.last_reason = std::string("plan: ") + toString(status);
     follower_.setPath({});
+    // Nothing the robot or the traffic does changes these: stop until a new goal comes.
+    if (status == PlannerStatus::kGoalInCollision || status == PlannerStatus::kInvalidInput ||
+        status == PlannerStatus::kGoalUnreachable ||
+        (status == PlannerStatus::kOutOfBounds && !scene_->arena().contains(goal_))) {
+      state_ = ReplannerState::kFailed;
+    }
     return false;
   }
-  follower_.setPath(planner->bestPath());
+  follower_.setPath(planner_->path());
   return true;
 }
 
 bool Replanner::escape(const Pose2& pose, const double now) {
   // Standing still is fine unless something is coming at the robot.
-  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(0.0);
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(Caution::kTight);
   if (!checker->checkEdge(pose, pose, now, now + params_.escape_trigger).collides) return false;
   // Somewhere close by where the robot can go now and then wait safely; nearest the goal first.
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -111,7 +132,7 @@ bool Replanner::escape(const Pose2& pose, const double now) {
     const Pose2 there{to.x, to.y, std::atan2(to.y - pose.y, to.x - pose.x)};
     if (checker->checkEdge(there, there, arrival, arrival + params_.escape_wait).collides) continue;
     follower_.setPath({pose, there});
-    path_margin_ = 0.0;  // replanned at full margin once it is safe again
+    path_caution_ = Caution::kTight;  // replanned with full caution once it is safe again
     stats_.last_reason = "escape";
     return true;
   }
@@ -120,7 +141,7 @@ bool Replanner::escape(const Pose2& pose, const double now) {
 
 FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   FollowerCommand stop;
-  if (!has_goal_) return stop;
+  if (!has_goal_ || state_ == ReplannerState::kFailed) return stop;
   if (norm(goal_.x - pose.x, goal_.y - pose.y) <= params_.goal_tolerance) {
     state_ = ReplannerState::kReached;
     stop.reached = true;
@@ -128,17 +149,21 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   }
   if (follower_.path().empty()) {
     state_ = plans_ == 0 ? ReplannerState::kPlanning : ReplannerState::kReplanning;
-    if (!plan(pose, now) && !escape(pose, now)) return stop;  // try again next cycle
+    if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
+      return stop;  // try again next cycle (unless failed for good)
+    }
   } else {
-    std::string reason = unsafe(*checkerWithPredictions(path_margin_), pose, now);
-    if (reason.empty() && path_margin_ < params_.checker.margin &&
-        !checkerWithPredictions(params_.checker.margin)->checkPose(pose, now).collides) {
-      reason = "margin restored";
+    std::string reason = unsafe(*checkerWithPredictions(path_caution_), pose, now);
+    if (reason.empty() && path_caution_ != Caution::kFull &&
+        !checkerWithPredictions(Caution::kFull)->checkPose(pose, now).collides) {
+      reason = "clear again";
     }
     if (!reason.empty()) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
-      if (!plan(pose, now) && !escape(pose, now)) return stop;
+      if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
+        return stop;
+      }
     }
   }
   state_ = ReplannerState::kFollowing;

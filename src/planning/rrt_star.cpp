@@ -33,10 +33,7 @@ double RrtStar::searchRadius() const {
   if (!params().shrinking_radius) return params().search_radius;
   // Informed sampling raises the density where samples fall: the measure is that of the region
   // sampled, the ellipse once there is one.
-  const double gamma =
-      params().rewire_factor * std::sqrt(3.0) * std::sqrt(samplingMeasure() / M_PI);
-  const double n = tree_.size() + 1.0;
-  return std::min(params().search_radius, gamma * std::sqrt(std::log(n) / n));
+  return shrinkingRadius(params(), samplingMeasure(), tree_.size());
 }
 
 int RrtStar::chooseParent(const Pose2& new_pose, const int nearest, const bool nearest_free,

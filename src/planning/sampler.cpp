@@ -6,6 +6,10 @@
 
 namespace rrt_replanner {
 
+Aabb2 samplingBounds(const Arena& arena) {
+  return Aabb2{-0.5 * arena.size_x, 0.5 * arena.size_x, -0.5 * arena.size_y, 0.5 * arena.size_y};
+}
+
 Sampler::Sampler(const Aabb2& bounds, const Point2& goal, const double goal_bias)
     : bounds_(bounds),
       goal_(goal),

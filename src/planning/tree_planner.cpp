@@ -6,14 +6,6 @@
 #include <stdexcept>
 
 namespace rrt_replanner {
-namespace {
-
-Aabb2 arenaBounds(const Arena& arena) {
-  return Aabb2{-0.5 * arena.size_x, 0.5 * arena.size_x, -0.5 * arena.size_y, 0.5 * arena.size_y};
-}
-
-}  // namespace
-
 TreePlanner::TreePlanner(std::shared_ptr<const MotionChecker> checker,
                          const PlanningProblem& problem, const PlannerParams& params,
                          std::mt19937_64& rng)
@@ -21,36 +13,14 @@ TreePlanner::TreePlanner(std::shared_ptr<const MotionChecker> checker,
       problem_(problem),
       params_(params),
       rng_(rng),
-      sampler_(arenaBounds(checker_->scene().arena()), problem.goal, params.goal_bias) {
+      sampler_(samplingBounds(checker_->scene().arena()), problem.goal, params.goal_bias) {
   tree_.setTiming(checker_->params().timing);
   params_.validate();
 }
 
-PlannerStatus TreePlanner::checkProblem() const {
-  const Pose2& start = problem_.start;
-  const Point2& goal = problem_.goal;
-  if (!isFinite(start) || !std::isfinite(goal.x) || !std::isfinite(goal.y)) {
-    return PlannerStatus::kInvalidInput;
-  }
-  const Arena& arena = checker_->scene().arena();
-  if (!arena.contains(Point2{start.x, start.y}) || !arena.contains(goal)) {
-    return PlannerStatus::kOutOfBounds;
-  }
-  if (checker_->checkPose(start, problem_.start_time).collides) {
-    return PlannerStatus::kStartInCollision;
-  }
-  // The goal is a position: it is in collision only if no heading fits there.
-  for (int k = 0; k < 16; ++k) {
-    if (!checker_->checkPose(Pose2{goal.x, goal.y, k * M_PI / 8.0}).collides) {
-      return PlannerStatus::kNoSolutionYet;
-    }
-  }
-  return PlannerStatus::kGoalInCollision;
-}
-
 PlannerStatus TreePlanner::solve(const Termination& termination) {
   if (!problem_checked_) {
-    problem_status_ = checkProblem();
+    problem_status_ = checkProblem(*checker_, problem_);
     problem_checked_ = true;
   }
   if (problem_status_ != PlannerStatus::kNoSolutionYet) return problem_status_;

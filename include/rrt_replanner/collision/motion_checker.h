@@ -58,6 +58,10 @@ class MotionChecker {
   // The same edge stretched over [t0, t1] (from == to: waiting there).
   CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0, double t1) const;
   CheckResult checkMotion(const EdgeMotion& motion) const;
+  // Edges against what never moves (the arena, walls and blocks), times from 0: what a goal's
+  // validity and a tree that outlives the predictions (Dynamic RRT) are checked against.
+  CheckResult checkStaticEdge(const Pose2& from, const Pose2& to) const;
+  CheckResult checkStaticPose(const Pose2& pose) const { return checkStaticEdge(pose, pose); }
 
   double edgeDuration(const Pose2& from, const Pose2& to) const {
     return EdgeMotion::naturalDuration(from, to, params_.timing);
@@ -69,6 +73,7 @@ class MotionChecker {
   const AlignedRect& robotRect() const { return robot_; }
 
  private:
+  CheckResult checkMotion(const EdgeMotion& motion, bool with_moving) const;
   // Earliest contact with the static boxes, before `best` (NaN: none yet).
   void checkStatic(const EdgeMotion& motion, CheckResult& result) const;
   void checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,

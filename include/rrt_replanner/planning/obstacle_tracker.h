@@ -58,8 +58,10 @@ class ObstacleTracker {
   // Points of the last scan not explained by the static world (map frame), for markers.
   const std::vector<Point2>& dynamicPoints() const { return dynamic_points_; }
 
-  // Constant-velocity predictions from the latest estimates, for the motion checker.
-  std::vector<MovingObstacleModel> predictions() const;
+  // Constant-velocity predictions from the latest estimates, for the motion checker; `grown`:
+  // footprints grown by the estimates' uncertainty and the obstacles' freedom to manoeuvre, else
+  // tight: the expected obstacle at any heading, grown by two standard deviations only.
+  std::vector<MovingObstacleModel> predictions(bool grown = true) const;
 
  private:
   bool isStatic(const Point2& p) const;

@@ -59,6 +59,15 @@ struct PlannerParams {
   void validate() const;
 };
 
+// Why a problem cannot be planned at all, or kNoSolutionYet when it can: non-finite input, start
+// or goal outside the arena, the start's footprint in collision at start_time, or no heading that
+// fits at the goal among what never moves (a moving obstacle there now will have left).
+PlannerStatus checkProblem(const MotionChecker& checker, const PlanningProblem& problem);
+
+// Karaman & Frazzoli's neighbourhood radius for a tree of n nodes sampled over `measure` square
+// metres (PlannerParams::shrinking_radius), capped at params.search_radius.
+double shrinkingRadius(const PlannerParams& params, double measure, int n);
+
 // When solve() stops: after `iterations` more iterations, or after `seconds`, whichever first.
 struct Termination {
   long iterations{std::numeric_limits<long>::max()};

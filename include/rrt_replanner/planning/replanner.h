@@ -1,9 +1,9 @@
-// Replanning among moving obstacles, the report's "Modified RRT*" (its Algorithms 3-4): follow a
-// path; at every control cycle check the rest of it, time-parameterised from the robot's pose,
-// against the tracked obstacles' predicted motion with the swept checker; when it is no longer
-// safe, discard the tree and plan again with RRT* from where the robot is, at the current time,
-// against the same predictions. Pure C++: the episode runner and planner_node feed it scans and
-// poses and send its commands.
+// Replanning among moving obstacles: follow a path; at every control cycle check the rest of it,
+// time-parameterised from the robot's pose, against the tracked obstacles' predicted motion with
+// the swept checker (firstContactOnPath); when it is no longer safe, ask the replanning algorithm
+// (Modified RRT* or Dynamic RRT, replanning_planner.h) for a new path from where the robot is, at
+// the current time, against the same predictions. Pure C++: the episode runner and planner_node
+// feed it scans and poses and send its commands.
 #pragma once
 
 #include <memory>
@@ -15,13 +15,14 @@
 #include "rrt_replanner/planning/obstacle_tracker.h"
 #include "rrt_replanner/planning/path_follower.h"
 #include "rrt_replanner/planning/planner.h"
+#include "rrt_replanner/planning/replanning_planner.h"
 #include "rrt_replanner/world/world.h"
 
 namespace rrt_replanner {
 
 struct ReplannerParams {
-  std::string planner{"rrt_star"};  // the planner each (re)plan runs
-  long iterations{1000};            // per (re)plan
+  std::string algorithm{"modified_rrt_star"};  // replanningPlannerNames()
+  long iterations{1000};                       // per (re)plan
   PlannerParams planning;
   CheckerParams checker;
   TrackerParams tracker;
@@ -41,9 +42,19 @@ enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached,
 const char* toString(ReplannerState state);
 
 struct ReplannerStats {
-  long replans{0};              // plans after the first
-  std::vector<double> plan_ms;  // wall time of every plan
-  std::string last_reason;
+  long replans{0};              // searches after the first
+  std::vector<double> plan_ms;  // wall time of every search (a problem rejected at once is none)
+  long rejected{0};             // plans rejected before any search (start in collision, ...)
+  std::string last_reason;      // why the last replan happened, or why planning failed
+};
+
+// How strictly a path is checked, from the strictest. A robot that finds itself inside its safety
+// margin (path following cut a corner) or inside an obstacle's grown prediction (it came close)
+// plans its way out with less caution, and returns to full caution as soon as it is clear.
+enum class Caution {
+  kFull,      // the safety margin, predictions grown by their uncertainty
+  kNoMargin,  // no margin
+  kTight,     // no margin, predictions of the obstacles' own size
 };
 
 class Replanner {
@@ -61,29 +72,32 @@ class Replanner {
   const ReplannerStats& stats() const { return stats_; }
   const std::vector<Pose2>& path() const { return follower_.path(); }
   const ObstacleTracker& tracker() const { return tracker_; }
+  const ReplanningPlanner& planner() const { return *planner_; }
 
  private:
-  std::shared_ptr<const MotionChecker> checkerWithPredictions(double margin) const;
+  std::shared_ptr<const MotionChecker> checkerWithPredictions(Caution caution) const;
   // Empty when the rest of the path is safe over the horizon, else why not.
   std::string unsafe(const MotionChecker& checker, const Pose2& pose, double now) const;
-  // Plans from `pose` at `now`; if the robot stands inside the safety margin of something (path
-  // following cut a corner), it plans with no margin to get out, and restores the margin later.
+  // Plans from `pose` at `now`, with less caution while the start itself is in collision.
   bool plan(const Pose2& pose, double now);
   // The escape above; false when the robot may stand still or nowhere is safe.
   bool escape(const Pose2& pose, double now);
 
   ReplannerParams params_;
   std::mt19937_64& rng_;
+  World world_;  // the static map, for the unreachability proof
   std::shared_ptr<const StaticScene> scene_;
   Footprint robot_;
   ObstacleTracker tracker_;
   PathFollower follower_;
+  std::unique_ptr<ReplanningPlanner> planner_;
   Point2 goal_;
   bool has_goal_{false};
+  bool unreachable_checked_{false};
   ReplannerState state_{ReplannerState::kIdle};
   ReplannerStats stats_;
   long plans_{0};
-  double path_margin_{0.0};  // the margin the current path was planned with
+  Caution path_caution_{Caution::kFull};  // how the current path was planned and is checked
 };
 
 }  // namespace rrt_replanner

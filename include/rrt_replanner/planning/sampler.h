@@ -10,9 +10,15 @@
 
 namespace rrt_replanner {
 
+// The arena as sampling bounds.
+Aabb2 samplingBounds(const Arena& arena);
+
 class Sampler {
  public:
   Sampler(const Aabb2& bounds, const Point2& goal, double goal_bias);
+
+  // The point sampled with probability goal_bias (a goal-rooted tree's is the robot, which moves).
+  void setGoal(const Point2& goal) { goal_ = goal; }
 
   Point2 sample(std::mt19937_64& rng) const;
 

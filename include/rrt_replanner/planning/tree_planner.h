@@ -52,8 +52,6 @@ class TreePlanner : public Planner {
   Tree tree_;
 
  private:
-  PlannerStatus checkProblem() const;
-
   std::shared_ptr<const MotionChecker> checker_;
   PlanningProblem problem_;
   PlannerParams params_;

@@ -1,0 +1,121 @@
+// Dynamic RRT: D. Ferguson, N. Kalra and A. Stentz, "Replanning with RRTs", ICRA 2006 (the
+// report's Algorithms 5-8). The tree is rooted at the goal and grown towards the robot, which
+// drives up it towards the root. On every replan the edges that the latest predictions make
+// collide are invalidated, every node below an invalid one is trimmed with it (FACTS.md: the
+// report's trimRRT marked only direct children), and the tree regrows until it reaches the robot
+// again, its samples biased towards the robot and the old path's waypoints (the waypoint cache of
+// Bruce & Veloso's ERRT, 2002).
+//
+// Time. In a goal-rooted tree a node's time depends on the path the robot takes to it, unknown
+// while growing: tree edges are checked against the predictions at the earliest time the robot
+// could be there (now plus the straight-line distance at the timing speed), when that is within
+// the horizon. The path handed out is then checked exactly, from the robot's pose and time
+// (firstContactOnPath); a tree edge that fails there is invalidated and trimmed too. Walls and
+// blocks never change, so an edge's static validity holds for the tree's lifetime (at the margin
+// the tree was grown with).
+//
+// Growth uses RRT*'s chooseParent and rewire with costs as lengths to the goal, so the tree the
+// robot keeps reusing stays a good one, over Karaman & Frazzoli's shrinking radius (a tree that
+// lives long gets dense: the report's fixed 5 m would make every sample meet hundreds of
+// neighbours). The first plan grows for the whole budget (as RRT* does); a repair stops as soon
+// as the robot is reached.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/planning/replanning_planner.h"
+#include "rrt_replanner/planning/sampler.h"
+
+namespace rrt_replanner {
+
+// The checks of a goal-rooted tree's edges (Tree direction kToRoot) for a robot at `robot` at
+// time `now`, trusting predictions `horizon` seconds ahead.
+class GoalTreeChecks {
+ public:
+  GoalTreeChecks(const Tree& tree, const MotionChecker& checker, const Point2& robot, double now,
+                 double horizon);
+
+  // The pose a robot drives to when it reaches node n arriving with `yaw`: the node's own (its
+  // yaw is that of its edge to the parent, so the edge ends with the turn onto it), or, at the
+  // root, where the goal's yaw is free, no turn.
+  Pose2 driveTarget(int n, double yaw) const;
+  // The earliest the robot can be at p: now plus the straight line at the timing speed.
+  double earliestTime(const Point2& p) const;
+  // Whether driving from `from` to node n is free: statically, and against the predictions at
+  // earliestTime(from) when that is within the horizon.
+  bool edgeFree(const Pose2& from, int n) const;
+  // The nodes whose edge to their parent the predictions make collide (the root has no edge).
+  // Only edges near the obstacles' predicted sweep over the horizon are checked.
+  std::vector<int> collidingEdges() const;
+
+ private:
+  const Tree& tree_;
+  const MotionChecker& checker_;
+  Point2 robot_;
+  double now_;
+  double horizon_;
+};
+
+// What one replan did.
+struct RepairReport {
+  bool rebuilt{false};  // a new tree was grown (first plan, new goal, larger margin)
+  int invalidated{0};   // edges found colliding with the predictions
+  int trimmed{0};       // nodes removed with them (invalid nodes and their descendants)
+  long iterations{0};   // samples drawn
+  int connections{0};   // robot-to-tree connections tried
+};
+
+class DynamicRrt : public ReplanningPlanner {
+ public:
+  DynamicRrt(const PlannerParams& params, double horizon, std::mt19937_64& rng);
+
+  std::string name() const override { return "drrt"; }
+  void reset() override;
+  PlannerStatus replan(const PlanningProblem& problem, std::shared_ptr<const MotionChecker> checker,
+                       const Termination& budget) override;
+  const std::vector<Pose2>& path() const override { return path_; }
+  const Tree* tree() const override { return &tree_; }
+  const RepairReport& lastRepair() const { return report_; }
+
+  // Probability of sampling the robot while repairing (growing: PlannerParams::goal_bias).
+  static constexpr double kRepairRobotBias = 0.2;
+  // Probability of sampling near a waypoint of the previous path while repairing.
+  static constexpr double kWaypointBias = 0.3;
+  static constexpr double kWaypointSpread = 1.0;  // m, standard deviation around a waypoint
+  // A tree larger than this many times the iteration budget is grown anew.
+  static constexpr long kMaxTreeSize = 3;
+  // Connections tried per attempt (nearest in time to the goal first).
+  static constexpr int kConnectionCandidates = 8;
+
+ private:
+  GoalTreeChecks checks() const;
+  void trim(const std::vector<int>& invalid);
+  // One sample: a node added (RRT* chooseParent and rewire), or -1.
+  int grow(bool repairing);
+  Point2 sampleTarget(bool repairing);
+  // Connects the robot to the tree through the best free edge whose whole path is free over
+  // the horizon; trims tree edges that fail the exact check. `only`: try that node alone.
+  bool connect(int only = -1);
+
+  PlannerParams params_;
+  double horizon_;
+  std::mt19937_64& rng_;
+  Tree tree_;
+  std::optional<Sampler> sampler_;
+  // This replan's inputs.
+  std::shared_ptr<const MotionChecker> checker_;
+  Pose2 robot_;
+  double now_{0.0};
+  Point2 goal_;
+  double tree_margin_{0.0};  // the margin the tree's edges were checked with
+  std::vector<Pose2> path_;
+  std::vector<Pose2> waypoints_;  // of the last path found, for the sampling bias
+  RepairReport report_;
+  std::vector<int> near_;  // scratch
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,25 @@
+// The safety check of a path the robot is driving: the rest of it, time-parameterised from the
+// robot's pose and the current time, checked continuously against everything the checker knows
+// (walls, blocks and the predicted motion of moving obstacles) over a horizon. What the report's
+// two rayTests from the front wheels were meant to answer.
+#pragma once
+
+#include <vector>
+
+#include "rrt_replanner/collision/motion_checker.h"
+
+namespace rrt_replanner {
+
+struct PathContact {
+  CheckResult result;  // collides == false: free over the horizon
+  // The waypoint the colliding edge drives to (-1 when free): the edge from waypoint-1, or from
+  // the robot's pose for the first one checked.
+  int waypoint{-1};
+};
+
+// A robot at `pose` at time `now` driving to waypoints[first], waypoints[first + 1], ... (each
+// edge timed by the checker's speeds), checked until the edge that starts after now + horizon.
+PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, double now,
+                               const std::vector<Pose2>& waypoints, size_t first, double horizon);
+
+}  // namespace rrt_replanner

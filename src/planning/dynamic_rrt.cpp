@@ -1,0 +1,298 @@
+#include "rrt_replanner/planning/dynamic_rrt.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "rrt_replanner/planning/path_check.h"
+
+namespace rrt_replanner {
+namespace {
+
+double circumradius(const AlignedRect& r) {
+  return norm(std::max(std::abs(r.min_x), std::abs(r.max_x)),
+              std::max(std::abs(r.min_y), std::abs(r.max_y)));
+}
+
+double circumradius(const Footprint& f) {
+  return norm(std::max(std::abs(f.min_x), std::abs(f.max_x)),
+              std::max(std::abs(f.min_y), std::abs(f.max_y)));
+}
+
+bool overlap(const Aabb2& a, const Aabb2& b) {
+  return a.min_x <= b.max_x && b.min_x <= a.max_x && a.min_y <= b.max_y && b.min_y <= a.max_y;
+}
+
+Aabb2 grown(const Aabb2& box, const double by) {
+  return Aabb2{box.min_x - by, box.max_x + by, box.min_y - by, box.max_y + by};
+}
+
+double heading(const Pose2& from, const Pose2& to) {
+  return std::atan2(to.y - from.y, to.x - from.x);
+}
+
+}  // namespace
+
+GoalTreeChecks::GoalTreeChecks(const Tree& tree, const MotionChecker& checker, const Point2& robot,
+                               const double now, const double horizon)
+    : tree_(tree), checker_(checker), robot_(robot), now_(now), horizon_(horizon) {}
+
+Pose2 GoalTreeChecks::driveTarget(const int n, const double yaw) const {
+  const TreeNode& node = tree_.node(n);
+  return node.parent < 0 ? Pose2{node.pose.x, node.pose.y, yaw} : node.pose;
+}
+
+double GoalTreeChecks::earliestTime(const Point2& p) const {
+  return now_ + norm(p.x - robot_.x, p.y - robot_.y) / checker_.params().timing.linear_speed;
+}
+
+bool GoalTreeChecks::edgeFree(const Pose2& from, const int n) const {
+  const Pose2 to = driveTarget(n, from.yaw);
+  const double t = earliestTime(Point2{from.x, from.y});
+  if (checker_.movingObstacles().empty() || t > now_ + horizon_) {
+    return !checker_.checkStaticEdge(from, to).collides;
+  }
+  return !checker_.checkEdge(from, to, t).collides;
+}
+
+std::vector<int> GoalTreeChecks::collidingEdges() const {
+  std::vector<int> colliding;
+  if (checker_.movingObstacles().empty()) return colliding;
+  // Where each obstacle may be over the horizon, grown by what the robot covers around an edge.
+  const double robot_radius = circumradius(checker_.robotRect());
+  std::vector<Aabb2> sweeps;
+  std::vector<double> times;
+  for (const MovingObstacleModel& obstacle : checker_.movingObstacles()) {
+    times = {now_, now_ + horizon_};
+    obstacle.trajectory->breakpoints(now_, now_ + horizon_, times);
+    const Pose2 first = obstacle.trajectory->pose(now_);
+    Aabb2 box{first.x, first.x, first.y, first.y};
+    for (const double t : times) {
+      const Pose2 p = obstacle.trajectory->pose(t);
+      box = Aabb2{std::min(box.min_x, p.x), std::max(box.max_x, p.x), std::min(box.min_y, p.y),
+                  std::max(box.max_y, p.y)};
+    }
+    sweeps.push_back(grown(box, circumradius(obstacle.footprint) + robot_radius));
+  }
+  for (int n = 1; n < tree_.size(); ++n) {
+    const TreeNode& node = tree_.node(n);
+    const Pose2& parent = tree_.node(node.parent).pose;
+    if (earliestTime(Point2{node.pose.x, node.pose.y}) > now_ + horizon_) continue;
+    const Aabb2 edge{std::min(node.pose.x, parent.x), std::max(node.pose.x, parent.x),
+                     std::min(node.pose.y, parent.y), std::max(node.pose.y, parent.y)};
+    const bool near = std::any_of(sweeps.begin(), sweeps.end(),
+                                  [&](const Aabb2& sweep) { return overlap(edge, sweep); });
+    if (near && !edgeFree(node.pose, node.parent)) colliding.push_back(n);
+  }
+  return colliding;
+}
+
+DynamicRrt::DynamicRrt(const PlannerParams& params, const double horizon, std::mt19937_64& rng)
+    : params_(params), horizon_(horizon), rng_(rng), tree_(EdgeTiming{}, TreeDirection::kToRoot) {
+  params_.validate();
+  if (!(std::isfinite(horizon) && horizon > 0.0)) {
+    throw std::invalid_argument("horizon must be positive and finite");
+  }
+}
+
+void DynamicRrt::reset() {
+  tree_.clear();
+  path_.clear();
+  waypoints_.clear();
+}
+
+GoalTreeChecks DynamicRrt::checks() const {
+  return GoalTreeChecks(tree_, *checker_, Point2{robot_.x, robot_.y}, now_, horizon_);
+}
+
+void DynamicRrt::trim(const std::vector<int>& invalid) {
+  if (invalid.empty()) return;
+  const int before = tree_.size();
+  tree_.removeSubtrees(invalid);
+  report_.trimmed += before - tree_.size();
+}
+
+Point2 DynamicRrt::sampleTarget(const bool repairing) {
+  if (repairing) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double u = unit(rng_);
+    if (u < kRepairRobotBias) return Point2{robot_.x, robot_.y};
+    if (u < kRepairRobotBias + kWaypointBias && !waypoints_.empty()) {
+      std::uniform_int_distribution<size_t> pick(0, waypoints_.size() - 1);
+      std::normal_distribution<double> spread(0.0, kWaypointSpread);
+      const Pose2& w = waypoints_[pick(rng_)];
+      return Point2{w.x + spread(rng_), w.y + spread(rng_)};
+    }
+  }
+  return sampler_->sample(rng_);
+}
+
+int DynamicRrt::grow(const bool repairing) {
+  const Point2 target = sampleTarget(repairing);
+  const int nearest = tree_.nearest(target);
+  const Pose2& from = tree_.node(nearest).pose;
+  const double distance = norm(target.x - from.x, target.y - from.y);
+  if (distance <= 1e-9) return -1;
+  const double f = std::min(1.0, params_.step_length / distance);
+  const Point2 q{from.x + f * (target.x - from.x), from.y + f * (target.y - from.y)};
+  if (!checker_->scene().arena().contains(q)) return -1;
+
+  // chooseParent: the neighbour that gives q the shortest way to the goal through a free edge,
+  // cheapest first (the first free one wins).
+  const GoalTreeChecks check = checks();
+  tree_.near(q, shrinkingRadius(params_, sampler_->measure(), tree_.size()), near_);
+  if (std::find(near_.begin(), near_.end(), nearest) == near_.end()) near_.push_back(nearest);
+  std::vector<std::pair<double, int>> candidates;
+  for (const int n : near_) {
+    const TreeNode& node = tree_.node(n);
+    candidates.emplace_back(node.cost + norm(node.pose.x - q.x, node.pose.y - q.y), n);
+  }
+  std::sort(candidates.begin(), candidates.end());
+  int parent = -1;
+  Pose2 pose;
+  for (const auto& [cost, n] : candidates) {
+    const Pose2& p = tree_.node(n).pose;
+    pose = Pose2{q.x, q.y, std::atan2(p.y - q.y, p.x - q.x)};
+    if (check.edgeFree(pose, n)) {
+      parent = n;
+      break;
+    }
+  }
+  if (parent < 0) return -1;
+  const int added = tree_.addNode(pose, parent);
+
+  // Rewire: a neighbour with a shorter way to the goal through q drives to q instead. Its edge
+  // then leaves with a new heading, so its children's turns onto it are checked again.
+  for (const int m : near_) {
+    if (m == parent || m == 0) continue;
+    const TreeNode& neighbour = tree_.node(m);
+    const double through = tree_.node(added).cost + planarDistance(neighbour.pose, pose);
+    if (!(through < neighbour.cost)) continue;
+    const Pose2 turned{neighbour.pose.x, neighbour.pose.y, heading(neighbour.pose, pose)};
+    if (!check.edgeFree(turned, added)) continue;
+    bool turns_free = true;
+    for (const int c : neighbour.children) {
+      const Pose2& child = tree_.node(c).pose;
+      if (checker_->checkStaticEdge(Pose2{turned.x, turned.y, child.yaw}, turned).collides) {
+        turns_free = false;
+        break;
+      }
+    }
+    if (turns_free) tree_.reparent(m, added, turned.yaw);
+  }
+  return added;
+}
+
+bool DynamicRrt::connect(const int only) {
+  // Connections may trim the tree, which renumbers it: start over after each trim, a bounded
+  // number of times (each trim removes at least one node).
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const GoalTreeChecks check = checks();
+    std::vector<std::pair<double, int>> candidates;
+    const auto consider = [&](const int n) {
+      const Pose2 to = check.driveTarget(n, heading(robot_, tree_.node(n).pose));
+      candidates.emplace_back(checker_->edgeDuration(robot_, to) + tree_.node(n).time, n);
+    };
+    if (only >= 0) {
+      if (attempt > 0) return false;  // the node may be gone
+      consider(only);
+    } else {
+      tree_.near(Point2{robot_.x, robot_.y}, params_.search_radius, near_);
+      if (near_.empty()) near_.push_back(tree_.nearest(Point2{robot_.x, robot_.y}));
+      for (const int n : near_) consider(n);
+      std::sort(candidates.begin(), candidates.end());
+      if (candidates.size() > kConnectionCandidates) candidates.resize(kConnectionCandidates);
+    }
+    bool trimmed = false;
+    for (const auto& [time, s] : candidates) {
+      ++report_.connections;
+      const Pose2 to = check.driveTarget(s, heading(robot_, tree_.node(s).pose));
+      if (planarDistance(robot_, to) > 1e-9 && checker_->checkEdge(robot_, to, now_).collides) {
+        continue;
+      }
+      // The robot's path: up the tree from s to the root.
+      std::vector<int> nodes;
+      for (int n = s; n >= 0; n = tree_.node(n).parent) nodes.push_back(n);
+      std::vector<Pose2> path{robot_};
+      for (const int n : nodes) {
+        const Pose2& p = tree_.node(n).pose;
+        if (planarDistance(path.back(), p) <= 1e-9) continue;
+        path.push_back(Pose2{p.x, p.y, heading(path.back(), p)});
+      }
+      const PathContact contact = firstContactOnPath(*checker_, robot_, now_, path, 1, horizon_);
+      if (!contact.result.collides) {
+        path_ = std::move(path);
+        waypoints_ = path_;
+        return true;
+      }
+      // A tree edge failed the exact check: that node's edge goes, with all below it.
+      const Pose2& a = path[contact.waypoint - 1];
+      const auto edge_start = std::find_if(nodes.begin(), nodes.end(), [&](const int n) {
+        return planarDistance(tree_.node(n).pose, a) <= 1e-9;
+      });
+      if (contact.waypoint >= 2 && edge_start != nodes.end() && *edge_start != 0) {
+        ++report_.invalidated;
+        trim({*edge_start});
+        trimmed = true;
+        break;
+      }
+    }
+    if (!trimmed) return false;
+  }
+  return false;
+}
+
+PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
+                                 std::shared_ptr<const MotionChecker> checker,
+                                 const Termination& budget) {
+  report_ = RepairReport{};
+  path_.clear();
+  const PlannerStatus status = checkProblem(*checker, problem);
+  if (status != PlannerStatus::kNoSolutionYet) return status;
+  checker_ = std::move(checker);
+  robot_ = problem.start;
+  now_ = problem.start_time;
+  const double margin = checker_->params().margin;
+  // A new goal, or a stricter margin than the tree was checked with: grow a new tree. A smaller
+  // margin (getting out of a tight spot) only connects to the tree as it is.
+  const bool new_goal = tree_.empty() || goal_.x != problem.goal.x || goal_.y != problem.goal.y;
+  // A tree that kept growing through failed repairs is dropped for a new one: the cost of a
+  // replan stays bounded by that of a fresh plan.
+  const bool overgrown = tree_.size() / kMaxTreeSize > budget.iterations;
+  if (new_goal || margin > tree_margin_ || overgrown) {
+    tree_.setTiming(checker_->params().timing);
+    tree_.addRoot(Pose2{problem.goal.x, problem.goal.y, 0.0});
+    goal_ = problem.goal;
+    tree_margin_ = margin;
+    waypoints_.clear();
+    sampler_.emplace(samplingBounds(checker_->scene().arena()), problem.goal, params_.goal_bias);
+    report_.rebuilt = true;
+  }
+  sampler_->setGoal(Point2{robot_.x, robot_.y});
+  if (margin < tree_margin_)
+    return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+
+  const std::vector<int> invalid = checks().collidingEdges();
+  report_.invalidated += static_cast<int>(invalid.size());
+  trim(invalid);
+  const bool repairing = !report_.rebuilt;
+  if (repairing && connect()) return PlannerStatus::kSolved;
+
+  const auto begin = std::chrono::steady_clock::now();
+  for (long i = 0; i < budget.iterations; ++i) {
+    if (std::isfinite(budget.seconds) &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
+            budget.seconds) {
+      break;
+    }
+    ++report_.iterations;
+    const int added = grow(repairing);
+    if (repairing && added >= 0 &&
+        planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius && connect(added)) {
+      return PlannerStatus::kSolved;
+    }
+  }
+  return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+}
+
+}  // namespace rrt_replanner

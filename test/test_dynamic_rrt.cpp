@@ -1,0 +1,214 @@
+// Dynamic RRT's pieces on hand-built trees (trimming, invalidation), the timed path check that
+// triggers replanning, and the planner itself: plan, repair after an obstacle appears, reuse.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "rrt_replanner/collision/motion_checker.h"
+#include "rrt_replanner/planning/dynamic_rrt.h"
+#include "rrt_replanner/planning/path_check.h"
+#include "rrt_replanner/world/constant_velocity_trajectory.h"
+#include "rrt_replanner/world/world_loader.h"
+
+using namespace rrt_replanner;
+
+namespace {
+
+World emptyWorld() {
+  return parseWorld(
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-8.0, 0.0, 0.0], goal: [8.0, 0.0, 0.0]}\n",
+      "t.yaml");
+}
+
+const Footprint kRobot = Footprint::centered(1.0, 0.7);
+
+// An obstacle of `size` standing at (x, y), or driving with `velocity` from there at t = 0.
+MovingObstacleModel obstacle(const std::string& name, const double x, const double y,
+                             const double size, const Point2& velocity = {0.0, 0.0}) {
+  return MovingObstacleModel{
+      name, Footprint::centered(size, size),
+      std::make_shared<const ConstantVelocityTrajectory>(Point2{x, y}, velocity, 0.0)};
+}
+
+std::shared_ptr<const MotionChecker> checkerWith(const World& world,
+                                                 std::vector<MovingObstacleModel> moving) {
+  return std::make_shared<const MotionChecker>(std::make_shared<const StaticScene>(world), kRobot,
+                                               std::move(moving), CheckerParams{});
+}
+
+// A goal-rooted tree by hand: root 0 at the goal (8, 0); a chain 0 <- 1 <- 2 <- 3 <- 4 along
+// y = 0 towards x = 0, a branch 2 <- 5 <- 6 going up to y = 4, and 0 <- 7 <- 8 along y = -4.
+void buildTree(Tree& tree) {
+  const auto add = [&](const double x, const double y, const int parent) {
+    const Pose2& p = tree.node(parent).pose;
+    return tree.addNode(Pose2{x, y, std::atan2(p.y - y, p.x - x)}, parent);
+  };
+  tree.addRoot(Pose2{8.0, 0.0, 0.0});
+  add(6.0, 0.0, 0);   // 1
+  add(4.0, 0.0, 1);   // 2
+  add(2.0, 0.0, 2);   // 3
+  add(0.0, 0.0, 3);   // 4
+  add(4.0, 2.0, 2);   // 5
+  add(4.0, 4.0, 5);   // 6
+  add(8.0, -4.0, 0);  // 7
+  add(6.0, -4.0, 7);  // 8
+}
+
+std::set<std::pair<double, double>> positions(const Tree& tree) {
+  std::set<std::pair<double, double>> out;
+  for (int i = 0; i < tree.size(); ++i) out.insert({tree.node(i).pose.x, tree.node(i).pose.y});
+  return out;
+}
+
+}  // namespace
+
+TEST(Trim, RemovesEveryDescendantOfAnInvalidNodeAndNothingElse) {
+  Tree tree(EdgeTiming{}, TreeDirection::kToRoot);
+  buildTree(tree);
+  // Node 2's edge is invalid: 2, its children 3 and 5, and their children 4 and 6 go (the report's
+  // trimRRT would have kept 4 and 6, grandchildren of the invalid node).
+  const std::vector<int> renumbered = tree.removeSubtrees({2});
+  EXPECT_EQ(tree.size(), 4);
+  EXPECT_EQ(positions(tree), (std::set<std::pair<double, double>>{
+                                 {8.0, 0.0}, {6.0, 0.0}, {8.0, -4.0}, {6.0, -4.0}}));
+  for (const int gone : {2, 3, 4, 5, 6}) EXPECT_EQ(renumbered[gone], -1) << gone;
+  for (const int kept : {0, 1, 7, 8}) EXPECT_GE(renumbered[kept], 0) << kept;
+  // The rest is a consistent tree: parents and children agree, costs unchanged, queries work.
+  for (int i = 1; i < tree.size(); ++i) {
+    const std::vector<int>& siblings = tree.node(tree.node(i).parent).children;
+    EXPECT_EQ(std::count(siblings.begin(), siblings.end(), i), 1);
+  }
+  EXPECT_DOUBLE_EQ(tree.node(renumbered[8]).cost, 6.0);
+  EXPECT_EQ(tree.nearest(Point2{5.9, -3.9}), renumbered[8]);
+  EXPECT_TRUE(tree.node(renumbered[1]).children.empty());
+}
+
+TEST(Trim, SeveralInvalidNodesInOneSubtreeAndTheRoot) {
+  Tree tree(EdgeTiming{}, TreeDirection::kToRoot);
+  buildTree(tree);
+  tree.removeSubtrees({6, 3, 5});  // 4 goes with 3; 2 stays (its own edge is valid)
+  EXPECT_EQ(positions(tree), (std::set<std::pair<double, double>>{
+                                 {8.0, 0.0}, {6.0, 0.0}, {4.0, 0.0}, {8.0, -4.0}, {6.0, -4.0}}));
+  tree.removeSubtrees({0});
+  EXPECT_TRUE(tree.empty());
+}
+
+TEST(Trim, GoalRootedTimesAreTheDriveToTheRoot) {
+  Tree tree(EdgeTiming{}, TreeDirection::kToRoot);
+  buildTree(tree);
+  // Node 6 (4, 4): 4 m down through 5 to 2 at 0.5 m/s, a quarter turn at 2, 4 m along to the
+  // root; no turn at the root.
+  EXPECT_NEAR(tree.node(6).time, 16.0 + M_PI / 2.0, 1e-9);
+  EXPECT_NEAR(tree.node(4).time, 16.0, 1e-9);
+}
+
+TEST(Invalidation, FindsExactlyTheEdgesAnObstacleBlocks) {
+  const World world = emptyWorld();
+  Tree tree(EdgeTiming{}, TreeDirection::kToRoot);
+  buildTree(tree);
+  // A 1 m obstacle standing across the edge 6 -> 5 and clear of the robot at 5 (the robot with
+  // its margin is 1.2 x 0.9 m), and a 0.6 m one across the edge 1 -> 0, clear of the robot at 1
+  // and on the edge 7 -> 0.
+  const auto checker =
+      checkerWith(world, {obstacle("a", 4.0, 3.2, 1.0), obstacle("b", 7.1, 0.0, 0.6)});
+  const GoalTreeChecks checks(tree, *checker, Point2{0.0, 0.0}, 0.0, 30.0);
+  std::vector<int> colliding = checks.collidingEdges();
+  std::sort(colliding.begin(), colliding.end());
+  EXPECT_EQ(colliding, (std::vector<int>{1, 6}));
+  // The same obstacles beyond the horizon of a robot far away: predictions are not trusted there.
+  const GoalTreeChecks far(tree, *checker, Point2{-9.0, 9.0}, 0.0, 2.0);
+  EXPECT_TRUE(far.collidingEdges().empty());
+  // Moving obstacles are checked at the time the robot can be there: one that drives through the
+  // edge 8 -> 7 during the first seconds and is gone when a robot from (0, 0) gets there is not
+  // in the way; one that arrives then is.
+  const auto passing = checkerWith(world, {obstacle("c", 7.0, -7.0, 1.0, Point2{0.0, 2.0})});
+  EXPECT_TRUE(GoalTreeChecks(tree, *passing, Point2{0.0, 0.0}, 0.0, 30.0).collidingEdges().empty());
+  const auto arriving = checkerWith(world, {obstacle("d", 7.0, -20.0, 1.0, Point2{0.0, 1.0})});
+  EXPECT_EQ(GoalTreeChecks(tree, *arriving, Point2{0.0, 0.0}, 0.0, 30.0).collidingEdges(),
+            (std::vector<int>{8}));
+}
+
+TEST(PathCheck, AnObstacleCrossingAheadTriggersAndOneBehindDoesNot) {
+  const World world = emptyWorld();
+  // The robot drives from (-6, 0) to (6, 0) at 0.5 m/s: at x = 2 after 16 s.
+  const std::vector<Pose2> path{{-6.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {6.0, 0.0, 0.0}};
+  // Crossing x = 2 from the south at 1 m/s, reaching y = 0 at t = 16: ahead of the robot, then.
+  const auto ahead = checkerWith(world, {obstacle("ahead", 2.0, -16.0, 1.0, {0.0, 1.0})});
+  const PathContact contact = firstContactOnPath(*ahead, path[0], 0.0, path, 1, 30.0);
+  ASSERT_TRUE(contact.result.collides);
+  EXPECT_EQ(contact.result.obstacle, "ahead");
+  EXPECT_EQ(contact.waypoint, 2);
+  EXPECT_NEAR(contact.result.time_of_contact, 16.0, 2.0);
+  // Crossing x = -4 at t = 16, when the robot is long past it: behind the robot.
+  const auto behind = checkerWith(world, {obstacle("behind", -4.0, -16.0, 1.0, {0.0, 1.0})});
+  EXPECT_FALSE(firstContactOnPath(*behind, path[0], 0.0, path, 1, 30.0).result.collides);
+  // The one ahead, with a horizon too short to see it: not yet a reason to replan.
+  EXPECT_FALSE(firstContactOnPath(*ahead, path[0], 0.0, path, 1, 5.0).result.collides);
+}
+
+TEST(DynamicRrt, PlansRepairsAroundANewObstacleAndReusesTheTree) {
+  const World world = emptyWorld();
+  std::mt19937_64 rng(3);
+  DynamicRrt drrt(PlannerParams{}, 8.0, rng);
+  const PlanningProblem problem{Pose2{-8.0, 0.0, 0.0}, Point2{8.0, 0.0}, 0.0};
+  ASSERT_EQ(drrt.replan(problem, checkerWith(world, {}), Termination{1000}),
+            PlannerStatus::kSolved);
+  EXPECT_TRUE(drrt.lastRepair().rebuilt);
+  const std::vector<Pose2> first = drrt.path();
+  ASSERT_GE(first.size(), 2u);
+  EXPECT_DOUBLE_EQ(first.front().x, -8.0);
+  EXPECT_LE(std::hypot(first.back().x - 8.0, first.back().y), 1e-9) << "ends at the root";
+  const int grown = drrt.tree()->size();
+
+  // An obstacle stands on the straight line ahead of the robot, 2 m away: the repair
+  // invalidates the edges it blocks, trims what hangs below them, and reconnects.
+  const Pose2 robot{-6.0, 0.0, 0.0};
+  const auto blocked = checkerWith(world, {obstacle("new", -3.0, 0.0, 1.5)});
+  ASSERT_EQ(drrt.replan(PlanningProblem{robot, Point2{8.0, 0.0}, 4.0}, blocked, Termination{1000}),
+            PlannerStatus::kSolved);
+  const RepairReport& repair = drrt.lastRepair();
+  EXPECT_FALSE(repair.rebuilt);
+  EXPECT_GT(repair.invalidated, 0);
+  EXPECT_GE(repair.trimmed, repair.invalidated);
+  EXPECT_LT(repair.iterations, 1000) << "a repair stops when the robot is reached";
+  EXPECT_GT(drrt.tree()->size(), grown / 4) << "most of the tree is kept";
+  EXPECT_FALSE(firstContactOnPath(*blocked, robot, 4.0, drrt.path(), 1, 1e9).result.collides);
+  // No edge of the repaired tree goes through the obstacle.
+  EXPECT_TRUE(GoalTreeChecks(*drrt.tree(), *blocked, Point2{robot.x, robot.y}, 4.0, 8.0)
+                  .collidingEdges()
+                  .empty());
+}
+
+TEST(DynamicRrt, SameSeedSamePathAndProblemsAreStatuses) {
+  const World world = emptyWorld();
+  const PlanningProblem problem{Pose2{-8.0, 0.0, 0.0}, Point2{8.0, 0.0}, 0.0};
+  std::vector<Pose2> paths[2];
+  for (auto& path : paths) {
+    std::mt19937_64 rng(11);
+    DynamicRrt drrt(PlannerParams{}, 8.0, rng);
+    ASSERT_EQ(drrt.replan(problem, checkerWith(world, {}), Termination{500}),
+              PlannerStatus::kSolved);
+    path = drrt.path();
+  }
+  ASSERT_EQ(paths[0].size(), paths[1].size());
+  for (size_t i = 0; i < paths[0].size(); ++i) {
+    EXPECT_EQ(paths[0][i].x, paths[1][i].x);
+    EXPECT_EQ(paths[0][i].y, paths[1][i].y);
+  }
+  std::mt19937_64 rng(1);
+  DynamicRrt drrt(PlannerParams{}, 8.0, rng);
+  EXPECT_EQ(drrt.replan(PlanningProblem{Pose2{-8.0, 0.0, 0.0}, Point2{9.9, 0.0}, 0.0},
+                        checkerWith(world, {}), Termination{100}),
+            PlannerStatus::kGoalInCollision);
+  EXPECT_EQ(drrt.replan(PlanningProblem{Pose2{-8.0, 0.0, NAN}, Point2{8.0, 0.0}, 0.0},
+                        checkerWith(world, {}), Termination{100}),
+            PlannerStatus::kInvalidInput);
+  EXPECT_EQ(
+      drrt.replan(problem, checkerWith(world, {obstacle("on", -8.0, 0.0, 1.0)}), Termination{100}),
+      PlannerStatus::kStartInCollision);
+  EXPECT_TRUE(drrt.path().empty());
+  EXPECT_THROW(DynamicRrt(PlannerParams{}, 0.0, rng), std::invalid_argument);
+}
