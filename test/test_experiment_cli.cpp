@@ -240,10 +240,12 @@ TEST(ExperimentCli, Table2RowsPerBudget) {
       experiment("table2 --world " + kWorlds +
                  "report.yaml --seeds 1 --iterations 200,400 --max-sim-time 4 --latency zero");
   EXPECT_EQ(run.status, 0) << run.err;
-  ASSERT_EQ(lines(run.out), 2) << run.out;
-  EXPECT_NE(run.out.find("\"table\": 2, \"world\": \"report\", \"algorithm\": "
-                         "\"modified_rrt_star\", \"iterations\": 200"),
-            std::string::npos)
-      << run.out;
+  ASSERT_EQ(lines(run.out), 4) << run.out;  // both algorithms by default, two budgets each
+  for (const std::string algorithm : {"drrt", "modified_rrt_star"}) {
+    EXPECT_NE(run.out.find("\"table\": 2, \"world\": \"report\", \"algorithm\": \"" + algorithm +
+                           "\", \"iterations\": 400"),
+              std::string::npos)
+        << run.out;
+  }
   EXPECT_NE(run.out.find("\"episodes_with_collisions\": "), std::string::npos);
 }

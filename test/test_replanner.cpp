@@ -1,8 +1,12 @@
-// The closed loop in the cores: simulator, perception, Modified RRT* replanning and path following
-// on the report's world with its two moving Huskies. The goal is reached without a collision.
+// The closed loop in the cores: simulator, perception, replanning (Modified RRT* and Dynamic RRT)
+// and path following on the report's world with its two moving Huskies. The goal is reached
+// without a collision.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "../src/experiment/scan_from_sim.h"
 #include "rrt_replanner/planning/replanner.h"
@@ -20,11 +24,14 @@ LaserScanData scanOf(Simulation& sim) { return experiment::scanFromSimulation(si
 
 TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
   const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml");
-  for (const unsigned long seed : {0ul, 6ul}) {  // seed 6 crossed husky_obs_1 at its turn
-    SCOPED_TRACE(seed);
+  for (const auto& [algorithm, seed] : std::vector<std::pair<std::string, unsigned long>>{
+           {"modified_rrt_star", 0}, {"modified_rrt_star", 6}, {"drrt", 0}, {"drrt", 6}}) {
+    SCOPED_TRACE(algorithm + " seed " + std::to_string(seed));  // 6 met husky_obs_1 at its turn
     Simulation sim(world, SimParams{});
     std::mt19937_64 rng(seed);
-    Replanner replanner(world, world.robot.footprint, ReplannerParams{}, rng);
+    ReplannerParams params;
+    params.algorithm = algorithm;
+    Replanner replanner(world, world.robot.footprint, params, rng);
     replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
     long collisions = 0;
     bool reached = false;

@@ -112,9 +112,9 @@ TEST(WorldLoader, ShippedReportWorldRoundTrip) {
 }
 
 TEST(WorldLoader, ShippedWorldsAllLoad) {
-  for (const char* name : {"report_static.yaml", "report_static_diagonal.yaml", "report.yaml",
-                           "report_diagonal.yaml", "narrow_gap.yaml", "empty_arena.yaml",
-                           "maze.yaml", "traffic.yaml"}) {
+  for (const char* name :
+       {"report_static.yaml", "report_static_diagonal.yaml", "report.yaml", "report_diagonal.yaml",
+        "narrow_gap.yaml", "empty_arena.yaml", "maze.yaml", "traffic.yaml"}) {
     SCOPED_TRACE(name);
     const World world = loadWorld(kWorlds + name);
     EXPECT_FALSE(world.name.empty());

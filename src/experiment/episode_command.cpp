@@ -42,7 +42,7 @@ int runEpisode(const std::vector<std::string>& args) {
   readCommon(arguments, settings);
 
   const EpisodeResult r = runEpisodeOnce(world, settings);
-  const Summary latency = summarize(r.plan_ms);
+  const Summary latency = summarize(r.replan_ms);
   std::cout << JsonObject()
                    .add("reached_goal", r.reached_goal)
                    .add("collisions", r.collisions)
@@ -50,9 +50,10 @@ int runEpisode(const std::vector<std::string>& args) {
                    .add("wall_time_s", r.wall_time)
                    .add("path_length", r.path_length)
                    .add("replans", r.replans)
+                   .add("first_plan_ms", r.first_plan_ms)
                    .addRaw("replan_ms", JsonObject()
                                             .add("median", latency.median)
-                                            .add("p99", quantile(r.plan_ms, 0.99))
+                                            .add("p99", quantile(r.replan_ms, 0.99))
                                             .add("max", latency.max)
                                             .str())
                    .add("algorithm", settings.replanner.algorithm)
@@ -78,8 +79,8 @@ int runTable2(const std::vector<std::string>& args) {
       budgets.push_back(static_cast<long>(value));
     }
   }
-  // modified_informed_rrt_star is selectable but does not reach the goal in episodes yet.
-  std::vector<std::string> algorithms{"modified_rrt_star"};
+  // The report's two (modified_informed_rrt_star on request).
+  std::vector<std::string> algorithms{"drrt", "modified_rrt_star"};
   if (arguments.has("algorithms")) algorithms = arguments.list("algorithms");
   EpisodeSettings settings;
   readCommon(arguments, settings);
@@ -88,7 +89,7 @@ int runTable2(const std::vector<std::string>& args) {
     setAlgorithm(settings, algorithm);
     for (const long budget : budgets) {
       settings.replanner.iterations = budget;
-      std::vector<double> times, plan_ms;
+      std::vector<double> times, replan_ms;
       long reached = 0, collisions = 0, with_collisions = 0;
       for (long seed = 0; seed < seeds; ++seed) {
         settings.seed = static_cast<unsigned long>(seed);
@@ -97,7 +98,7 @@ int runTable2(const std::vector<std::string>& args) {
         collisions += r.collisions;
         with_collisions += r.collisions > 0;
         if (r.reached_goal) times.push_back(r.sim_time);
-        plan_ms.insert(plan_ms.end(), r.plan_ms.begin(), r.plan_ms.end());
+        replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
         std::cerr << "table2: " << algorithm << " " << budget << " seed " << seed + 1 << "/"
                   << seeds << "\r" << std::flush;
       }
@@ -114,8 +115,10 @@ int runTable2(const std::vector<std::string>& args) {
                        .add("episodes_with_collisions", with_collisions)
                        .add("time_to_goal_mean", time.mean)
                        .add("time_to_goal_sd", time.sd)
-                       .add("plan_ms_median", quantile(plan_ms, 0.5))
-                       .add("plan_ms_p99", quantile(plan_ms, 0.99))
+                       .add("time_to_goal_median", time.median)
+                       .add("replans", static_cast<long>(replan_ms.size()))
+                       .add("replan_ms_median", quantile(replan_ms, 0.5))
+                       .add("replan_ms_p99", quantile(replan_ms, 0.99))
                        .str()
                 << std::endl;
     }

@@ -73,7 +73,8 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_begin).count();
   result.sim_time = sim.time();
   result.replans = replanner.stats().replans;
-  result.plan_ms = replanner.stats().plan_ms;
+  result.first_plan_ms = replanner.stats().first_plan_ms;
+  result.replan_ms = replanner.stats().replan_ms;
   result.last_reason = replanner.stats().last_reason;
   return result;
 }

@@ -25,7 +25,8 @@ struct EpisodeResult {
   double wall_time{0.0};
   double path_length{0.0};
   long replans{0};
-  std::vector<double> plan_ms;
+  double first_plan_ms{0.0};
+  std::vector<double> replan_ms;
   std::string last_reason;
 };
 

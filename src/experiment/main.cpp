@@ -55,20 +55,21 @@ verbs:
                 "collisions", "healthy"}
 
   episode  the simulator and the replanner in one process at sim time (no master): perception
-           from the laser, Modified RRT* replanning, path following
-            --world FILE [--algorithm modified_rrt_star|modified_informed_rrt_star]
+           from the laser, replanning (Modified RRT* or Dynamic RRT), path following
+            --world FILE [--algorithm drrt|modified_rrt_star|modified_informed_rrt_star]
+                         (default modified_rrt_star)
             [--iterations N] (per plan, default 1000) [--seed S] [--max-sim-time S] (300)
             [--margin M] [--horizon S] (8 s of path checked against predictions)
             [--latency measured|zero] (planning time passes in the sim, or not: zero is
                                      reproducible bit for bit)
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
-                "replans", "replan_ms": {"median", "p99", "max"}, ...}
+                "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"}, ...}
 
   table2   the report's Table 2: episodes at each iteration budget per plan, over K seeds
             --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]
-            [--algorithms modified_rrt_star] and episode's options
-            -> one line per (algorithm, iterations): reached, collisions, time to goal mean/sd,
-               plan latency median/p99 (Dynamic RRT is not implemented yet)
+            [--algorithms drrt,modified_rrt_star] (the default) and episode's options
+            -> one line per (algorithm, iterations): reached, collisions, time to goal
+               mean/sd/median, replan latency median/p99
 
   --help  this text
 )";

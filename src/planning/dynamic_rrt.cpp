@@ -87,6 +87,17 @@ std::vector<int> GoalTreeChecks::collidingEdges() const {
   return colliding;
 }
 
+std::vector<int> GoalTreeChecks::staticallyCollidingEdges() const {
+  std::vector<int> colliding;
+  for (int n = 1; n < tree_.size(); ++n) {
+    const TreeNode& node = tree_.node(n);
+    if (checker_.checkStaticEdge(node.pose, driveTarget(node.parent, node.pose.yaw)).collides) {
+      colliding.push_back(n);
+    }
+  }
+  return colliding;
+}
+
 DynamicRrt::DynamicRrt(const PlannerParams& params, const double horizon, std::mt19937_64& rng)
     : params_(params), horizon_(horizon), rng_(rng), tree_(EdgeTiming{}, TreeDirection::kToRoot) {
   params_.validate();
@@ -140,7 +151,10 @@ int DynamicRrt::grow(const bool repairing) {
   // chooseParent: the neighbour that gives q the shortest way to the goal through a free edge,
   // cheapest first (the first free one wins).
   const GoalTreeChecks check = checks();
-  tree_.near(q, shrinkingRadius(params_, sampler_->measure(), tree_.size()), near_);
+  // A first plan is the report's RRT* (fixed radius); a repair works in a tree grown dense.
+  const double radius = repairing ? shrinkingRadius(params_, sampler_->measure(), tree_.size())
+                                  : params_.search_radius;
+  tree_.near(q, radius, near_);
   if (std::find(near_.begin(), near_.end(), nearest) == near_.end()) near_.push_back(nearest);
   std::vector<std::pair<double, int>> candidates;
   for (const int n : near_) {
@@ -253,13 +267,19 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   robot_ = problem.start;
   now_ = problem.start_time;
   const double margin = checker_->params().margin;
-  // A new goal, or a stricter margin than the tree was checked with: grow a new tree. A smaller
-  // margin (getting out of a tight spot) only connects to the tree as it is.
   const bool new_goal = tree_.empty() || goal_.x != problem.goal.x || goal_.y != problem.goal.y;
   // A tree that kept growing through failed repairs is dropped for a new one: the cost of a
   // replan stays bounded by that of a fresh plan.
   const bool overgrown = tree_.size() / kMaxTreeSize > budget.iterations;
-  if (new_goal || margin > tree_margin_ || overgrown) {
+  if (margin > tree_margin_ && !new_goal && !overgrown) {
+    // The full margin is back after a tight spot: what grew without it goes (static checks are
+    // cheap next to growing a new tree).
+    const std::vector<int> invalid = checks().staticallyCollidingEdges();
+    report_.invalidated += static_cast<int>(invalid.size());
+    trim(invalid);
+    tree_margin_ = margin;
+  }
+  if (new_goal || overgrown) {
     tree_.setTiming(checker_->params().timing);
     tree_.addRoot(Pose2{problem.goal.x, problem.goal.y, 0.0});
     goal_ = problem.goal;
@@ -269,8 +289,10 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
     report_.rebuilt = true;
   }
   sampler_->setGoal(Point2{robot_.x, robot_.y});
-  if (margin < tree_margin_)
-    return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+  // Edges checked with a larger margin are free with a smaller one: a smaller margin (getting out
+  // of a tight spot) keeps the tree, and what grows now makes it a tree of that margin, checked
+  // again once the full margin is back.
+  tree_margin_ = std::min(tree_margin_, margin);
 
   const std::vector<int> invalid = checks().collidingEdges();
   report_.invalidated += static_cast<int>(invalid.size());

@@ -79,13 +79,16 @@ bool Replanner::plan(const Pose2& pose, const double now) {
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-  if (getenv("RR_DEBUG"))
-    fprintf(stderr, "plan t=%.2f caution=%d status=%s ms=%.3f nodes=%d reason=%s\n", now,
-            (int)path_caution_, toString(status), ms,
-            planner_->tree() ? planner_->tree()->size() : 0, stats_.last_reason.c_str());
+  fprintf(stderr, "plan t=%.2f caution=%d status=%s ms=%.3f nodes=%d reason=%s\n", now,
+          (int)path_caution_, toString(status), ms, planner_->tree() ? planner_->tree()->size() : 0,
+          stats_.last_reason.c_str());
   if (status == PlannerStatus::kSolved || status == PlannerStatus::kNoSolutionYet) {
-    stats_.plan_ms.push_back(ms);
-    if (plans_++ > 0) ++stats_.replans;
+    if (plans_++ == 0) {
+      stats_.first_plan_ms = ms;
+    } else {
+      stats_.replan_ms.push_back(ms);
+      ++stats_.replans;
+    }
   } else {
     ++stats_.rejected;
   }

@@ -15,10 +15,10 @@
 // the tree was grown with).
 //
 // Growth uses RRT*'s chooseParent and rewire with costs as lengths to the goal, so the tree the
-// robot keeps reusing stays a good one, over Karaman & Frazzoli's shrinking radius (a tree that
-// lives long gets dense: the report's fixed 5 m would make every sample meet hundreds of
-// neighbours). The first plan grows for the whole budget (as RRT* does); a repair stops as soon
-// as the robot is reached.
+// robot keeps reusing stays a good one; repairs use Karaman & Frazzoli's shrinking radius (a tree
+// that lives long gets dense: the report's fixed 5 m would make every sample meet hundreds of
+// neighbours). The first plan grows for the whole budget with the report's fixed radius, as the
+// Modified RRT* plans do; a repair stops as soon as the robot is reached.
 #pragma once
 
 #include <memory>
@@ -51,6 +51,8 @@ class GoalTreeChecks {
   // The nodes whose edge to their parent the predictions make collide (the root has no edge).
   // Only edges near the obstacles' predicted sweep over the horizon are checked.
   std::vector<int> collidingEdges() const;
+  // The nodes whose edge to their parent meets a wall or a block (a larger margin than before).
+  std::vector<int> staticallyCollidingEdges() const;
 
  private:
   const Tree& tree_;
@@ -87,7 +89,7 @@ class DynamicRrt : public ReplanningPlanner {
   static constexpr double kWaypointBias = 0.3;
   static constexpr double kWaypointSpread = 1.0;  // m, standard deviation around a waypoint
   // A tree larger than this many times the iteration budget is grown anew.
-  static constexpr long kMaxTreeSize = 3;
+  static constexpr long kMaxTreeSize = 2;
   // Connections tried per attempt (nearest in time to the goal first).
   static constexpr int kConnectionCandidates = 8;
 

@@ -42,10 +42,12 @@ enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached,
 const char* toString(ReplannerState state);
 
 struct ReplannerStats {
-  long replans{0};              // searches after the first
-  std::vector<double> plan_ms;  // wall time of every search (a problem rejected at once is none)
-  long rejected{0};             // plans rejected before any search (start in collision, ...)
-  std::string last_reason;      // why the last replan happened, or why planning failed
+  long replans{0};                // searches after the first
+  double first_plan_ms{0.0};      // wall time of the first search for this goal
+  std::vector<double> replan_ms;  // wall time of every later search (a problem rejected at once
+                                  // is none)
+  long rejected{0};               // plans rejected before any search (start in collision, ...)
+  std::string last_reason;        // why the last replan happened, or why planning failed
 };
 
 // How strictly a path is checked, from the strictest. A robot that finds itself inside its safety
