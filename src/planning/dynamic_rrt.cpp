@@ -107,6 +107,7 @@ DynamicRrt::DynamicRrt(const PlannerParams& params, const double horizon, std::m
 }
 
 void DynamicRrt::reset() {
+  failures_ = 0;
   tree_.clear();
   path_.clear();
   waypoints_.clear();
@@ -121,6 +122,21 @@ void DynamicRrt::trim(const std::vector<int>& invalid) {
   const int before = tree_.size();
   tree_.removeSubtrees(invalid);
   report_.trimmed += before - tree_.size();
+}
+
+void DynamicRrt::pruneLeaves(const int size) {
+  std::vector<std::pair<double, int>> leaves;
+  for (int n = 1; n < tree_.size(); ++n) {
+    const TreeNode& node = tree_.node(n);
+    if (node.children.empty()) leaves.emplace_back(-planarDistance(node.pose, robot_), n);
+  }
+  std::sort(leaves.begin(), leaves.end());  // farthest first
+  std::vector<int> pruned;
+  for (const auto& [distance, n] : leaves) {
+    if (tree_.size() - static_cast<int>(pruned.size()) <= size) break;
+    pruned.push_back(n);
+  }
+  tree_.removeSubtrees(pruned);
 }
 
 Point2 DynamicRrt::sampleTarget(const bool repairing) {
@@ -198,21 +214,40 @@ int DynamicRrt::grow(const bool repairing) {
 }
 
 bool DynamicRrt::connect(const int only) {
+  if (connectFrom({robot_}, now_, only)) return true;
+  if (only >= 0) return false;
+  // No tree node is reachable straight from the robot (turning on the spot next to a block, say):
+  // try one short first move in each direction, the robot's heading first, then the tree.
+  for (const double fraction : {1.0, 0.5}) {
+    for (int k = 0; k < kBridgeDirections; ++k) {
+      const int side = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2, ...
+      const double yaw = wrapAngle(robot_.yaw + side * 2.0 * M_PI / kBridgeDirections);
+      const double d = fraction * params_.step_length;
+      const Pose2 via{robot_.x + d * std::cos(yaw), robot_.y + d * std::sin(yaw), yaw};
+      if (checker_->checkEdge(robot_, via, now_).collides) continue;
+      if (connectFrom({robot_, via}, now_ + checker_->edgeDuration(robot_, via), -1)) return true;
+    }
+  }
+  return false;
+}
+
+bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, const int only) {
+  const Pose2& from = prefix.back();
   // Connections may trim the tree, which renumbers it: start over after each trim, a bounded
   // number of times (each trim removes at least one node).
   for (int attempt = 0; attempt < 16; ++attempt) {
     const GoalTreeChecks check = checks();
     std::vector<std::pair<double, int>> candidates;
     const auto consider = [&](const int n) {
-      const Pose2 to = check.driveTarget(n, heading(robot_, tree_.node(n).pose));
-      candidates.emplace_back(checker_->edgeDuration(robot_, to) + tree_.node(n).time, n);
+      const Pose2 to = check.driveTarget(n, heading(from, tree_.node(n).pose));
+      candidates.emplace_back(checker_->edgeDuration(from, to) + tree_.node(n).time, n);
     };
     if (only >= 0) {
       if (attempt > 0) return false;  // the node may be gone
       consider(only);
     } else {
-      tree_.near(Point2{robot_.x, robot_.y}, params_.search_radius, near_);
-      if (near_.empty()) near_.push_back(tree_.nearest(Point2{robot_.x, robot_.y}));
+      tree_.near(Point2{from.x, from.y}, params_.search_radius, near_);
+      if (near_.empty()) near_.push_back(tree_.nearest(Point2{from.x, from.y}));
       for (const int n : near_) consider(n);
       std::sort(candidates.begin(), candidates.end());
       if (candidates.size() > kConnectionCandidates) candidates.resize(kConnectionCandidates);
@@ -220,14 +255,12 @@ bool DynamicRrt::connect(const int only) {
     bool trimmed = false;
     for (const auto& [time, s] : candidates) {
       ++report_.connections;
-      const Pose2 to = check.driveTarget(s, heading(robot_, tree_.node(s).pose));
-      if (planarDistance(robot_, to) > 1e-9 && checker_->checkEdge(robot_, to, now_).collides) {
-        continue;
-      }
-      // The robot's path: up the tree from s to the root.
+      const Pose2 to = check.driveTarget(s, heading(from, tree_.node(s).pose));
+      if (planarDistance(from, to) > 1e-9 && checker_->checkEdge(from, to, t).collides) continue;
+      // The robot's path: the prefix, then up the tree from s to the root.
       std::vector<int> nodes;
       for (int n = s; n >= 0; n = tree_.node(n).parent) nodes.push_back(n);
-      std::vector<Pose2> path{robot_};
+      std::vector<Pose2> path = prefix;
       for (const int n : nodes) {
         const Pose2& p = tree_.node(n).pose;
         if (planarDistance(path.back(), p) <= 1e-9) continue;
@@ -244,7 +277,8 @@ bool DynamicRrt::connect(const int only) {
       const auto edge_start = std::find_if(nodes.begin(), nodes.end(), [&](const int n) {
         return planarDistance(tree_.node(n).pose, a) <= 1e-9;
       });
-      if (contact.waypoint >= 2 && edge_start != nodes.end() && *edge_start != 0) {
+      if (contact.waypoint > static_cast<int>(prefix.size()) && edge_start != nodes.end() &&
+          *edge_start != 0) {
         ++report_.invalidated;
         trim({*edge_start});
         trimmed = true;
@@ -268,10 +302,10 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   now_ = problem.start_time;
   const double margin = checker_->params().margin;
   const bool new_goal = tree_.empty() || goal_.x != problem.goal.x || goal_.y != problem.goal.y;
-  // A tree that kept growing through failed repairs is dropped for a new one: the cost of a
-  // replan stays bounded by that of a fresh plan.
-  const bool overgrown = tree_.size() / kMaxTreeSize > budget.iterations;
-  if (margin > tree_margin_ && !new_goal && !overgrown) {
+  // Repairs that keep failing may be stuck on a tree that no longer suits where the robot is:
+  // now and then, grow a new one.
+  const bool stale = failures_ >= kRebuildAfterFailures;
+  if (margin > tree_margin_ && !new_goal && !stale) {
     // The full margin is back after a tight spot: what grew without it goes (static checks are
     // cheap next to growing a new tree).
     const std::vector<int> invalid = checks().staticallyCollidingEdges();
@@ -279,7 +313,8 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
     trim(invalid);
     tree_margin_ = margin;
   }
-  if (new_goal || overgrown) {
+  if (new_goal || stale) {
+    failures_ = 0;
     tree_.setTiming(checker_->params().timing);
     tree_.addRoot(Pose2{problem.goal.x, problem.goal.y, 0.0});
     goal_ = problem.goal;
@@ -298,10 +333,21 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   report_.invalidated += static_cast<int>(invalid.size());
   trim(invalid);
   const bool repairing = !report_.rebuilt;
-  if (repairing && connect()) return PlannerStatus::kSolved;
+  if (repairing && connect()) return solved();
 
+  // A first plan grows for the whole budget. A repair grows a share of it per call: while the
+  // robot is boxed in no path exists whatever the effort, and the tree keeps what grew for the next
+  // call. A tree grown large through failed repairs loses its leaves farthest from the robot, so
+  // that the cost of a call stays bounded and there is room to grow where the robot is.
+  long samples = budget.iterations;
+  if (repairing) {
+    samples = std::max(1L, static_cast<long>(kRepairShare * budget.iterations));
+    if (tree_.size() / kMaxTreeSize >= budget.iterations) {
+      pruneLeaves(static_cast<int>(kMaxTreeSize * budget.iterations - samples));
+    }
+  }
   const auto begin = std::chrono::steady_clock::now();
-  for (long i = 0; i < budget.iterations; ++i) {
+  for (long i = 0; i < samples; ++i) {
     if (std::isfinite(budget.seconds) &&
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
             budget.seconds) {
@@ -311,10 +357,17 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
     const int added = grow(repairing);
     if (repairing && added >= 0 &&
         planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius && connect(added)) {
-      return PlannerStatus::kSolved;
+      return solved();
     }
   }
-  return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+  if (connect()) return solved();
+  ++failures_;
+  return PlannerStatus::kNoSolutionYet;
+}
+
+PlannerStatus DynamicRrt::solved() {
+  failures_ = 0;
+  return PlannerStatus::kSolved;
 }
 
 }  // namespace rrt_replanner

@@ -38,6 +38,8 @@ Replanner::Replanner(const World& world, const Footprint& robot, const Replanner
       follower_(params.follower),
       planner_(makeReplanningPlanner(params.algorithm, params.planning, params.horizon, rng)) {
   params_.planning.validate();
+  // Paths are checked as the follower drives them: at its cruise speed.
+  params_.checker.timing.linear_speed = params_.follower.max_linear;
 }
 
 void Replanner::setGoal(const Point2& goal) {
@@ -74,14 +76,19 @@ bool Replanner::plan(const Pose2& pose, const double now) {
   PlannerStatus status = PlannerStatus::kStartInCollision;
   for (const Caution caution : {Caution::kFull, Caution::kNoMargin, Caution::kTight}) {
     path_caution_ = caution;
-    status = planner_->replan(problem, checkerWithPredictions(caution), budget);
-    if (status != PlannerStatus::kStartInCollision) break;
+    const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(caution);
+    status = planner_->replan(problem, checker, budget);
+    if (status == PlannerStatus::kStartInCollision) continue;
+    // Free where it stands but wedged against a block by its own margin (it cannot turn on the
+    // spot either way): it may leave with less caution.
+    const bool wedged =
+        status == PlannerStatus::kNoSolutionYet && caution == Caution::kFull &&
+        checker->checkStaticEdge(pose, Pose2{pose.x, pose.y, pose.yaw + M_PI}).collides &&
+        checker->checkStaticEdge(pose, Pose2{pose.x, pose.y, pose.yaw - M_PI}).collides;
+    if (!wedged) break;
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-  fprintf(stderr, "plan t=%.2f caution=%d status=%s ms=%.3f nodes=%d reason=%s\n", now,
-          (int)path_caution_, toString(status), ms, planner_->tree() ? planner_->tree()->size() : 0,
-          stats_.last_reason.c_str());
   if (status == PlannerStatus::kSolved || status == PlannerStatus::kNoSolutionYet) {
     if (plans_++ == 0) {
       stats_.first_plan_ms = ms;

@@ -18,7 +18,8 @@
 // robot keeps reusing stays a good one; repairs use Karaman & Frazzoli's shrinking radius (a tree
 // that lives long gets dense: the report's fixed 5 m would make every sample meet hundreds of
 // neighbours). The first plan grows for the whole budget with the report's fixed radius, as the
-// Modified RRT* plans do; a repair stops as soon as the robot is reached.
+// Modified RRT* plans do; a repair stops as soon as the robot is reached, or after a share of the
+// budget (the tree keeps what grew: the next call goes on from there).
 #pragma once
 
 #include <memory>
@@ -88,20 +89,33 @@ class DynamicRrt : public ReplanningPlanner {
   // Probability of sampling near a waypoint of the previous path while repairing.
   static constexpr double kWaypointBias = 0.3;
   static constexpr double kWaypointSpread = 1.0;  // m, standard deviation around a waypoint
-  // A tree larger than this many times the iteration budget is grown anew.
+  // Samples of a repair, as a share of the iteration budget (the first plan draws all of it).
+  static constexpr double kRepairShare = 0.25;
+  // A repair prunes a tree of this many times the iteration budget (farthest leaves first).
   static constexpr long kMaxTreeSize = 2;
   // Connections tried per attempt (nearest in time to the goal first).
-  static constexpr int kConnectionCandidates = 8;
+  static constexpr int kConnectionCandidates = 16;
+  // Replans in a row without a path after which the tree is grown anew (1 s at 20 Hz).
+  static constexpr int kRebuildAfterFailures = 20;
+  // Directions of the short first moves tried when no node is reachable straight from the robot.
+  static constexpr int kBridgeDirections = 12;
 
  private:
   GoalTreeChecks checks() const;
+  PlannerStatus solved();  // a path was found: counts as the end of a run of failures
   void trim(const std::vector<int>& invalid);
+  // Removes leaves, farthest from the robot first, until the tree has `size` nodes or no leaves
+  // are left to remove in one pass.
+  void pruneLeaves(int size);
   // One sample: a node added (RRT* chooseParent and rewire), or -1.
   int grow(bool repairing);
   Point2 sampleTarget(bool repairing);
   // Connects the robot to the tree through the best free edge whose whole path is free over
-  // the horizon; trims tree edges that fail the exact check. `only`: try that node alone.
+  // the horizon, or through one short move first; trims tree edges that fail the exact check.
+  // `only`: try that node alone, straight from the robot.
   bool connect(int only = -1);
+  // The same from the end of `prefix` (the robot's pose first), reached at time t.
+  bool connectFrom(const std::vector<Pose2>& prefix, double t, int only);
 
   PlannerParams params_;
   double horizon_;
@@ -117,6 +131,7 @@ class DynamicRrt : public ReplanningPlanner {
   std::vector<Pose2> path_;
   std::vector<Pose2> waypoints_;  // of the last path found, for the sampling bias
   RepairReport report_;
+  int failures_{0};        // replans in a row without a path
   std::vector<int> near_;  // scratch
 };
 
