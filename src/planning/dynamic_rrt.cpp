@@ -107,7 +107,6 @@ DynamicRrt::DynamicRrt(const PlannerParams& params, const double horizon, std::m
 }
 
 void DynamicRrt::reset() {
-  failures_ = 0;
   tree_.clear();
   path_.clear();
   waypoints_.clear();
@@ -214,8 +213,9 @@ int DynamicRrt::grow(const bool repairing) {
 }
 
 bool DynamicRrt::connect(const int only) {
-  if (connectFrom({robot_}, now_, only)) return true;
-  if (only >= 0) return false;
+  bool any_edge_free = false;
+  if (connectFrom({robot_}, now_, only, kConnectionCandidates, any_edge_free)) return true;
+  if (only >= 0 || any_edge_free) return false;
   // No tree node is reachable straight from the robot (turning on the spot next to a block, say):
   // try one short first move in each direction, the robot's heading first, then the tree.
   for (const double fraction : {1.0, 0.5}) {
@@ -225,13 +225,18 @@ bool DynamicRrt::connect(const int only) {
       const double d = fraction * params_.step_length;
       const Pose2 via{robot_.x + d * std::cos(yaw), robot_.y + d * std::sin(yaw), yaw};
       if (checker_->checkEdge(robot_, via, now_).collides) continue;
-      if (connectFrom({robot_, via}, now_ + checker_->edgeDuration(robot_, via), -1)) return true;
+      bool unused = false;
+      if (connectFrom({robot_, via}, now_ + checker_->edgeDuration(robot_, via), -1,
+                      kBridgeCandidates, unused)) {
+        return true;
+      }
     }
   }
   return false;
 }
 
-bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, const int only) {
+bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, const int only,
+                             const size_t max_candidates, bool& any_edge_free) {
   const Pose2& from = prefix.back();
   // Connections may trim the tree, which renumbers it: start over after each trim, a bounded
   // number of times (each trim removes at least one node).
@@ -250,13 +255,14 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, c
       if (near_.empty()) near_.push_back(tree_.nearest(Point2{from.x, from.y}));
       for (const int n : near_) consider(n);
       std::sort(candidates.begin(), candidates.end());
-      if (candidates.size() > kConnectionCandidates) candidates.resize(kConnectionCandidates);
+      if (candidates.size() > max_candidates) candidates.resize(max_candidates);
     }
     bool trimmed = false;
     for (const auto& [time, s] : candidates) {
       ++report_.connections;
       const Pose2 to = check.driveTarget(s, heading(from, tree_.node(s).pose));
       if (planarDistance(from, to) > 1e-9 && checker_->checkEdge(from, to, t).collides) continue;
+      any_edge_free = true;
       // The robot's path: the prefix, then up the tree from s to the root.
       std::vector<int> nodes;
       for (int n = s; n >= 0; n = tree_.node(n).parent) nodes.push_back(n);
@@ -302,10 +308,7 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   now_ = problem.start_time;
   const double margin = checker_->params().margin;
   const bool new_goal = tree_.empty() || goal_.x != problem.goal.x || goal_.y != problem.goal.y;
-  // Repairs that keep failing may be stuck on a tree that no longer suits where the robot is:
-  // now and then, grow a new one.
-  const bool stale = failures_ >= kRebuildAfterFailures;
-  if (margin > tree_margin_ && !new_goal && !stale) {
+  if (margin > tree_margin_ && !new_goal) {
     // The full margin is back after a tight spot: what grew without it goes (static checks are
     // cheap next to growing a new tree).
     const std::vector<int> invalid = checks().staticallyCollidingEdges();
@@ -313,8 +316,7 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
     trim(invalid);
     tree_margin_ = margin;
   }
-  if (new_goal || stale) {
-    failures_ = 0;
+  if (new_goal) {
     tree_.setTiming(checker_->params().timing);
     tree_.addRoot(Pose2{problem.goal.x, problem.goal.y, 0.0});
     goal_ = problem.goal;
@@ -333,7 +335,7 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   report_.invalidated += static_cast<int>(invalid.size());
   trim(invalid);
   const bool repairing = !report_.rebuilt;
-  if (repairing && connect()) return solved();
+  if (repairing && connect()) return PlannerStatus::kSolved;
 
   // A first plan grows for the whole budget. A repair grows a share of it per call: while the
   // robot is boxed in no path exists whatever the effort, and the tree keeps what grew for the next
@@ -357,17 +359,10 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
     const int added = grow(repairing);
     if (repairing && added >= 0 &&
         planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius && connect(added)) {
-      return solved();
+      return PlannerStatus::kSolved;
     }
   }
-  if (connect()) return solved();
-  ++failures_;
-  return PlannerStatus::kNoSolutionYet;
-}
-
-PlannerStatus DynamicRrt::solved() {
-  failures_ = 0;
-  return PlannerStatus::kSolved;
+  return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
 }
 
 }  // namespace rrt_replanner

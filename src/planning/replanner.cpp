@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "rrt_replanner/planning/optimum.h"
 #include "rrt_replanner/planning/path_check.h"
@@ -149,6 +150,17 @@ bool Replanner::escape(const Pose2& pose, const double now) {
   return false;
 }
 
+double Replanner::speedScale(const Pose2& pose, const double now) const {
+  double closest = std::numeric_limits<double>::infinity();
+  for (const MovingObstacleModel& prediction : tracker_.predictions()) {
+    const Pose2 at = prediction.trajectory->pose(now);
+    closest = std::min(closest, norm(at.x - pose.x, at.y - pose.y));
+  }
+  const double f =
+      (closest - params_.slow_closest) / (params_.slow_distance - params_.slow_closest);
+  return std::clamp(params_.slow_scale + (1.0 - params_.slow_scale) * f, params_.slow_scale, 1.0);
+}
+
 FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   FollowerCommand stop;
   if (!has_goal_ || state_ == ReplannerState::kFailed) return stop;
@@ -177,7 +189,7 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
     }
   }
   state_ = ReplannerState::kFollowing;
-  FollowerCommand command = follower_.update(pose);
+  FollowerCommand command = follower_.update(pose, speedScale(pose, now));
   if (command.reached) {
     // The path ends in the goal region but the robot is not there yet: plan the last bit.
     follower_.setPath({});

@@ -94,15 +94,13 @@ class DynamicRrt : public ReplanningPlanner {
   // A repair prunes a tree of this many times the iteration budget (farthest leaves first).
   static constexpr long kMaxTreeSize = 2;
   // Connections tried per attempt (nearest in time to the goal first).
-  static constexpr int kConnectionCandidates = 16;
-  // Replans in a row without a path after which the tree is grown anew (1 s at 20 Hz).
-  static constexpr int kRebuildAfterFailures = 20;
+  static constexpr size_t kConnectionCandidates = 16;
+  static constexpr size_t kBridgeCandidates = 4;  // from the end of each short first move
   // Directions of the short first moves tried when no node is reachable straight from the robot.
   static constexpr int kBridgeDirections = 12;
 
  private:
   GoalTreeChecks checks() const;
-  PlannerStatus solved();  // a path was found: counts as the end of a run of failures
   void trim(const std::vector<int>& invalid);
   // Removes leaves, farthest from the robot first, until the tree has `size` nodes or no leaves
   // are left to remove in one pass.
@@ -111,11 +109,13 @@ class DynamicRrt : public ReplanningPlanner {
   int grow(bool repairing);
   Point2 sampleTarget(bool repairing);
   // Connects the robot to the tree through the best free edge whose whole path is free over
-  // the horizon, or through one short move first; trims tree edges that fail the exact check.
-  // `only`: try that node alone, straight from the robot.
+  // the horizon, or, when no edge from the robot is free, through one short move first; trims
+  // tree edges that fail the exact check. `only`: try that node alone, straight from the robot.
   bool connect(int only = -1);
-  // The same from the end of `prefix` (the robot's pose first), reached at time t.
-  bool connectFrom(const std::vector<Pose2>& prefix, double t, int only);
+  // The same from the end of `prefix` (the robot's pose first), reached at time t, trying at
+  // most `max_candidates` nodes; any_edge_free: whether some edge from there was free.
+  bool connectFrom(const std::vector<Pose2>& prefix, double t, int only, size_t max_candidates,
+                   bool& any_edge_free);
 
   PlannerParams params_;
   double horizon_;
@@ -131,7 +131,6 @@ class DynamicRrt : public ReplanningPlanner {
   std::vector<Pose2> path_;
   std::vector<Pose2> waypoints_;  // of the last path found, for the sampling bias
   RepairReport report_;
-  int failures_{0};        // replans in a row without a path
   std::vector<int> near_;  // scratch
 };
 

@@ -27,7 +27,12 @@ struct ReplannerParams {
   CheckerParams checker;
   TrackerParams tracker;
   FollowerParams follower;
-  double horizon{8.0};         // s of the remaining path checked against predictions
+  double horizon{8.0};  // s of the remaining path checked against predictions
+  // A tracked obstacle closer than slow_distance (centre to centre) slows the robot, linearly
+  // down to slow_scale of its speed at slow_closest.
+  double slow_distance{2.5};  // m
+  double slow_closest{1.2};   // m
+  double slow_scale{0.4};
   double goal_tolerance{0.5};  // m: reached
   // When no plan is found and something will reach the standing robot within escape_trigger
   // seconds: move to a close pose where it can wait escape_wait seconds safely (sampled within
@@ -82,6 +87,8 @@ class Replanner {
   std::string unsafe(const MotionChecker& checker, const Pose2& pose, double now) const;
   // Plans from `pose` at `now`, with less caution while the start itself is in collision.
   bool plan(const Pose2& pose, double now);
+  // The follower's speed scale near tracked obstacles at time `now`.
+  double speedScale(const Pose2& pose, double now) const;
   // The escape above; false when the robot may stand still or nowhere is safe.
   bool escape(const Pose2& pose, double now);
 
