@@ -90,7 +90,7 @@ class DynamicRrt : public ReplanningPlanner {
   static constexpr double kWaypointBias = 0.3;
   static constexpr double kWaypointSpread = 1.0;  // m, standard deviation around a waypoint
   // Samples of a repair, as a share of the iteration budget (the first plan draws all of it).
-  static constexpr double kRepairShare = 0.25;
+  static constexpr double kRepairShare = 0.1;
   // A repair prunes a tree of this many times the iteration budget (farthest leaves first).
   static constexpr long kMaxTreeSize = 2;
   // Connections tried per attempt (nearest in time to the goal first).
