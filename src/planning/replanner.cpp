@@ -150,6 +150,21 @@ bool Replanner::escape(const Pose2& pose, const double now) {
   return false;
 }
 
+FollowerCommand Replanner::unstick(const Pose2& pose, const double now) {
+  FollowerCommand command;
+  if (state_ == ReplannerState::kFailed) return command;
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(Caution::kTight);
+  if (!checker->checkStaticPose(pose).collides) return command;  // not touching a block: wait
+  for (const double d : {-params_.unstick_distance, params_.unstick_distance}) {
+    const Pose2 to{pose.x + d * std::cos(pose.yaw), pose.y + d * std::sin(pose.yaw), pose.yaw};
+    if (checker->checkPose(to, now + std::abs(d) / params_.unstick_speed).collides) continue;
+    command.linear = std::copysign(params_.unstick_speed, d);
+    stats_.last_reason = "unstick";
+    return command;
+  }
+  return command;
+}
+
 double Replanner::speedScale(const Pose2& pose, const double now) const {
   double closest = std::numeric_limits<double>::infinity();
   for (const MovingObstacleModel& prediction : tracker_.predictions()) {
@@ -172,7 +187,7 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   if (follower_.path().empty()) {
     state_ = plans_ == 0 ? ReplannerState::kPlanning : ReplannerState::kReplanning;
     if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
-      return stop;  // try again next cycle (unless failed for good)
+      return unstick(pose, now);  // else stop, and try again next cycle (unless failed for good)
     }
   } else {
     std::string reason = unsafe(*checkerWithPredictions(path_caution_), pose, now);
@@ -184,7 +199,7 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
       if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
-        return stop;
+        return unstick(pose, now);
       }
     }
   }

@@ -33,7 +33,11 @@ struct ReplannerParams {
   double slow_distance{2.5};  // m
   double slow_closest{1.2};   // m
   double slow_scale{0.4};
-  double goal_tolerance{0.5};  // m: reached
+  // A robot whose footprint touches a block cannot plan from where it stands: it backs straight
+  // off (or drives straight on) this far, at this speed, when the pose there is free.
+  double unstick_distance{0.3};  // m
+  double unstick_speed{0.2};     // m/s
+  double goal_tolerance{0.5};    // m: reached
   // When no plan is found and something will reach the standing robot within escape_trigger
   // seconds: move to a close pose where it can wait escape_wait seconds safely (sampled within
   // escape_radius, nearest the goal first).
@@ -87,6 +91,8 @@ class Replanner {
   std::string unsafe(const MotionChecker& checker, const Pose2& pose, double now) const;
   // Plans from `pose` at `now`, with less caution while the start itself is in collision.
   bool plan(const Pose2& pose, double now);
+  // The command that gets a robot touching a block free (a stop when there is none).
+  FollowerCommand unstick(const Pose2& pose, double now);
   // The follower's speed scale near tracked obstacles at time `now`.
   double speedScale(const Pose2& pose, double now) const;
   // The escape above; false when the robot may stand still or nowhere is safe.
