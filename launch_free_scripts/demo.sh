@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The README's main command. Until the planner node exists (issue 6) it sets up the package and
 # shows the cores at work on the report's world (worlds/report.yaml, two moving Huskies): swept
-# checks through `experiment check`, then a whole closed-loop episode (ODE simulator, laser
-# perception, Modified RRT* replanning, path following) through `experiment episode`. Each line
-# on stdout is one JSON answer; what it is goes to stderr.
+# checks through `experiment check`, then whole closed-loop episodes (ODE simulator, laser
+# perception, Dynamic RRT and Modified RRT* replanning, path following) through `experiment
+# episode`. Each line on stdout is one JSON answer; what it is goes to stderr.
 #   launch_free_scripts/demo.sh [--world FILE]
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -39,5 +39,8 @@ for _ in range(10000):
 json.dump({"cases": cases}, open(sys.argv[1], "w"))
 PY
 rosrun rrt_replanner experiment check --world "$WORLD" --cases "$CASES" | tail -n 1
-say "a closed-loop episode: the simulated Husky drives to the goal among the two others"
-rosrun rrt_replanner experiment episode --world "$WORLD" --seed 0 --latency zero
+say "closed-loop episodes: the simulated Husky drives to the goal among the two others,"
+say "replanning with Dynamic RRT (repairs its goal-rooted tree), then with Modified RRT*"
+rosrun rrt_replanner experiment episode --world "$WORLD" --seed 0 --latency zero --algorithm drrt
+rosrun rrt_replanner experiment episode --world "$WORLD" --seed 0 --latency zero \
+  --algorithm modified_rrt_star
