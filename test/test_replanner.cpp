@@ -80,3 +80,48 @@ TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
   EXPECT_TRUE(escaped);
   EXPECT_EQ(collisions, 0) << "the Husky passed where the robot stood";
 }
+
+TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
+  // Informed RRT* ends its paths anywhere in the goal region, often at its rim: the follower must
+  // still bring the robot within the goal tolerance (it once stopped short and replanned forever).
+  const World world = parseWorld(
+      "format: 1\nname: t\narena: {size: [16.0, 16.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-5.0, 0.0, 0.0], goal: [5.0, 1.0, 0.0]}\n"
+      "blocks:\n  - {name: b, center: [0.0, 0.5], size: [1.0, 3.0], height: 1.0}\n",
+      "t.yaml");
+  for (const std::string& algorithm : replanningPlannerNames()) {
+    SCOPED_TRACE(algorithm);
+    Simulation sim(world, SimParams{});
+    std::mt19937_64 rng(2);
+    ReplannerParams params;
+    params.algorithm = algorithm;
+    Replanner replanner(world, world.robot.footprint, params, rng);
+    replanner.setGoal(Point2{5.0, 1.0});
+    bool reached = false;
+    while (sim.time() < 40.0 && !reached) {
+      replanner.onScan(scanOf(sim));
+      const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+      reached = command.reached;
+      sim.command(command.linear, command.angular);
+      sim.advance(0.05);
+    }
+    EXPECT_TRUE(reached) << "at " << sim.robotPose().x << ", " << sim.robotPose().y;
+    EXPECT_LE(std::hypot(sim.robotPose().x - 5.0, sim.robotPose().y - 1.0), params.goal_tolerance);
+
+    // A goal inside the block: failed, with the reason, and the robot told to stand still.
+    replanner.setGoal(Point2{0.0, 0.5});
+    const FollowerCommand stop = replanner.control(sim.robotPose(), sim.time());
+    EXPECT_EQ(replanner.state(), ReplannerState::kFailed);
+    EXPECT_EQ(replanner.stats().last_reason, "plan: goal_in_collision");
+    EXPECT_EQ(stop.linear, 0.0);
+    EXPECT_EQ(stop.angular, 0.0);
+    // A new, good goal is taken.
+    replanner.setGoal(Point2{-5.0, 0.0});
+    replanner.control(sim.robotPose(), sim.time());
+    EXPECT_NE(replanner.state(), ReplannerState::kFailed);
+  }
+  ReplannerParams tight;
+  tight.goal_tolerance = 0.05;
+  std::mt19937_64 rng(1);
+  EXPECT_THROW(Replanner(world, world.robot.footprint, tight, rng), std::invalid_argument);
+}

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "rrt_replanner/planning/optimum.h"
 #include "rrt_replanner/planning/path_check.h"
@@ -36,11 +37,25 @@ Replanner::Replanner(const World& world, const Footprint& robot, const Replanner
       scene_(std::make_shared<const StaticScene>(world)),
       robot_(robot),
       tracker_(world, params.tracker),
-      follower_(params.follower),
-      planner_(makeReplanningPlanner(params.algorithm, params.planning, params.horizon, rng)) {
-  params_.planning.validate();
+      follower_(params.follower) {
   // Paths are checked as the follower drives them: at its cruise speed.
   params_.checker.timing.linear_speed = params_.follower.max_linear;
+  // Arrival is the robot within goal_tolerance of the goal, decided here. The follower only stops
+  // at the end of a path, which may end anywhere in the planner's goal region: with a tolerance
+  // as wide as the goal's, a path ending that close to the robot would be "reached" before it
+  // was driven, and the robot would stop short of the goal.
+  // Paths end inside a goal region smaller by as much, so that the end of a path driven is
+  // arrival.
+  if (!(params_.goal_tolerance > kPathEndTolerance)) {
+    throw std::invalid_argument("goal_tolerance must be larger than " +
+                                std::to_string(kPathEndTolerance) + " m");
+  }
+  params_.follower.goal_tolerance = std::min(params_.follower.goal_tolerance, kPathEndTolerance);
+  params_.planning.goal_tolerance =
+      std::min(params_.planning.goal_tolerance, params_.goal_tolerance - kPathEndTolerance);
+  follower_ = PathFollower(params_.follower);
+  params_.planning.validate();
+  planner_ = makeReplanningPlanner(params_.algorithm, params_.planning, params_.horizon, rng_);
 }
 
 void Replanner::setGoal(const Point2& goal) {

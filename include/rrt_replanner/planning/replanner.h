@@ -70,6 +70,8 @@ enum class Caution {
 
 class Replanner {
  public:
+  static constexpr double kPathEndTolerance = 0.1;  // m: where the follower stops on a path
+
   // `rng` is the caller's and must outlive the replanner.
   Replanner(const World& world, const Footprint& robot, const ReplannerParams& params,
             std::mt19937_64& rng);
