@@ -10,10 +10,10 @@ endif()
 # ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
   roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros message_generation)
+  tf2 tf2_ros tf2_geometry_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
-add_message_files(FILES Collision.msg ObstacleStates.msg)
+add_message_files(FILES Collision.msg ObstacleStates.msg PlanningStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.
@@ -107,6 +107,12 @@ target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
 
+add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_messages.cpp)
+target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
+add_dependencies(planner_node ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(planner_node rrt_replanner_planning rrt_replanner_collision
+  rrt_replanner_world ${catkin_LIBRARIES})
+
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
   src/experiment/main.cpp
@@ -135,7 +141,7 @@ target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${P
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
 install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-  rrt_replanner_sim sim_node experiment
+  rrt_replanner_sim sim_node planner_node experiment
   check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -34,6 +34,7 @@
   <depend>visualization_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
 
   <test_depend>gtest</test_depend>

@@ -1,46 +1,66 @@
 #!/usr/bin/env bash
-# The README's main command. Until the planner node exists (issue 6) it sets up the package and
-# shows the cores at work on the report's world (worlds/report.yaml, two moving Huskies): swept
-# checks through `experiment check`, then whole closed-loop episodes (ODE simulator, laser
-# perception, Dynamic RRT and Modified RRT* replanning, path following) through `experiment
-# episode`. Each line on stdout is one JSON answer; what it is goes to stderr.
-#   launch_free_scripts/demo.sh [--world FILE]
+# The README's main command: the closed loop over ROS. Sets up the package if needed, starts a
+# roscore on a free port, sim_node (the ODE Husky simulator) with robot_state_publisher, and
+# planner_node, and drives the Husky from the world's start to its goal among the moving Huskies.
+# Progress goes to stderr; at the end one JSON line (like `experiment episode`'s) goes to stdout,
+# every process started here is stopped, and the exit status is 0 when the goal was reached with
+# no collision. Ctrl-C stops everything too, and leaves a readable bag.
+#   launch_free_scripts/demo.sh [--world FILE] [--algorithm drrt|modified_rrt_star|rrt_star|rrt]
+#       [--iterations N] [--seed S] [--time-limit SIM_S] [--speed FACTOR] [--rviz] [--bag FILE]
+# --speed: sim time per wall second (12 headless; 1 with --rviz, so that you can watch).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
+ALGORITHM=drrt
+ITERATIONS=1000
+SEED=0
+TIME_LIMIT=300
+SPEED=""
+RVIZ=0
+BAG=""
 while [ $# -gt 0 ]; do
   case "$1" in
-    --world) WORLD="$2"; shift 2 ;;
-    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+    --world) WORLD="$(realpath "$2")"; shift 2 ;;
+    --algorithm) ALGORITHM="$2"; shift 2 ;;
+    --iterations) ITERATIONS="$2"; shift 2 ;;
+    --seed) SEED="$2"; shift 2 ;;
+    --time-limit) TIME_LIMIT="$2"; shift 2 ;;
+    --speed) SPEED="$2"; shift 2 ;;
+    --rviz) RVIZ=1; shift ;;
+    --bag) BAG="$(realpath -m "$2")"; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "demo.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
+[ -f "$WORLD" ] || { echo "demo.sh: no world file '$WORLD'" >&2; exit 2; }
+[ -n "$SPEED" ] || { [ "$RVIZ" -eq 1 ] && SPEED=1 || SPEED=12; }
 
 # shellcheck source=env.sh
 source "$REPO/launch_free_scripts/env.sh"
+RRT_SCRIPT=demo
+# shellcheck source=ros_lib.sh
+source "$REPO/launch_free_scripts/ros_lib.sh"
+trap 'rrt_cleanup' EXIT
+trap 'rrt_say "interrupted: stopping"; exit 130' INT TERM
 
-say() { echo "[demo] $*" >&2; }
-say "world: $WORLD"
-say "the straight line from the report's start to its goal (blocked by block_1):"
-rosrun rrt_replanner experiment check --world "$WORLD" --from -12,12,0 --to 12,12,0
-say "waiting 10 s at (0, 3) on husky_obs_1's path (it drives into the robot):"
-rosrun rrt_replanner experiment check --world "$WORLD" --from 0,3,0 --to 0,3,0 --t0 0 --t1 10
-say "a free 1 m edge near the start:"
-rosrun rrt_replanner experiment check --world "$WORLD" --from -12,12,0 --to -11,12,0
-say "a batch of 10000 random 1 m edges (summary line only):"
-CASES="$REPO/build/demo_cases.json"
-/usr/bin/python3 - "$CASES" <<'PY'
-import json, math, random, sys
-rng = random.Random(1)
-cases = []
-for _ in range(10000):
-    x, y, yaw, d = rng.uniform(-15, 15), rng.uniform(-15, 15), rng.uniform(-math.pi, math.pi), rng.uniform(-math.pi, math.pi)
-    cases.append({"from": [x, y, yaw], "to": [x + math.cos(d), y + math.sin(d), d], "t0": rng.uniform(0, 60)})
-json.dump({"cases": cases}, open(sys.argv[1], "w"))
-PY
-rosrun rrt_replanner experiment check --world "$WORLD" --cases "$CASES" | tail -n 1
-say "closed-loop episodes: the simulated Husky drives to the goal among the two others,"
-say "replanning with Dynamic RRT (repairs its goal-rooted tree), then with Modified RRT*"
-rosrun rrt_replanner experiment episode --world "$WORLD" --seed 0 --latency zero --algorithm drrt
-rosrun rrt_replanner experiment episode --world "$WORLD" --seed 0 --latency zero \
-  --algorithm modified_rrt_star
+rrt_say "world $WORLD, algorithm $ALGORITHM, $ITERATIONS iterations, seed $SEED, speed ${SPEED}x"
+rrt_start_master
+# The simulation starts paused; the monitor starts it once the planner is up.
+rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:=true
+rrt_start_planner "$WORLD" _algorithm:="$ALGORITHM" _iterations:="$ITERATIONS" _seed:="$SEED" \
+  _use_world_goal:=true
+if [ -n "$BAG" ]; then
+  rrt_start_bag "$BAG"
+  rrt_say "recording to $BAG"
+fi
+if [ "$RVIZ" -eq 1 ]; then
+  rosrun rviz rviz -d "$REPO/rviz/rrt_replanner.rviz" >"$RRT_LOG_DIR/rviz.log" 2>&1 &
+  RRT_STARTED_PIDS+=($!)
+fi
+status=0
+"$REPO/launch_free_scripts/monitor.py" --time-limit "$TIME_LIMIT" ${BAG:+--bag} || status=$?
+if [ "$status" -eq 2 ]; then
+  rrt_say "the nodes did not come up; their logs:"
+  tail -n 5 "$RRT_LOG_DIR"/*.log >&2 || true
+fi
+exit "$status"

@@ -22,6 +22,7 @@ DEBIAN_PACKAGES=(
   libode-dev libfcl-dev liburdfdom-dev liburdf-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
   libompl-dev libcairo2-dev pkg-config
   colcon python3-colcon-ros python3-colcon-cmake
+  rviz xvfb imagemagick python3-matplotlib python3-rospy python3-yaml
   cmake g++ make
 )
 

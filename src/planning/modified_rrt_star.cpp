@@ -2,14 +2,10 @@
 
 namespace rrt_replanner {
 
-ModifiedRrtStar::ModifiedRrtStar(std::string inner, const PlannerParams& params,
-                                 std::mt19937_64& rng)
-    : inner_(std::move(inner)), params_(params), rng_(rng) {
+ModifiedRrtStar::ModifiedRrtStar(std::string name, std::string inner,
+                                 const PlannerParams& params, std::mt19937_64& rng)
+    : name_(std::move(name)), inner_(std::move(inner)), params_(params), rng_(rng) {
   params_.validate();
-}
-
-std::string ModifiedRrtStar::name() const {
-  return inner_ == "rrt_star" ? "modified_rrt_star" : "modified_" + inner_;
 }
 
 void ModifiedRrtStar::reset() {

@@ -8,18 +8,21 @@
 namespace rrt_replanner {
 
 std::vector<std::string> replanningPlannerNames() {
-  return {"modified_rrt_star", "modified_informed_rrt_star", "drrt"};
+  return {"rrt", "rrt_star", "modified_rrt_star", "modified_informed_rrt_star", "drrt"};
 }
 
 std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algorithm,
                                                          const PlannerParams& params,
                                                          const double horizon,
                                                          std::mt19937_64& rng) {
-  if (algorithm == "modified_rrt_star") {
-    return std::make_unique<ModifiedRrtStar>("rrt_star", params, rng);
+  // "rrt_star" and "modified_rrt_star" are one algorithm: the report's name for RRT* planned
+  // again from scratch, and the name a user of the static planners expects.
+  if (algorithm == "rrt" || algorithm == "rrt_star" || algorithm == "modified_rrt_star") {
+    const std::string inner = algorithm == "rrt" ? "rrt" : "rrt_star";
+    return std::make_unique<ModifiedRrtStar>(algorithm, inner, params, rng);
   }
   if (algorithm == "modified_informed_rrt_star") {
-    return std::make_unique<ModifiedRrtStar>("informed_rrt_star", params, rng);
+    return std::make_unique<ModifiedRrtStar>(algorithm, "informed_rrt_star", params, rng);
   }
   if (algorithm == "drrt") return std::make_unique<DynamicRrt>(params, horizon, rng);
   std::string known;

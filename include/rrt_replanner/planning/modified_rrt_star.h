@@ -1,6 +1,8 @@
 // The report's "Modified RRT*" (its Algorithms 3-4): whenever the path is no longer safe, discard
 // the tree and plan again from the robot's pose and time with a fresh static planner (RRT* or
-// informed RRT*) against the current predictions, for the whole iteration budget.
+// informed RRT*) against the current predictions, for the whole iteration budget. With RRT or
+// RRT* inside, it is also what a user who asks the node for "rrt" or "rrt_star" gets: the static
+// planner, planned again from scratch whenever its path is no longer safe.
 #pragma once
 
 #include <memory>
@@ -14,10 +16,12 @@ namespace rrt_replanner {
 
 class ModifiedRrtStar : public ReplanningPlanner {
  public:
-  // `inner`: the static planner each plan runs (makePlanner's names).
-  ModifiedRrtStar(std::string inner, const PlannerParams& params, std::mt19937_64& rng);
+  // `name`: what it is called (replanningPlannerNames); `inner`: the static planner each plan
+  // runs (makePlanner's names).
+  ModifiedRrtStar(std::string name, std::string inner, const PlannerParams& params,
+                  std::mt19937_64& rng);
 
-  std::string name() const override;
+  std::string name() const override { return name_; }
   void reset() override;
   PlannerStatus replan(const PlanningProblem& problem, std::shared_ptr<const MotionChecker> checker,
                        const Termination& budget) override;
@@ -25,6 +29,7 @@ class ModifiedRrtStar : public ReplanningPlanner {
   const Tree* tree() const override { return planner_ ? &planner_->tree() : nullptr; }
 
  private:
+  std::string name_;
   std::string inner_;
   PlannerParams params_;
   std::mt19937_64& rng_;

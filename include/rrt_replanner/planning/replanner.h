@@ -81,6 +81,8 @@ class Replanner {
   // The command for the robot at `pose` at time `now` (planning first if needed).
   FollowerCommand control(const Pose2& pose, double now);
 
+  bool hasGoal() const { return has_goal_; }
+  const Point2& goal() const { return goal_; }
   ReplannerState state() const { return state_; }
   const ReplannerStats& stats() const { return stats_; }
   const std::vector<Pose2>& path() const { return follower_.path(); }

@@ -41,8 +41,9 @@ std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algo
                                                          const PlannerParams& params,
                                                          double horizon, std::mt19937_64& rng);
 
-// "modified_rrt_star" (the report's), "modified_informed_rrt_star" (informed RRT* for each plan),
-// "drrt" (Dynamic RRT).
+// "rrt" (RRT planned again from scratch), "rrt_star" and "modified_rrt_star" (the same: the
+// report's Modified RRT*), "modified_informed_rrt_star" (informed RRT* for each plan), "drrt"
+// (Dynamic RRT).
 std::vector<std::string> replanningPlannerNames();
 
 }  // namespace rrt_replanner

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""Watches one closed-loop run over ROS and sums it up like `experiment episode`.
+
+Waits until planner_node and robot_state_publisher are up, unpauses sim_node (so the run starts at
+the same sim time for every machine and process start-up order), prints progress on stderr (sim
+time, distance to the goal, state, replans), and when the planner reports `reached` or `failed`,
+or the time limit passes, prints one JSON line on stdout and exits: 0 when the goal was reached
+with no message on /collisions, 1 otherwise, 2 when the nodes never came up.
+
+    monitor.py [--time-limit SIM_SECONDS] [--wall-limit SECONDS] [--progress SIM_SECONDS] [--bag]
+"""
+import argparse
+import json
+import math
+import sys
+import time
+
+import rospy
+import rosgraph
+from nav_msgs.msg import Odometry
+from std_srvs.srv import SetBool
+
+from rrt_replanner.msg import Collision, PlanningStatus
+
+
+def quantile(values, p):
+    """Linear interpolation between order statistics (experiment's statistics.cpp)."""
+    if not values:
+        return float("nan")
+    v = sorted(values)
+    h = (len(v) - 1) * p
+    lo = math.floor(h)
+    hi = min(lo + 1, len(v) - 1)
+    return v[lo] + (h - lo) * (v[hi] - v[lo])
+
+
+class Monitor:
+    def __init__(self):
+        self.status = None
+        self.collisions = []
+        self.replan_ms = []
+        self.replans_seen = 0
+        self.path_length = 0.0
+        self.last_xy = None
+        rospy.Subscriber("/planner/status", PlanningStatus, self.on_status, queue_size=100)
+        rospy.Subscriber("/collisions", Collision, self.on_collision, queue_size=100)
+        rospy.Subscriber("/ground_truth/odom", Odometry, self.on_truth, queue_size=100)
+
+    def on_status(self, msg):
+        # Every replan's wall time, once: the status carries the latest, and its count.
+        if msg.replans > self.replans_seen:
+            self.replan_ms.append(msg.last_replan_ms)
+            self.replans_seen = msg.replans
+        self.status = msg
+
+    def on_collision(self, msg):
+        self.collisions.append(msg)
+        rospy.logwarn("collision with %s at t = %.2f s", msg.obstacle, msg.header.stamp.to_sec())
+
+    def on_truth(self, msg):
+        xy = (msg.pose.pose.position.x, msg.pose.pose.position.y)
+        if self.last_xy is not None:
+            self.path_length += math.hypot(xy[0] - self.last_xy[0], xy[1] - self.last_xy[1])
+        self.last_xy = xy
+
+
+def finite(value):
+    """NaN and infinities are not JSON: null, as experiment's JSON writer writes them."""
+    return value if value is not None and math.isfinite(value) else None
+
+
+def published(topic):
+    try:
+        topics = rosgraph.Master("/monitor").getPublishedTopics("")
+    except Exception:  # the master is going away: not up
+        return False
+    return any(name == topic for name, _ in topics)
+
+
+def recording(topic):
+    """True when a rosbag recorder subscribes to `topic`."""
+    try:
+        _, subscribers, _ = rosgraph.Master("/monitor").getSystemState()
+    except Exception:
+        return False
+    return any(name == topic and any(n.startswith("/record") for n in nodes)
+               for name, nodes in subscribers)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--time-limit", type=float, default=300.0, help="sim seconds (300)")
+    parser.add_argument("--wall-limit", type=float, default=1800.0, help="wall seconds (1800)")
+    parser.add_argument("--progress", type=float, default=5.0, help="sim seconds between lines")
+    parser.add_argument("--bag", action="store_true", help="wait for rosbag record to subscribe")
+    args = parser.parse_args(rospy.myargv()[1:])
+
+    rospy.init_node("monitor", anonymous=True, disable_signals=False)
+    monitor = Monitor()
+    wall_begin = time.monotonic()
+    while not (published("/planner/status") and published("/tf_static") and
+               (not args.bag or recording("/planner/status"))):
+        if rospy.is_shutdown() or time.monotonic() - wall_begin > 60.0:
+            print("monitor: planner_node or robot_state_publisher (or rosbag) did not come up in 60 s",
+                  file=sys.stderr)
+            return 2
+        time.sleep(0.1)
+    try:
+        rospy.wait_for_service("/sim/pause", timeout=60.0)
+        rospy.ServiceProxy("/sim/pause", SetBool)(False)
+    except (rospy.ROSException, rospy.ServiceException) as error:
+        print("monitor: cannot unpause sim_node: %s" % error, file=sys.stderr)
+        return 2
+    start = rospy.get_time()
+    wall_start = time.monotonic()
+    next_progress = args.progress
+    while not rospy.is_shutdown():
+        elapsed = rospy.get_time() - start
+        s = monitor.status
+        if s is not None and s.state in ("reached", "failed"):
+            break
+        if elapsed >= args.time_limit or time.monotonic() - wall_start > args.wall_limit:
+            break
+        if elapsed >= next_progress:
+            next_progress += args.progress
+            if s is not None:
+                print("[progress] t = %6.1f s  %-10s distance to goal %5.2f m  replans %d  "
+                      "obstacles %d" % (elapsed, s.state, s.distance_to_goal, s.replans,
+                                        s.tracked_obstacles), file=sys.stderr)
+        time.sleep(0.02)
+    s = monitor.status
+    sim_time = (s.header.stamp.to_sec() if s is not None and s.state == "reached"
+                else rospy.get_time()) - start
+    wall_time = time.monotonic() - wall_start
+    reached = s is not None and s.state == "reached"
+    summary = {
+        "reached_goal": reached,
+        "collisions": len(monitor.collisions),
+        "sim_time_s": round(sim_time, 3),
+        "wall_time_s": round(wall_time, 3),
+        "real_time_factor": round(sim_time / wall_time, 2) if wall_time > 0 else None,
+        "path_length": round(monitor.path_length, 3),
+        "replans": s.replans if s is not None else 0,
+        "first_plan_ms": s.first_plan_ms if s is not None else None,
+        "replan_ms": {"median": finite(quantile(monitor.replan_ms, 0.5)),
+                      "p99": finite(quantile(monitor.replan_ms, 0.99)),
+                      "max": max(monitor.replan_ms) if monitor.replan_ms else None},
+        "algorithm": s.algorithm if s is not None else None,
+        "state": s.state if s is not None else None,
+        "last_replan_reason": s.reason if s is not None else "",
+    }
+    print(json.dumps(summary), flush=True)
+    return 0 if reached and not monitor.collisions else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

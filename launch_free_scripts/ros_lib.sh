@@ -1,0 +1,110 @@
+# Shared by the launch-free scripts (source me from bash): a master on a free port, the nodes of
+# the closed loop, rosbag, and a cleanup that stops every process the script started, and only
+# those, in the order that leaves a readable bag. Each start_* function records its PID.
+#   source "$REPO/launch_free_scripts/ros_lib.sh"   # after env.sh
+
+RRT_STARTED_PIDS=()        # started by this script, in start order
+RRT_BAG_PID=""
+RRT_LOG_DIR="${RRT_LOG_DIR:-$(mktemp -d /tmp/rrt_replanner.XXXXXX)}"
+export ROS_LOG_DIR="$RRT_LOG_DIR/ros"
+
+rrt_say() { echo "[${RRT_SCRIPT:-rrt_replanner}] $*" >&2; }
+
+# A TCP port nobody listens on (the kernel picks it).
+rrt_free_port() {
+  /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()'
+}
+
+# Starts roscore on a free port and points this shell at it; waits until it answers.
+rrt_start_master() {
+  local port
+  port="$(rrt_free_port)"
+  export ROS_MASTER_URI="http://127.0.0.1:$port"
+  export ROS_HOSTNAME=127.0.0.1
+  roscore -p "$port" >"$RRT_LOG_DIR/roscore.log" 2>&1 &
+  RRT_STARTED_PIDS+=($!)
+  local i
+  for i in $(seq 1 100); do
+    rosparam list >/dev/null 2>&1 && { rrt_say "roscore on port $port (logs: $RRT_LOG_DIR)"; return 0; }
+    kill -0 "${RRT_STARTED_PIDS[-1]}" 2>/dev/null || break
+    sleep 0.2
+  done
+  rrt_say "roscore did not start (log: $RRT_LOG_DIR/roscore.log)"
+  return 1
+}
+
+# True when a master answers at ROS_MASTER_URI.
+rrt_master_up() { rosparam list >/dev/null 2>&1; }
+
+# The world's robot URDF file (robot.urdf, relative to the package's urdf/ folder).
+rrt_robot_urdf() {
+  /usr/bin/python3 - "$1" "$REPO/urdf" <<'PY'
+import os, sys, yaml
+world = yaml.safe_load(open(sys.argv[1]))
+urdf = world["robot"]["urdf"]
+print(urdf if os.path.isabs(urdf) else os.path.join(sys.argv[2], urdf))
+PY
+}
+
+# sim_node and robot_state_publisher for WORLD; extra arguments are sim_node's private parameters
+# (_real_time_factor:=10 ...).
+rrt_start_sim() {
+  local world="$1"
+  shift
+  local urdf
+  urdf="$(rrt_robot_urdf "$world")" || { rrt_say "cannot read the robot of $world"; return 1; }
+  rosparam set /use_sim_time true
+  rosparam set --textfile "$urdf" /robot_description
+  rosrun rrt_replanner sim_node __name:=sim _world:="$world" "$@" \
+    >"$RRT_LOG_DIR/sim_node.log" 2>&1 &
+  RRT_STARTED_PIDS+=($!)
+  rosrun robot_state_publisher robot_state_publisher >"$RRT_LOG_DIR/robot_state_publisher.log" 2>&1 &
+  RRT_STARTED_PIDS+=($!)
+}
+
+# planner_node for WORLD; extra arguments are its private parameters (_algorithm:=drrt ...).
+rrt_start_planner() {
+  local world="$1"
+  shift
+  rosparam set /use_sim_time true
+  rosrun rrt_replanner planner_node __name:=planner _world:="$world" "$@" \
+    >"$RRT_LOG_DIR/planner_node.log" 2>&1 &
+  RRT_STARTED_PIDS+=($!)
+}
+
+# The topics of issue 6's recording list, into FILE.
+RRT_BAG_TOPICS=(/clock /tf /tf_static /odom /ground_truth/odom /scan /cmd_vel /plan
+  /planner/status /planner/obstacles /world/markers /collisions)
+rrt_start_bag() {
+  rosbag record -O "$1" "${RRT_BAG_TOPICS[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
+  RRT_BAG_PID=$!
+  RRT_STARTED_PIDS+=($!)
+}
+
+# Waits up to $2 s for process $1 to end; true if it did.
+rrt_wait_for_exit() {
+  local i
+  for i in $(seq 1 $(($2 * 10))); do
+    kill -0 "$1" 2>/dev/null || return 0
+    sleep 0.1
+  done
+  return 1
+}
+
+# Stops what this script started: the bag first (SIGINT lets rosbag close it), then the nodes
+# newest first, then the master; SIGKILL for any that ignores SIGINT for 10 s. Safe to call twice.
+rrt_cleanup() {
+  local pid i
+  if [ -n "$RRT_BAG_PID" ]; then
+    kill -INT "$RRT_BAG_PID" 2>/dev/null
+    rrt_wait_for_exit "$RRT_BAG_PID" 15 || kill -KILL "$RRT_BAG_PID" 2>/dev/null
+    RRT_BAG_PID=""
+  fi
+  for ((i = ${#RRT_STARTED_PIDS[@]} - 1; i >= 0; i--)); do
+    pid="${RRT_STARTED_PIDS[$i]}"
+    kill -INT "$pid" 2>/dev/null || continue
+    rrt_wait_for_exit "$pid" 10 || kill -KILL "$pid" 2>/dev/null
+  done
+  RRT_STARTED_PIDS=()
+  wait 2>/dev/null
+}

@@ -1,0 +1,41 @@
+// Translations between planner_node's ROS messages and the planning core's types: poses from tf
+// and odometry, laser scans into the tracker's LaserScanData, and the core's path, tree and
+// tracked obstacles into nav_msgs and rviz markers (frame map). No decisions here.
+#pragma once
+
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/Transform.h>
+#include <nav_msgs/Path.h>
+#include <sensor_msgs/LaserScan.h>
+#include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <vector>
+
+#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/planning/tree.h"
+#include "rrt_replanner/world/pose2.h"
+
+namespace rrt_replanner {
+
+// The planar part of a 3D pose (REP 103: yaw about z).
+Pose2 toPose2(const geometry_msgs::Pose& pose);
+Pose2 toPose2(const geometry_msgs::Transform& transform);
+// `a` then `b`: b expressed in a's parent frame.
+Pose2 compose(const Pose2& a, const Pose2& b);
+
+// `sensor`: the laser's pose in the map frame at the scan's stamp.
+LaserScanData toScanData(const sensor_msgs::LaserScan& scan, const Pose2& sensor);
+
+nav_msgs::Path toPathMsg(const std::vector<Pose2>& path, const ros::Time& stamp);
+
+// Every edge of the tree as a LINE_LIST (an empty list for no tree).
+visualization_msgs::Marker treeMarker(const Tree* tree, const ros::Time& stamp);
+
+// For every tracked obstacle: its predicted footprint now (the box the checker uses), its
+// velocity, and where the prediction takes it within `horizon` seconds from `now`.
+visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacleModel>& predictions,
+                                                double now, double horizon,
+                                                const ros::Time& stamp);
+
+}  // namespace rrt_replanner
