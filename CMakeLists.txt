@@ -10,7 +10,7 @@ endif()
 # ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
   roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs message_generation)
+  tf2 tf2_ros tf2_geometry_msgs message_filters message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Collision.msg ObstacleStates.msg PlanningStatus.msg)

@@ -35,6 +35,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>message_filters</depend>
   <exec_depend>robot_state_publisher</exec_depend>
 
   <test_depend>gtest</test_depend>

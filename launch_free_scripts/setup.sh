@@ -14,7 +14,7 @@ REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
 
 DEBIAN_PACKAGES=(
-  ros-base-dev catkin libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev python3-rostest
+  ros-base-dev catkin libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev libmessage-filters-dev python3-rostest
   librostest-dev python3-roslaunch ros-core rosbash libnav-msgs-dev libgeometry-msgs-dev
   libsensor-msgs-dev libvisualization-msgs-dev librosbag-dev python3-rosbag
   ros-message-generation ros-robot-state-publisher libstd-srvs-dev libros-rosgraph-msgs-dev

@@ -11,12 +11,14 @@
 // (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (0.8 m/s), max_angular
 // (1.5 rad/s), use_world_goal (false: wait for /move_base_simple/goal).
 #include <geometry_msgs/PoseStamped.h>
+#include <message_filters/subscriber.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rrt_replanner/PlanningStatus.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <algorithm>
@@ -74,14 +76,18 @@ class PlannerNode {
       : params_(params),
         rng_(seed),
         replanner_(world, world.robot.footprint, params, rng_),
-        tf_listener_(tf_buffer_) {
+        tf_listener_(tf_buffer_),
+        scan_(nh, "/scan", 5),
+        scan_filter_(scan_, tf_buffer_, "map", 10, nh) {
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("/cmd_vel", 10);
     plan_ = nh.advertise<nav_msgs::Path>("/plan", 1, true);
     tree_ = nh.advertise<visualization_msgs::Marker>("/planner/tree", 1, true);
     obstacles_ = nh.advertise<visualization_msgs::MarkerArray>("/planner/obstacles", 1);
     status_ = nh.advertise<rrt_replanner::PlanningStatus>("/planner/status", 10, true);
     odom_ = nh.subscribe("/odom", 10, &PlannerNode::onOdom, this);
-    scan_ = nh.subscribe("/scan", 5, &PlannerNode::onScan, this);
+    // A scan waits until tf knows the laser's pose at its stamp: the pose of the moment before
+    // or after would misplace walls, and walls misplaced become phantom obstacles.
+    scan_filter_.registerCallback(&PlannerNode::onScan, this);
     goal_ = nh.subscribe("/move_base_simple/goal", 5, &PlannerNode::onGoal, this);
     if (param(pnh, "use_world_goal", false)) {
       replanner_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
@@ -107,12 +113,9 @@ class PlannerNode {
       ROS_WARN_THROTTLE(5.0, "planner_node: ignored /scan with non-finite or zero angles");
       return;
     }
-    // The laser's pose in the map at the scan's time (the latest one if tf has none that old).
-    geometry_msgs::TransformStamped sensor;
+    geometry_msgs::TransformStamped sensor;  // the laser in the map at the scan's time
     try {
-      sensor = tf_buffer_.canTransform("map", msg->header.frame_id, msg->header.stamp)
-                   ? tf_buffer_.lookupTransform("map", msg->header.frame_id, msg->header.stamp)
-                   : tf_buffer_.lookupTransform("map", msg->header.frame_id, ros::Time(0));
+      sensor = tf_buffer_.lookupTransform("map", msg->header.frame_id, msg->header.stamp);
     } catch (const tf2::TransformException& error) {
       ROS_WARN_THROTTLE(5.0, "planner_node: no map -> %s for /scan yet: %s",
                         msg->header.frame_id.c_str(), error.what());
@@ -235,7 +238,9 @@ class PlannerNode {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher cmd_vel_, plan_, tree_, obstacles_, status_;
-  ros::Subscriber odom_, scan_, goal_;
+  ros::Subscriber odom_, goal_;
+  message_filters::Subscriber<sensor_msgs::LaserScan> scan_;
+  tf2_ros::MessageFilter<sensor_msgs::LaserScan> scan_filter_;
   ros::Timer control_;
   Pose2 odom_pose_;
   std::string odom_frame_;
