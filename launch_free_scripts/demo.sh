@@ -41,7 +41,7 @@ RRT_SCRIPT=demo
 # shellcheck source=ros_lib.sh
 source "$REPO/launch_free_scripts/ros_lib.sh"
 trap 'rrt_cleanup' EXIT
-trap 'rrt_say "interrupted: stopping"; exit 130' INT TERM
+trap 'rrt_say "interrupted: stopping"; exit 130' INT TERM HUP
 
 rrt_say "world $WORLD, algorithm $ALGORITHM, $ITERATIONS iterations, seed $SEED, speed ${SPEED}x"
 rrt_start_master
@@ -57,8 +57,13 @@ if [ "$RVIZ" -eq 1 ]; then
   rosrun rviz rviz -d "$REPO/rviz/rrt_replanner.rviz" >"$RRT_LOG_DIR/rviz.log" 2>&1 &
   RRT_STARTED_PIDS+=($!)
 fi
+# In the background, so that a signal reaches the traps at once (bash runs them only after a
+# foreground command ends).
+"$REPO/launch_free_scripts/monitor.py" --time-limit "$TIME_LIMIT" ${BAG:+--bag} &
+MONITOR=$!
+RRT_STARTED_PIDS+=($MONITOR)
 status=0
-"$REPO/launch_free_scripts/monitor.py" --time-limit "$TIME_LIMIT" ${BAG:+--bag} || status=$?
+wait "$MONITOR" || status=$?
 if [ "$status" -eq 2 ]; then
   rrt_say "the nodes did not come up; their logs:"
   tail -n 5 "$RRT_LOG_DIR"/*.log >&2 || true

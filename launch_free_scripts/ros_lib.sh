@@ -17,24 +17,40 @@ rrt_free_port() {
 
 # Starts roscore on a free port and points this shell at it; waits until it answers.
 rrt_start_master() {
-  local port
-  port="$(rrt_free_port)"
-  export ROS_MASTER_URI="http://127.0.0.1:$port"
+  export ROS_MASTER_URI="http://127.0.0.1:$(rrt_free_port)"
   export ROS_HOSTNAME=127.0.0.1
-  roscore -p "$port" >"$RRT_LOG_DIR/roscore.log" 2>&1 &
-  RRT_STARTED_PIDS+=($!)
-  local i
-  for i in $(seq 1 100); do
-    rosparam list >/dev/null 2>&1 && { rrt_say "roscore on port $port (logs: $RRT_LOG_DIR)"; return 0; }
-    kill -0 "${RRT_STARTED_PIDS[-1]}" 2>/dev/null || break
-    sleep 0.2
-  done
-  rrt_say "roscore did not start (log: $RRT_LOG_DIR/roscore.log)"
-  return 1
+  rrt_use_or_start_master
 }
 
 # True when a master answers at ROS_MASTER_URI.
 rrt_master_up() { rosparam list >/dev/null 2>&1; }
+
+# For scripts that share a master with others: the one at ROS_MASTER_URI (default
+# http://localhost:11311) if it answers, else a roscore started there.
+rrt_use_or_start_master() {
+  export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
+  if rrt_master_up; then
+    rrt_say "using the master at $ROS_MASTER_URI"
+    return 0
+  fi
+  local port="${ROS_MASTER_URI##*:}"
+  port="${port%%/*}"
+  roscore -p "$port" >"$RRT_LOG_DIR/roscore.log" 2>&1 &
+  RRT_STARTED_PIDS+=($!)
+  local i
+  for i in $(seq 1 100); do
+    rrt_master_up && { rrt_say "roscore at $ROS_MASTER_URI (logs: $RRT_LOG_DIR)"; return 0; }
+    kill -0 "${RRT_STARTED_PIDS[-1]}" 2>/dev/null || break
+    sleep 0.2
+  done
+  rrt_say "roscore did not start at $ROS_MASTER_URI (log: $RRT_LOG_DIR/roscore.log)"
+  return 1
+}
+
+# Waits until a started process ends (Ctrl-C ends the script; cleanup stops the rest).
+rrt_wait_any() {
+  wait -n "${RRT_STARTED_PIDS[@]}" 2>/dev/null || true
+}
 
 # The world's robot URDF file (robot.urdf, relative to the package's urdf/ folder).
 rrt_robot_urdf() {
@@ -76,7 +92,8 @@ rrt_start_planner() {
 RRT_BAG_TOPICS=(/clock /tf /tf_static /odom /ground_truth/odom /scan /cmd_vel /plan
   /planner/status /planner/obstacles /world/markers /collisions)
 rrt_start_bag() {
-  rosbag record -O "$1" "${RRT_BAG_TOPICS[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
+  # rosrun execs the recorder itself (the rosbag wrapper would not pass a SIGINT on to it).
+  rosrun rosbag record -O "$1" "${RRT_BAG_TOPICS[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
   RRT_BAG_PID=$!
   RRT_STARTED_PIDS+=($!)
 }

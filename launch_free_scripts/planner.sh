@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Just the planner: planner_node against a running simulator (the master at ROS_MASTER_URI,
+# default http://localhost:11311), until Ctrl-C. Without --world-goal it waits for goals on
+# /move_base_simple/goal (rviz's "2D Nav Goal").
+#   launch_free_scripts/planner.sh [--world FILE] [--algorithm A] [--iterations N] [--seed S]
+#       [--world-goal] [NAME:=VALUE ...]   (more of planner_node's private parameters, e.g.
+#       _margin:=0.2)
+set -euo pipefail
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+WORLD="$REPO/worlds/report.yaml"
+ARGS=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --world) WORLD="$(realpath "$2")"; shift 2 ;;
+    --algorithm) ARGS+=("_algorithm:=$2"); shift 2 ;;
+    --iterations) ARGS+=("_iterations:=$2"); shift 2 ;;
+    --seed) ARGS+=("_seed:=$2"); shift 2 ;;
+    --world-goal) ARGS+=("_use_world_goal:=true"); shift ;;
+    _*:=*) ARGS+=("$1"); shift ;;
+    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    *) echo "planner.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
+  esac
+done
+[ -f "$WORLD" ] || { echo "planner.sh: no world file '$WORLD'" >&2; exit 2; }
+# shellcheck source=env.sh
+source "$REPO/launch_free_scripts/env.sh"
+RRT_SCRIPT=planner
+# shellcheck source=ros_lib.sh
+source "$REPO/launch_free_scripts/ros_lib.sh"
+trap 'rrt_cleanup' EXIT
+trap 'exit 130' INT TERM HUP
+export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
+rrt_master_up || { rrt_say "no master at $ROS_MASTER_URI: start sim.sh first"; exit 1; }
+rrt_start_planner "$WORLD" "${ARGS[@]}"
+rrt_say "planner_node on $WORLD (log: $RRT_LOG_DIR/planner_node.log); Ctrl-C stops it"
+rrt_wait_any
