@@ -6,8 +6,12 @@
 # every process started here is stopped, and the exit status is 0 when the goal was reached with
 # no collision. Ctrl-C stops everything too, and leaves a readable bag.
 #   launch_free_scripts/demo.sh [--world FILE] [--algorithm drrt|modified_rrt_star|rrt_star|rrt]
-#       [--iterations N] [--seed S] [--time-limit SIM_S] [--speed FACTOR] [--rviz] [--bag FILE]
-# --speed: sim time per wall second (12 headless; 1 with --rviz, so that you can watch).
+#       [--iterations N] [--seed S] [--time-limit SIM_S] [--speed FACTOR] [--no-lockstep]
+#       [--rviz] [--bag FILE]
+# --speed: most sim time per wall second (headless 0: as fast as it goes; 1 with --rviz).
+# The simulation waits for the planner's command every 0.05 s of sim time (lockstep), so planning
+# takes no sim time, as in `experiment episode --latency zero`; --no-lockstep lets the world move
+# on while the planner thinks (then the speed multiplies the planner's latency).
 set -euo pipefail
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
@@ -18,6 +22,7 @@ TIME_LIMIT=300
 SPEED=""
 RVIZ=0
 BAG=""
+LOCKSTEP=true
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) WORLD="$(realpath "$2")"; shift 2 ;;
@@ -27,13 +32,14 @@ while [ $# -gt 0 ]; do
     --time-limit) TIME_LIMIT="$2"; shift 2 ;;
     --speed) SPEED="$2"; shift 2 ;;
     --rviz) RVIZ=1; shift ;;
+    --no-lockstep) LOCKSTEP=false; shift ;;
     --bag) BAG="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "demo.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
 [ -f "$WORLD" ] || { echo "demo.sh: no world file '$WORLD'" >&2; exit 2; }
-[ -n "$SPEED" ] || { [ "$RVIZ" -eq 1 ] && SPEED=1 || SPEED=12; }
+[ -n "$SPEED" ] || { [ "$RVIZ" -eq 1 ] && SPEED=1 || SPEED=0; }
 
 # shellcheck source=env.sh
 source "$REPO/launch_free_scripts/env.sh"
@@ -43,10 +49,11 @@ source "$REPO/launch_free_scripts/ros_lib.sh"
 trap 'rrt_cleanup' EXIT
 trap 'rrt_say "interrupted: stopping"; exit 130' INT TERM HUP
 
-rrt_say "world $WORLD, algorithm $ALGORITHM, $ITERATIONS iterations, seed $SEED, speed ${SPEED}x"
+rrt_say "world $WORLD, algorithm $ALGORITHM, $ITERATIONS iterations, seed $SEED, speed ${SPEED}x, lockstep $LOCKSTEP"
 rrt_start_master
 # The simulation starts paused; the monitor starts it once the planner is up.
-rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:=true
+rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:=true \
+  _lockstep:="$LOCKSTEP"
 rrt_start_planner "$WORLD" _algorithm:="$ALGORITHM" _iterations:="$ITERATIONS" _seed:="$SEED" \
   _use_world_goal:=true
 if [ -n "$BAG" ]; then

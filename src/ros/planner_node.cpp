@@ -15,6 +15,7 @@
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
 #include <rrt_replanner/PlanningStatus.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -74,6 +75,7 @@ class PlannerNode {
   PlannerNode(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const World& world,
               const ReplannerParams& params, unsigned long seed, double control_rate)
       : params_(params),
+        control_period_(1.0 / control_rate),
         rng_(seed),
         replanner_(world, world.robot.footprint, params, rng_),
         tf_listener_(tf_buffer_),
@@ -92,7 +94,14 @@ class PlannerNode {
     if (param(pnh, "use_world_goal", false)) {
       replanner_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
     }
-    control_ = nh.createTimer(ros::Duration(1.0 / control_rate), &PlannerNode::onControl, this);
+    // With sim time, control ticks on /clock: roscpp's timers poll a simulated clock once per
+    // millisecond of wall time, which at 12 times real time is 12 ms of sim time late. Ticks fall
+    // on multiples of the period, where a lockstep simulator waits for them.
+    if (ros::Time::isSimTime()) {
+      clock_ = nh.subscribe("/clock", 10, &PlannerNode::onClock, this);
+    } else {
+      control_ = nh.createTimer(control_period_, &PlannerNode::onControl, this);
+    }
   }
 
  private:
@@ -158,6 +167,13 @@ class PlannerNode {
                         error.what());
       return false;
     }
+  }
+
+  void onClock(const rosgraph_msgs::Clock::ConstPtr& msg) {
+    if (msg->clock < next_tick_) return;
+    const double period = control_period_.toSec();
+    next_tick_.fromSec((std::floor(msg->clock.toSec() / period + 1e-6) + 1.0) * period);
+    onControl(ros::TimerEvent());
   }
 
   void onControl(const ros::TimerEvent&) {
@@ -233,15 +249,17 @@ class PlannerNode {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
   ReplannerParams params_;
+  ros::Duration control_period_;
   std::mt19937_64 rng_;  // the seed's; declared before the replanner that holds it
   Replanner replanner_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Publisher cmd_vel_, plan_, tree_, obstacles_, status_;
-  ros::Subscriber odom_, goal_;
+  ros::Subscriber odom_, goal_, clock_;
   message_filters::Subscriber<sensor_msgs::LaserScan> scan_;
   tf2_ros::MessageFilter<sensor_msgs::LaserScan> scan_filter_;
   ros::Timer control_;
+  ros::Time next_tick_;
   Pose2 odom_pose_;
   std::string odom_frame_;
   ros::Time odom_stamp_;

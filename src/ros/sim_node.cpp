@@ -4,17 +4,26 @@
 //
 // Private parameters (defaults are the core's): world (file, required), physics_rate (1000 Hz),
 // real_time_factor (1.0; 0 = as fast as possible), laser_rays (720), laser_fov (4.712 rad),
-// laser_range_max (30 m), laser_rate (20 Hz), seed (0), state_rate (50 Hz: odom, tf, joints,
-// ground truth), obstacle_rate (10 Hz), paused (false).
+// laser_range_max (30 m), laser_rate (20 Hz), seed (0), state_rate (50 Hz: odom, tf, ground
+// truth), joint_state_rate (10 Hz: the wheels, for robot_state_publisher, which asks the master
+// for a parameter on every message: at 50 Hz and 12 times real time that was a quarter of a core),
+// obstacle_rate (10 Hz), paused (false), lockstep (false), lockstep_period (0.05 s),
+// lockstep_timeout (1.0 s of wall time).
+// Lockstep: at every lockstep_period of sim time the simulation waits until a /cmd_vel has come
+// since the last wait (for at most lockstep_timeout): a controller at that rate then never falls
+// behind, however fast the simulation runs, and its thinking takes no sim time (as in
+// `experiment episode --latency zero`). Gazebo and PX4 call this lockstep too.
 // Services: ~reset (std_srvs/Empty), ~pause (std_srvs/SetBool), ~step (std_srvs/Trigger: one
 // laser period while paused).
 #include <geometry_msgs/Twist.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -67,9 +76,20 @@ int main(int argc, char** argv) {
   const double real_time_factor = param(pnh, "real_time_factor", 1.0);
   const double state_rate = param(pnh, "state_rate", 50.0);
   const double obstacle_rate = param(pnh, "obstacle_rate", 10.0);
+  const double joint_state_rate = param(pnh, "joint_state_rate", 10.0);
   bool paused = param(pnh, "paused", false);
-  if (!(real_time_factor >= 0.0) || !(state_rate > 0.0) || !(obstacle_rate > 0.0)) {
-    ROS_FATAL("sim_node: real_time_factor must be >= 0, state_rate and obstacle_rate > 0");
+  const bool lockstep = param(pnh, "lockstep", false);
+  const double lockstep_period = param(pnh, "lockstep_period", 0.05);
+  const double lockstep_timeout = param(pnh, "lockstep_timeout", 1.0);
+  if (lockstep && (!(lockstep_period > 0.0) || !(lockstep_timeout > 0.0))) {
+    ROS_FATAL("sim_node: lockstep_period and lockstep_timeout must be > 0");
+    return 2;
+  }
+  if (!(real_time_factor >= 0.0) || !(state_rate > 0.0) || !(obstacle_rate > 0.0) ||
+      !(joint_state_rate > 0.0)) {
+    ROS_FATAL(
+        "sim_node: real_time_factor must be >= 0, state_rate, joint_state_rate and obstacle_rate "
+        "> 0");
     return 2;
   }
 
@@ -82,8 +102,10 @@ int main(int argc, char** argv) {
   }
   rrt_replanner::SimPublisher publisher(nh, *sim);
 
+  long commands = 0;  // /cmd_vel messages received, for lockstep
   const ros::Subscriber cmd_vel = nh.subscribe<geometry_msgs::Twist>(
-      "/cmd_vel", 10, [&sim](const geometry_msgs::Twist::ConstPtr& msg) {
+      "/cmd_vel", 10, [&sim, &commands](const geometry_msgs::Twist::ConstPtr& msg) {
+        ++commands;
         if (!sim->command(msg->linear.x, msg->angular.z)) {
           ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
         }
@@ -114,8 +136,11 @@ int main(int argc, char** argv) {
           });
 
   publisher.publishStaticMarkers(*sim);
-  Schedule clock{0.01}, state{1.0 / state_rate}, scan{1.0 / params.laser.rate},
-      obstacles{1.0 / obstacle_rate}, callbacks{0.005};
+  Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
+      scan{1.0 / params.laser.rate},
+      obstacles{1.0 / obstacle_rate}, callbacks{0.005}, step_lock{lockstep_period};
+  long commands_at_lock = 0, locks = 0;
+  double lock_wait = 0.0;  // wall seconds spent waiting in lockstep
   bool warned_unhealthy = false;
   sim->step();  // /clock is never 0: a zero time means "no time yet" to ROS
   auto wall_start = std::chrono::steady_clock::now();
@@ -134,10 +159,31 @@ int main(int argc, char** argv) {
     const ros::Time stamp(now);
     if (clock.due(now)) publisher.publishClock(stamp);
     if (state.due(now)) publisher.publishState(*sim, stamp);
+    if (joints.due(now)) publisher.publishJoints(*sim, stamp);
     if (scan.due(now)) publisher.publishScan(sim->scan(), *sim, stamp);
     if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
     publisher.publishCollisions(sim->takeCollisionEvents(), offset);
     if (callbacks.due(now)) ros::spinOnce();
+    if (lockstep && step_lock.due(now)) {
+      // Everything due now is out; the controller answers it with a command.
+      const auto wait_begin = std::chrono::steady_clock::now();
+      const auto waited = [&wait_begin] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_begin)
+            .count();
+      };
+      while (commands == commands_at_lock && ros::ok()) {
+        if (waited() > lockstep_timeout) {
+          ROS_WARN_THROTTLE(10.0, "sim_node: lockstep: no /cmd_vel for %.1f s: stepping on",
+                            lockstep_timeout);
+          break;
+        }
+        // Wakes as soon as the command arrives.
+        ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+      }
+      commands_at_lock = commands;
+      lock_wait += waited();
+      ++locks;
+    }
     if (!sim->healthy() && !warned_unhealthy) {
       ROS_ERROR("sim_node: the simulation produced a non-finite state; it is frozen");
       warned_unhealthy = true;
@@ -151,6 +197,11 @@ int main(int argc, char** argv) {
       if (target > elapsed)
         std::this_thread::sleep_for(std::chrono::duration<double>(target - elapsed));
     }
+  }
+  if (locks > 0) {
+    // After shutdown rosconsole may be gone: plain stderr.
+    std::fprintf(stderr, "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods\n",
+                 lock_wait, locks);
   }
   return 0;
 }

@@ -116,9 +116,11 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
   // map -> odom makes map -> odom -> base_link equal the ground truth.
   const tf2::Transform odom_to_base = planar(odometry.pose());
   const tf2::Transform map_to_base = planar(truth);
-  tf_.sendTransform(stamped(map_to_base * odom_to_base.inverse(), "map", "odom", now));
-  tf_.sendTransform(stamped(odom_to_base, "odom", "base_link", now));
+  tf_.sendTransform({stamped(map_to_base * odom_to_base.inverse(), "map", "odom", now),
+                     stamped(odom_to_base, "odom", "base_link", now)});
+}
 
+void SimPublisher::publishJoints(const Simulation& sim, const ros::Time& now) {
   sensor_msgs::JointState joints;
   joints.header.stamp = now;
   const auto angles = sim.wheelAngles();

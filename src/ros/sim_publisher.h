@@ -20,7 +20,8 @@ class SimPublisher {
 
   // The stamp of everything published now: sim time.
   void publishClock(const ros::Time& now);
-  void publishState(const Simulation& sim, const ros::Time& now);  // odom, tf, joints, truth
+  void publishState(const Simulation& sim, const ros::Time& now);   // odom, tf, truth
+  void publishJoints(const Simulation& sim, const ros::Time& now);  // the wheels
   void publishScan(const std::vector<float>& ranges, const Simulation& sim, const ros::Time& now);
   void publishObstacles(const Simulation& sim, const ros::Time& now);  // truth and markers
   // `offset`: sim time of the core's t = 0 (the node's clock goes on across resets).

@@ -1,0 +1,17 @@
+<!-- Just the planner, against a running simulator (launch_free_scripts/planner.sh).
+     roslaunch rrt_replanner planner.launch [algorithm:=drrt] [use_world_goal:=true] ... -->
+<launch>
+  <arg name="world" default="$(find rrt_replanner)/worlds/report.yaml"/>
+  <arg name="algorithm" default="drrt" doc="rrt, rrt_star, modified_rrt_star, modified_informed_rrt_star, drrt"/>
+  <arg name="iterations" default="1000"/>
+  <arg name="seed" default="0"/>
+  <arg name="use_world_goal" default="false" doc="else wait for /move_base_simple/goal"/>
+  <param name="/use_sim_time" value="true"/>
+  <node pkg="rrt_replanner" type="planner_node" name="planner" required="true" output="screen">
+    <param name="world" value="$(arg world)"/>
+    <param name="algorithm" value="$(arg algorithm)"/>
+    <param name="iterations" value="$(arg iterations)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="use_world_goal" value="$(arg use_world_goal)"/>
+  </node>
+</launch>
