@@ -199,6 +199,12 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_node_topics ${catkin_LIBRARIES})
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
+  # rostests: planner_node and sim_node in the closed loop, goals, rates, the demo script.
+  foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star planner_goals
+      planner_node_rates demo_script)
+    add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node
+      ${PROJECT_NAME}_generate_messages_py)
+  endforeach()
 
   catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp test/test_path_follower.cpp
     test/test_replanner.cpp)

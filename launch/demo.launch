@@ -8,7 +8,7 @@
   <arg name="iterations" default="1000"/>
   <arg name="seed" default="0"/>
   <arg name="rviz" default="false"/>
-  <arg name="speed" default="$(eval 1.0 if arg('rviz') else 12.0)"/>
+  <arg name="speed" default="$(eval 1.0 if arg('rviz') else 0.0)"/>
   <arg name="time_limit" default="300"/>
   <arg name="bag" default=""/>
   <include file="$(find rrt_replanner)/launch/sim.launch">
@@ -16,6 +16,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="speed" value="$(arg speed)"/>
     <arg name="paused" value="true"/>
+    <arg name="lockstep" value="true"/>
   </include>
   <include file="$(find rrt_replanner)/launch/planner.launch">
     <arg name="world" value="$(arg world)"/>

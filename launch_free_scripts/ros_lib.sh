@@ -108,19 +108,26 @@ rrt_wait_for_exit() {
   return 1
 }
 
-# Stops what this script started: the bag first (SIGINT lets rosbag close it), then the nodes
-# newest first, then the master; SIGKILL for any that ignores SIGINT for 10 s. Safe to call twice.
+# Stops process $1: SIGINT (ROS nodes and rosbag shut down cleanly on it), then SIGTERM (a bash
+# script started in the background ignores SIGINT), then SIGKILL.
+rrt_stop() {
+  kill -INT "$1" 2>/dev/null || return 0
+  rrt_wait_for_exit "$1" 5 && return 0
+  kill -TERM "$1" 2>/dev/null
+  rrt_wait_for_exit "$1" 20 && return 0  # a script stops its own processes first
+  kill -KILL "$1" 2>/dev/null
+}
+
+# Stops what this script started: the bag first (so that it closes cleanly), then the rest newest
+# first, the master last. Safe to call twice.
 rrt_cleanup() {
-  local pid i
+  local i
   if [ -n "$RRT_BAG_PID" ]; then
-    kill -INT "$RRT_BAG_PID" 2>/dev/null
-    rrt_wait_for_exit "$RRT_BAG_PID" 15 || kill -KILL "$RRT_BAG_PID" 2>/dev/null
+    rrt_stop "$RRT_BAG_PID"
     RRT_BAG_PID=""
   fi
   for ((i = ${#RRT_STARTED_PIDS[@]} - 1; i >= 0; i--)); do
-    pid="${RRT_STARTED_PIDS[$i]}"
-    kill -INT "$pid" 2>/dev/null || continue
-    rrt_wait_for_exit "$pid" 10 || kill -KILL "$pid" 2>/dev/null
+    rrt_stop "${RRT_STARTED_PIDS[$i]}"
   done
   RRT_STARTED_PIDS=()
   wait 2>/dev/null

@@ -1,0 +1,37 @@
+"""Shared by the Python rostests: start a paused lockstep simulation once planner_node is up, and
+wait for planner states."""
+import time
+
+import rospy
+from std_srvs.srv import SetBool
+
+from rrt_replanner.msg import PlanningStatus
+
+
+class StatusWatcher:
+    """The latest /planner/status, and a wait for a condition on it."""
+
+    def __init__(self):
+        self.latest = None
+        rospy.Subscriber("/planner/status", PlanningStatus, self._on_status, queue_size=100)
+
+    def _on_status(self, msg):
+        self.latest = msg
+
+    def wait(self, condition, wall_seconds):
+        """True once condition(status) holds, False after wall_seconds."""
+        deadline = time.monotonic() + wall_seconds
+        while time.monotonic() < deadline and not rospy.is_shutdown():
+            if self.latest is not None and condition(self.latest):
+                return True
+            time.sleep(0.01)
+        return False
+
+
+def start_simulation(watcher, wall_seconds=60.0):
+    """Waits for planner_node's first status, then unpauses sim_node; returns the sim time."""
+    if not watcher.wait(lambda s: True, wall_seconds):
+        raise AssertionError("planner_node published no /planner/status in %.0f s" % wall_seconds)
+    rospy.wait_for_service("/sim/pause", wall_seconds)
+    rospy.ServiceProxy("/sim/pause", SetBool)(False)
+    return rospy.get_time()
