@@ -201,7 +201,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
   # rostests: planner_node and sim_node in the closed loop, goals, rates, the demo script.
   foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star planner_goals
-      planner_node_rates demo_script)
+      planner_node_rates demo_script rviz_loads)
     add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()

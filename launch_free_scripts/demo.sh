@@ -13,7 +13,7 @@
 # takes no sim time, as in `experiment episode --latency zero`; --no-lockstep lets the world move
 # on while the planner thinks (then the speed multiplies the planner's latency).
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
 ALGORITHM=drrt
 ITERATIONS=1000

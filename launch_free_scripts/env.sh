@@ -1,7 +1,7 @@
 # Source me (bash): `source launch_free_scripts/env.sh`. Afterwards rosrun, rostest and
 # `rosrun rrt_replanner experiment --help` work from any folder. Runs setup.sh first if the
 # workspace has not been built yet.
-_rrt_replanner_repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+_rrt_replanner_repo="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 _rrt_replanner_ws="${RRT_REPLANNER_WS:-$_rrt_replanner_repo/build/ws}"
 if [ ! -f "$_rrt_replanner_ws/devel/setup.bash" ]; then
   bash "$_rrt_replanner_repo/launch_free_scripts/setup.sh" || return 1

@@ -6,7 +6,7 @@
 #       [--world-goal] [NAME:=VALUE ...]   (more of planner_node's private parameters, e.g.
 #       _margin:=0.2)
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
 ARGS=()
 while [ $# -gt 0 ]; do

@@ -4,7 +4,7 @@
 # /collisions) from the master at ROS_MASTER_URI into FILE, until Ctrl-C closes the bag.
 #   launch_free_scripts/record.sh FILE.bag
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 case "${1:-}" in
   ""|-h|--help) sed -n '2,5p' "$0"; exit 0 ;;
 esac

@@ -5,7 +5,7 @@
 # cleanly; its log is printed otherwise. The README's screenshot is made with it.
 #   launch_free_scripts/rviz_screenshot.sh OUT.png [--world FILE] [--algorithm A] [--wait SECONDS]
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 case "${1:-}" in
   ""|-h|--help) sed -n '2,6p' "$0"; exit 0 ;;
 esac

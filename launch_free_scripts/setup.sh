@@ -10,7 +10,7 @@
 # (the README lists the packages to install there).
 set -euo pipefail
 
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
 
 DEBIAN_PACKAGES=(

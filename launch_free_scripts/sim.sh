@@ -5,7 +5,7 @@
 #   launch_free_scripts/sim.sh [--world FILE] [--seed S] [--speed FACTOR] [--paused]
 # --speed: sim time per wall second (1; 0 = as fast as possible).
 set -euo pipefail
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
 SEED=0
 SPEED=1

@@ -5,7 +5,7 @@
 # any failure.
 set -uo pipefail
 
-REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
 
 bash "$REPO/launch_free_scripts/setup.sh" || { echo "0 passed, 1 failed"; exit 1; }
