@@ -1,5 +1,5 @@
-# A short world for tests and quick looks: 8 m from start to goal past one block, while a Husky
-# patrols across the way. An episode takes about 15 s of sim time.
+# A short world for tests and quick looks: 9 m from start to goal past one block, while a Husky
+# drives a loop across the way. An episode takes about 15 s of sim time.
 format: 1
 name: short_crossing
 arena: {size: [14.0, 10.0], wall_thickness: 0.5, wall_height: 1.0}
@@ -12,7 +12,7 @@ blocks:
 moving_obstacles:
   - name: husky_obs_1
     urdf: husky.urdf
-    path: [[1.5, 3.5], [1.5, -3.5]]
-    mode: patrol
+    path: [[1.0, 3.5], [1.0, -3.5], [3.0, -3.5], [3.0, 3.5]]
+    mode: loop
     speed: 0.6
     drive: kinematic
