@@ -158,13 +158,16 @@ int main(int argc, char** argv) {
     const double now = offset + sim->time();
     const ros::Time stamp(now);
     if (clock.due(now)) publisher.publishClock(stamp);
-    if (state.due(now)) publisher.publishState(*sim, stamp);
+    // In lockstep the state goes out at every wait too: the command then answers the pose of
+    // this very moment, as in `experiment episode` (with odometry at 50 Hz it was up to 40 ms old).
+    const bool lock_due = lockstep && step_lock.due(now);
+    if (state.due(now) || lock_due) publisher.publishState(*sim, stamp);
     if (joints.due(now)) publisher.publishJoints(*sim, stamp);
     if (scan.due(now)) publisher.publishScan(sim->scan(), *sim, stamp);
     if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
     publisher.publishCollisions(sim->takeCollisionEvents(), offset);
     if (callbacks.due(now)) ros::spinOnce();
-    if (lockstep && step_lock.due(now)) {
+    if (lock_due) {
       // Everything due now is out; the controller answers it with a command.
       const auto wait_begin = std::chrono::steady_clock::now();
       const auto waited = [&wait_begin] {
