@@ -38,7 +38,7 @@ def box(ax, marker, **style):
 
 def read(bag_file):
     run = {"static": {}, "tracks": {}, "trajectory": [], "plans": [], "replans": [],
-           "collisions": [], "status": None, "first_status": None}
+           "collisions": [], "status": None, "reached_at": None}
     with rosbag.Bag(bag_file) as bag:
         for topic, msg, _ in bag.read_messages(
                 topics=["/world/markers", "/ground_truth/odom", "/plan", "/planner/status",
@@ -60,8 +60,8 @@ def read(bag_file):
                 last = run["status"]
                 if last is not None and msg.replans > last.replans and run["trajectory"]:
                     run["replans"].append(run["trajectory"][-1][1:])
-                if run["first_status"] is None and msg.state != "idle":
-                    run["first_status"] = msg
+                if msg.state == "reached" and run["reached_at"] is None:
+                    run["reached_at"] = msg.header.stamp.to_sec()
                 run["status"] = msg
             elif topic == "/collisions":
                 run["collisions"].append((msg.position.x, msg.position.y, msg.obstacle))
@@ -72,18 +72,19 @@ def summary(run):
     traj = run["trajectory"]
     length = sum(math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(traj, traj[1:]))
     status = run["status"]
-    begin = run["first_status"].header.stamp.to_sec() if run["first_status"] else None
-    reached = status is not None and status.state == "reached"
+    # The simulation's state is published only while it runs: the run starts with the first.
+    begin = traj[0][0] if traj else None
+    reached = run["reached_at"] is not None
     return {
         "reached_goal": reached,
-        "time_to_goal_s": round(status.header.stamp.to_sec() - begin, 3)
-        if reached and begin is not None else None,
+        "time_to_goal_s": round(run["reached_at"] - begin, 3) if reached and begin is not None
+        else None,
         "collisions": len(run["collisions"]),
         "path_length": round(length, 3),
         "replans": status.replans if status else 0,
         "algorithm": status.algorithm if status else None,
         "final_state": status.state if status else None,
-        "bag_seconds": round(traj[-1][0] - traj[0][0], 3) if traj else 0.0,
+        "sim_seconds_recorded": round(traj[-1][0] - traj[0][0], 3) if traj else 0.0,
     }
 
 

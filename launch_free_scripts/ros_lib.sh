@@ -122,6 +122,8 @@ rrt_stop() {
 # first, the master last. Safe to call twice.
 rrt_cleanup() {
   local i
+  # A second Ctrl-C (or the TERM of a parent script's cleanup) must not cut this one short.
+  trap '' INT TERM HUP
   if [ -n "$RRT_BAG_PID" ]; then
     rrt_stop "$RRT_BAG_PID"
     RRT_BAG_PID=""

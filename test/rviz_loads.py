@@ -19,7 +19,7 @@ class RvizLoads(unittest.TestCase):
     def test_rviz_loads_without_errors(self):
         shot = os.path.join(tempfile.mkdtemp(), "rviz.png")
         proc = subprocess.run(["bash", SCRIPT, shot, "--world",
-                               os.path.join(REPO, "worlds", "short_crossing.yaml"), "--wait", "12"],
+                               os.path.join(REPO, "worlds", "report.yaml"), "--wait", "12"],
                               capture_output=True, text=True, timeout=180,
                               start_new_session=True)
         self.assertEqual(proc.returncode, 0, proc.stderr[-3000:])

@@ -17,6 +17,17 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   settings.replanner.checker.margin = arguments.number("margin", settings.replanner.checker.margin);
   settings.replanner.horizon = arguments.number("horizon", settings.replanner.horizon);
   settings.max_sim_time = arguments.number("max-sim-time", settings.max_sim_time);
+  // The knobs the README's trials turn (defaults are the core's).
+  ReplannerParams& r = settings.replanner;
+  r.follower.max_linear = arguments.number("max-linear", r.follower.max_linear);
+  r.tracker.accel_noise = arguments.number("accel-noise", r.tracker.accel_noise);
+  r.tracker.manoeuvre_time = arguments.number("manoeuvre-time", r.tracker.manoeuvre_time);
+  r.tracker.reversal_time = arguments.number("reversal-time", r.tracker.reversal_time);
+  if (!(r.follower.max_linear > 0.0)) throw UsageError("--max-linear must be positive");
+  if (!(r.tracker.accel_noise > 0.0)) throw UsageError("--accel-noise must be positive");
+  if (!(r.tracker.manoeuvre_time >= 0.0) || !(r.tracker.reversal_time >= 0.0)) {
+    throw UsageError("--manoeuvre-time and --reversal-time must be >= 0");
+  }
   // "measured": the world moves on while the planner thinks, for as long as it thought (the
   // issue's contract; runs then depend on the machine). "zero": planning takes no sim time, and
   // the same seed gives the same episode bit for bit.
@@ -31,7 +42,8 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
 
 int runEpisode(const std::vector<std::string>& args) {
   const Arguments arguments(args, {"world", "algorithm", "iterations", "seed", "max-sim-time",
-                                   "margin", "horizon", "latency"});
+                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
+                                   "manoeuvre-time", "reversal-time"});
   const World world = loadWorld(arguments.text("world"));
   EpisodeSettings settings;
   setAlgorithm(settings,
@@ -66,7 +78,8 @@ int runEpisode(const std::vector<std::string>& args) {
 
 int runTable2(const std::vector<std::string>& args) {
   const Arguments arguments(args, {"world", "seeds", "iterations", "algorithms", "max-sim-time",
-                                   "margin", "horizon", "latency"});
+                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
+                                   "manoeuvre-time", "reversal-time"});
   const World world = loadWorld(arguments.text("world"));
   const long seeds = static_cast<long>(arguments.number("seeds", 20));
   if (seeds < 1) throw UsageError("--seeds must be positive");

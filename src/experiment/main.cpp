@@ -56,12 +56,14 @@ verbs:
 
   episode  the simulator and the replanner in one process at sim time (no master): perception
            from the laser, replanning (Modified RRT* or Dynamic RRT), path following
-            --world FILE [--algorithm drrt|modified_rrt_star|modified_informed_rrt_star]
-                         (default modified_rrt_star)
+            --world FILE [--algorithm drrt|modified_rrt_star|modified_informed_rrt_star|
+                                      rrt|rrt_star] (default modified_rrt_star)
             [--iterations N] (per plan, default 1000) [--seed S] [--max-sim-time S] (300)
             [--margin M] [--horizon S] (8 s of path checked against predictions)
             [--latency measured|zero] (planning time passes in the sim, or not: zero is
                                      reproducible bit for bit)
+            [--max-linear V] (0.8 m/s cruise) [--accel-noise A] (1 m/s^2, the tracker's)
+            [--manoeuvre-time S] (0.5) [--reversal-time S] (0: predictions reaching back)
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"}, ...}
 

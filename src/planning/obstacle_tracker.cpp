@@ -157,8 +157,10 @@ std::vector<MovingObstacleModel> ObstacleTracker::predictions(const bool grown) 
     const double side =
         grown ? params_.obstacle_size + 4.0 * sigma + 2.0 * speed * params_.manoeuvre_time
               : std::sqrt(2.0) * params_.obstacle_size + 2.0 * sigma;
+    Footprint footprint = Footprint::centered(side, side);
+    if (grown) footprint.min_x -= speed * params_.reversal_time;  // x: along the velocity
     models.push_back(MovingObstacleModel{
-        "track_" + std::to_string(track.id), Footprint::centered(side, side),
+        "track_" + std::to_string(track.id), footprint,
         // Every estimate refers to the time of the last scan (unseen tracks were predicted).
         std::make_shared<const ConstantVelocityTrajectory>(track.position, track.velocity,
                                                            last_time_)});

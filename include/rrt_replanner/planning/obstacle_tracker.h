@@ -27,6 +27,10 @@ struct TrackerParams {
   double max_age{1.0};            // s: tracks unseen longer are dropped
   double obstacle_size{1.0};      // m: expected obstacle extent (a Husky is 0.99 x 0.69 m)
   double manoeuvre_time{0.5};     // s: predictions grow by speed times this on every side
+  // s: grown predictions also reach back along the velocity by speed times this: where an
+  // obstacle that turns back (at the end of a patrol) is before the filter has seen it turn.
+  // 0: off.
+  double reversal_time{0.0};
 };
 
 struct LaserScanData {
