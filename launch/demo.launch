@@ -28,8 +28,10 @@
   <include if="$(eval bag != '')" file="$(find rrt_replanner)/launch/record.launch">
     <arg name="bag" value="$(arg bag)"/>
   </include>
-  <node pkg="rrt_replanner" type="monitor.py" name="monitor" required="true" output="screen"
-        args="--time-limit $(arg time_limit) $(eval '--bag' if bag != '' else '')"/>
+  <node if="$(eval bag != '')" pkg="rrt_replanner" type="monitor.py" name="monitor"
+        required="true" output="screen" args="--time-limit $(arg time_limit) --bag"/>
+  <node unless="$(eval bag != '')" pkg="rrt_replanner" type="monitor.py" name="monitor"
+        required="true" output="screen" args="--time-limit $(arg time_limit)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find rrt_replanner)/rviz/rrt_replanner.rviz"/>
 </launch>

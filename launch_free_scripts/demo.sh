@@ -41,12 +41,9 @@ done
 [ -f "$WORLD" ] || { echo "demo.sh: no world file '$WORLD'" >&2; exit 2; }
 [ -n "$SPEED" ] || { [ "$RVIZ" -eq 1 ] && SPEED=1 || SPEED=0; }
 
-# shellcheck source=env.sh
-source "$REPO/launch_free_scripts/env.sh"
-RRT_SCRIPT=demo
 # shellcheck source=ros_lib.sh
 source "$REPO/launch_free_scripts/ros_lib.sh"
-trap 'rrt_cleanup' EXIT
+rrt_script demo
 trap 'rrt_say "interrupted: stopping"; exit 130' INT TERM HUP
 
 rrt_say "world $WORLD, algorithm $ALGORITHM, $ITERATIONS iterations, seed $SEED, speed ${SPEED}x, lockstep $LOCKSTEP"

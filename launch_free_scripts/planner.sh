@@ -22,15 +22,10 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -f "$WORLD" ] || { echo "planner.sh: no world file '$WORLD'" >&2; exit 2; }
-# shellcheck source=env.sh
-source "$REPO/launch_free_scripts/env.sh"
-RRT_SCRIPT=planner
 # shellcheck source=ros_lib.sh
 source "$REPO/launch_free_scripts/ros_lib.sh"
-trap 'rrt_cleanup' EXIT
-trap 'exit 130' INT TERM HUP
-export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
-rrt_master_up || { rrt_say "no master at $ROS_MASTER_URI: start sim.sh first"; exit 1; }
+rrt_script planner
+rrt_require_master
 rrt_start_planner "$WORLD" "${ARGS[@]}"
 rrt_say "planner_node on $WORLD (log: $RRT_LOG_DIR/planner_node.log); Ctrl-C stops it"
 rrt_wait_any

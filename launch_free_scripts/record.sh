@@ -9,15 +9,10 @@ case "${1:-}" in
   ""|-h|--help) sed -n '2,5p' "$0"; exit 0 ;;
 esac
 BAG="$(realpath -m "$1")"
-# shellcheck source=env.sh
-source "$REPO/launch_free_scripts/env.sh"
-RRT_SCRIPT=record
 # shellcheck source=ros_lib.sh
 source "$REPO/launch_free_scripts/ros_lib.sh"
-trap 'rrt_cleanup' EXIT
-trap 'exit 130' INT TERM HUP
-export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
-rrt_master_up || { rrt_say "no master at $ROS_MASTER_URI: start sim.sh first"; exit 1; }
+rrt_script record
+rrt_require_master
 rrt_start_bag "$BAG"
 rrt_say "recording to $BAG; Ctrl-C closes it"
 rrt_wait_any

@@ -1,7 +1,11 @@
 # Shared by the launch-free scripts (source me from bash): a master on a free port, the nodes of
 # the closed loop, rosbag, and a cleanup that stops every process the script started, and only
 # those, in the order that leaves a readable bag. Each start_* function records its PID.
-#   source "$REPO/launch_free_scripts/ros_lib.sh"   # after env.sh
+#   source "$REPO/launch_free_scripts/ros_lib.sh"; rrt_script NAME
+# It sources env.sh (set-up, ROS's and the workspace's environment) first.
+
+# shellcheck source=env.sh
+source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/env.sh"
 
 RRT_STARTED_PIDS=()        # started by this script, in start order
 RRT_BAG_PID=""
@@ -10,6 +14,21 @@ export ROS_LOG_DIR="$RRT_LOG_DIR/ros"
 
 rrt_say() { echo "[${RRT_SCRIPT:-rrt_replanner}] $*" >&2; }
 
+# The start of every script: its name in messages, and traps that stop what it starts on any
+# exit, Ctrl-C, SIGTERM or SIGHUP.
+rrt_script() {
+  RRT_SCRIPT="$1"
+  trap 'rrt_cleanup' EXIT
+  trap 'exit 130' INT TERM HUP
+}
+
+# For scripts that join a running simulator: the master at ROS_MASTER_URI (default
+# http://localhost:11311) must answer.
+rrt_require_master() {
+  export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
+  rrt_master_up || { rrt_say "no master at $ROS_MASTER_URI: start sim.sh first"; exit 1; }
+}
+
 # A TCP port nobody listens on (the kernel picks it).
 rrt_free_port() {
   /usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1]); s.close()'
@@ -17,6 +36,7 @@ rrt_free_port() {
 
 # Starts roscore on a free port and points this shell at it; waits until it answers.
 rrt_start_master() {
+  # Loopback for everything: a machine whose hostname does not resolve works too.
   export ROS_MASTER_URI="http://127.0.0.1:$(rrt_free_port)"
   export ROS_HOSTNAME=127.0.0.1
   rrt_use_or_start_master

@@ -22,13 +22,9 @@ while [ $# -gt 0 ]; do
     *) echo "rviz_screenshot.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
-# shellcheck source=env.sh
-source "$REPO/launch_free_scripts/env.sh"
-RRT_SCRIPT=rviz_screenshot
 # shellcheck source=ros_lib.sh
 source "$REPO/launch_free_scripts/ros_lib.sh"
-trap 'rrt_cleanup' EXIT
-trap 'exit 130' INT TERM HUP
+rrt_script rviz_screenshot
 
 # A free display number: no X socket and no lock file for it.
 DISPLAY_NUMBER=90

@@ -21,13 +21,9 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -f "$WORLD" ] || { echo "sim.sh: no world file '$WORLD'" >&2; exit 2; }
-# shellcheck source=env.sh
-source "$REPO/launch_free_scripts/env.sh"
-RRT_SCRIPT=sim
 # shellcheck source=ros_lib.sh
 source "$REPO/launch_free_scripts/ros_lib.sh"
-trap 'rrt_cleanup' EXIT
-trap 'exit 130' INT TERM HUP
+rrt_script sim
 rrt_use_or_start_master
 rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:="$PAUSED"
 rrt_say "sim_node on $WORLD at ${SPEED}x (logs: $RRT_LOG_DIR); Ctrl-C stops it"

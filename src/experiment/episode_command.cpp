@@ -41,9 +41,9 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
 }  // namespace
 
 int runEpisode(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"world", "algorithm", "iterations", "seed", "max-sim-time",
-                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
-                                   "manoeuvre-time", "reversal-time"});
+  const Arguments arguments(
+      args, {"world", "algorithm", "iterations", "seed", "max-sim-time", "margin", "horizon",
+             "latency", "max-linear", "accel-noise", "manoeuvre-time", "reversal-time"});
   const World world = loadWorld(arguments.text("world"));
   EpisodeSettings settings;
   setAlgorithm(settings,
@@ -77,9 +77,9 @@ int runEpisode(const std::vector<std::string>& args) {
 }
 
 int runTable2(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"world", "seeds", "iterations", "algorithms", "max-sim-time",
-                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
-                                   "manoeuvre-time", "reversal-time"});
+  const Arguments arguments(
+      args, {"world", "seeds", "iterations", "algorithms", "max-sim-time", "margin", "horizon",
+             "latency", "max-linear", "accel-noise", "manoeuvre-time", "reversal-time"});
   const World world = loadWorld(arguments.text("world"));
   const long seeds = static_cast<long>(arguments.number("seeds", 20));
   if (seeds < 1) throw UsageError("--seeds must be positive");

@@ -2,8 +2,8 @@
 
 namespace rrt_replanner {
 
-ModifiedRrtStar::ModifiedRrtStar(std::string name, std::string inner,
-                                 const PlannerParams& params, std::mt19937_64& rng)
+ModifiedRrtStar::ModifiedRrtStar(std::string name, std::string inner, const PlannerParams& params,
+                                 std::mt19937_64& rng)
     : name_(std::move(name)), inner_(std::move(inner)), params_(params), rng_(rng) {
   params_.validate();
 }

@@ -43,8 +43,7 @@ Pose2 toPose2(const geometry_msgs::Pose& pose) {
 }
 
 Pose2 toPose2(const geometry_msgs::Transform& transform) {
-  return Pose2{transform.translation.x, transform.translation.y,
-               tf2::getYaw(transform.rotation)};
+  return Pose2{transform.translation.x, transform.translation.y, tf2::getYaw(transform.rotation)};
 }
 
 Pose2 compose(const Pose2& a, const Pose2& b) {

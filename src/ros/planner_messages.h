@@ -35,7 +35,6 @@ visualization_msgs::Marker treeMarker(const Tree* tree, const ros::Time& stamp);
 // For every tracked obstacle: its predicted footprint now (the box the checker uses), its
 // velocity, and where the prediction takes it within `horizon` seconds from `now`.
 visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacleModel>& predictions,
-                                                double now, double horizon,
-                                                const ros::Time& stamp);
+                                                double now, double horizon, const ros::Time& stamp);
 
 }  // namespace rrt_replanner

@@ -11,8 +11,8 @@
 // (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (0.8 m/s), max_angular
 // (1.5 rad/s), use_world_goal (false: wait for /move_base_simple/goal).
 #include <geometry_msgs/PoseStamped.h>
-#include <message_filters/subscriber.h>
 #include <geometry_msgs/Twist.h>
+#include <message_filters/subscriber.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -28,6 +28,7 @@
 #include <memory>
 #include <random>
 
+#include "node_params.h"
 #include "planner_messages.h"
 #include "rrt_replanner/planning/replanner.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -35,13 +36,6 @@
 namespace {
 
 using namespace rrt_replanner;
-
-template <typename T>
-T param(const ros::NodeHandle& pnh, const std::string& name, const T fallback) {
-  T value = fallback;
-  pnh.param(name, value, fallback);
-  return value;
-}
 
 // ReplannerParams from the private parameters; throws std::invalid_argument naming a bad one.
 ReplannerParams readParams(const ros::NodeHandle& pnh) {
@@ -140,8 +134,8 @@ class PlannerNode {
       try {
         goal = tf_buffer_.transform(goal, "map", ros::Duration(0.1));
       } catch (const tf2::TransformException& error) {
-        ROS_ERROR("planner_node: ignored a goal in frame '%s': %s",
-                  msg->header.frame_id.c_str(), error.what());
+        ROS_ERROR("planner_node: ignored a goal in frame '%s': %s", msg->header.frame_id.c_str(),
+                  error.what());
         return;
       }
     }
@@ -185,9 +179,9 @@ class PlannerNode {
       const FollowerCommand command = replanner_.control(pose, now.toSec());
       twist.linear.x = command.linear;
       twist.angular.z = command.angular;
-      distance_to_goal_ = replanner_.hasGoal() ? norm(replanner_.goal().x - pose.x,
-                                                      replanner_.goal().y - pose.y)
-                                               : kNaN;
+      distance_to_goal_ = replanner_.hasGoal()
+                              ? norm(replanner_.goal().x - pose.x, replanner_.goal().y - pose.y)
+                              : kNaN;
     } else if (!odom_stamp_.isZero()) {
       ROS_WARN_THROTTLE(5.0, "planner_node: /odom is older than %.2f s: stopped", kStaleOdom);
     }
@@ -195,8 +189,8 @@ class PlannerNode {
     publishPlanAndTree(now);
     if (scans_ != scans_shown_) {
       scans_shown_ = scans_;
-      obstacles_.publish(obstacleMarkers(replanner_.tracker().predictions(), now.toSec(),
-                                         params_.horizon, now));
+      obstacles_.publish(
+          obstacleMarkers(replanner_.tracker().predictions(), now.toSec(), params_.horizon, now));
     }
     publishStatus(now);
   }
@@ -280,8 +274,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
 
   std::string world_file;
-  if (!pnh.getParam("world", world_file)) {
-    ROS_FATAL("planner_node: parameter ~world (a world file, for the static map) is required");
+  if (!rrt_replanner::worldParam(pnh, "planner_node", ", for the static map", world_file)) {
     return 2;
   }
   std::unique_ptr<PlannerNode> node;

@@ -23,17 +23,19 @@
 #include <std_srvs/Trigger.h>
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <thread>
 
+#include "node_params.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "sim_publisher.h"
 
 namespace {
 
+using rrt_replanner::param;
 using rrt_replanner::Simulation;
 
 // Publishing schedule in sim time: each stream at its own period.
@@ -47,13 +49,6 @@ struct Schedule {
   }
 };
 
-template <typename T>
-T param(ros::NodeHandle& pnh, const std::string& name, const T fallback) {
-  T value = fallback;
-  pnh.param(name, value, fallback);
-  return value;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -62,10 +57,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle pnh("~");
 
   std::string world_file;
-  if (!pnh.getParam("world", world_file)) {
-    ROS_FATAL("sim_node: parameter ~world (a world file) is required");
-    return 2;
-  }
+  if (!rrt_replanner::worldParam(pnh, "sim_node", "", world_file)) return 2;
   rrt_replanner::SimParams params;
   params.physics_rate = param(pnh, "physics_rate", params.physics_rate);
   params.laser.rays = param(pnh, "laser_rays", params.laser.rays);
@@ -137,8 +129,8 @@ int main(int argc, char** argv) {
 
   publisher.publishStaticMarkers(*sim);
   Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
-      scan{1.0 / params.laser.rate},
-      obstacles{1.0 / obstacle_rate}, callbacks{0.005}, step_lock{lockstep_period};
+      scan{1.0 / params.laser.rate}, obstacles{1.0 / obstacle_rate}, callbacks{0.005},
+      step_lock{lockstep_period};
   long commands_at_lock = 0, locks = 0;
   double lock_wait = 0.0;  // wall seconds spent waiting in lockstep
   bool warned_unhealthy = false;
@@ -171,8 +163,7 @@ int main(int argc, char** argv) {
       // Everything due now is out; the controller answers it with a command.
       const auto wait_begin = std::chrono::steady_clock::now();
       const auto waited = [&wait_begin] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_begin)
-            .count();
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_begin).count();
       };
       while (commands == commands_at_lock && ros::ok()) {
         if (waited() > lockstep_timeout) {
@@ -203,7 +194,8 @@ int main(int argc, char** argv) {
   }
   if (locks > 0) {
     // After shutdown rosconsole may be gone: plain stderr.
-    std::fprintf(stderr, "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods\n",
+    std::fprintf(stderr,
+                 "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods\n",
                  lock_wait, locks);
   }
   return 0;
