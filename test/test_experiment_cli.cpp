@@ -228,11 +228,30 @@ TEST(ExperimentCli, SimBenchAndEpisodeContracts) {
   for (const std::string& bad :
        {std::string("episode --world ") + kWorlds + "report.yaml --algorithm drrt_typo",
         std::string("episode --world ") + kWorlds + "report.yaml --latency sometimes",
+        std::string("episode --world ") + kWorlds + "report.yaml --max-linear 0",
+        std::string("episode --world ") + kWorlds + "report.yaml --reversal-time -1",
+        std::string("episode --world ") + kWorlds + "report.yaml --slow-distance 1",
+        std::string("episode --world ") + kWorlds + "report.yaml --accel-noise nan",
         std::string("sim-bench --world ") + kWorlds + "report.yaml --physics-hz 1"}) {
     const Invocation run = experiment(bad);
     EXPECT_EQ(run.status, 2) << bad;
     EXPECT_EQ(lines(run.err), 1) << run.err;
   }
+}
+
+TEST(ExperimentCli, EpisodeKnobsReachTheCore) {
+  // Faster cruise, same seed, same 6 s: the robot gets farther (the knob is not ignored).
+  const std::string base =
+      "episode --world " + kWorlds + "report.yaml --seed 1 --max-sim-time 6 --latency zero";
+  const auto length = [](const std::string& out) {
+    const size_t at = out.find("\"path_length\": ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 15));
+  };
+  const Invocation slow = experiment(base + " --max-linear 0.5");
+  const Invocation fast = experiment(base + " --max-linear 1.0");
+  ASSERT_EQ(slow.status, 0) << slow.err;
+  ASSERT_EQ(fast.status, 0) << fast.err;
+  EXPECT_GT(length(fast.out), length(slow.out) + 1.0) << slow.out << "\n" << fast.out;
 }
 
 TEST(ExperimentCli, Table2RowsPerBudget) {

@@ -23,7 +23,11 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   r.tracker.accel_noise = arguments.number("accel-noise", r.tracker.accel_noise);
   r.tracker.manoeuvre_time = arguments.number("manoeuvre-time", r.tracker.manoeuvre_time);
   r.tracker.reversal_time = arguments.number("reversal-time", r.tracker.reversal_time);
+  r.slow_distance = arguments.number("slow-distance", r.slow_distance);
   if (!(r.follower.max_linear > 0.0)) throw UsageError("--max-linear must be positive");
+  if (!(r.slow_distance > r.slow_closest)) {
+    throw UsageError("--slow-distance must be more than " + std::to_string(r.slow_closest) + " m");
+  }
   if (!(r.tracker.accel_noise > 0.0)) throw UsageError("--accel-noise must be positive");
   if (!(r.tracker.manoeuvre_time >= 0.0) || !(r.tracker.reversal_time >= 0.0)) {
     throw UsageError("--manoeuvre-time and --reversal-time must be >= 0");
@@ -41,9 +45,9 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
 }  // namespace
 
 int runEpisode(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"world", "algorithm", "iterations", "seed", "max-sim-time", "margin", "horizon",
-             "latency", "max-linear", "accel-noise", "manoeuvre-time", "reversal-time"});
+  const Arguments arguments(args, {"world", "algorithm", "iterations", "seed", "max-sim-time",
+                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
+                                   "manoeuvre-time", "reversal-time", "slow-distance"});
   const World world = loadWorld(arguments.text("world"));
   EpisodeSettings settings;
   setAlgorithm(settings,
@@ -77,9 +81,9 @@ int runEpisode(const std::vector<std::string>& args) {
 }
 
 int runTable2(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"world", "seeds", "iterations", "algorithms", "max-sim-time", "margin", "horizon",
-             "latency", "max-linear", "accel-noise", "manoeuvre-time", "reversal-time"});
+  const Arguments arguments(args, {"world", "seeds", "iterations", "algorithms", "max-sim-time",
+                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
+                                   "manoeuvre-time", "reversal-time", "slow-distance"});
   const World world = loadWorld(arguments.text("world"));
   const long seeds = static_cast<long>(arguments.number("seeds", 20));
   if (seeds < 1) throw UsageError("--seeds must be positive");

@@ -64,6 +64,7 @@ verbs:
                                      reproducible bit for bit)
             [--max-linear V] (0.8 m/s cruise) [--accel-noise A] (1 m/s^2, the tracker's)
             [--manoeuvre-time S] (0.5) [--reversal-time S] (0: predictions reaching back)
+            [--slow-distance M] (2.5: a tracked obstacle this close slows the robot)
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"}, ...}
 
