@@ -76,6 +76,23 @@ TEST(MotionChecker, TimeOfContactOfAStraightDrive) {
   EXPECT_NEAR(fast.time_of_contact, 10.0 + 2.0 / 1.75, 2e-3);
 }
 
+TEST(MotionChecker, BackingStraightKeepsTheYaw) {
+  const MotionChecker checker = BoxWorld().checker();
+  // Facing away from the block, its rear 1 m from the block's face: backing 0.9 m is free,
+  // 1.1 m is not (contact after 1 m at 0.5 m/s: t = 2 s); the same moves forward are free.
+  const Pose2 pose{2.5, 0, 0};
+  const EdgeMotion back = EdgeMotion::straight(pose, -0.9, 0.0, 1.8);
+  ASSERT_EQ(back.phaseCount(), 1);
+  EXPECT_NEAR(back.at(1.8).x, 1.6, 1e-12);
+  EXPECT_EQ(back.at(0.9).yaw, 0.0);
+  EXPECT_FALSE(checker.checkMotion(back).collides);
+  const CheckResult hit = checker.checkMotion(EdgeMotion::straight(pose, -1.1, 0.0, 2.2));
+  ASSERT_TRUE(hit.collides);
+  EXPECT_NEAR(hit.time_of_contact, 2.0, 2e-3);
+  EXPECT_FALSE(checker.checkMotion(EdgeMotion::straight(pose, 1.1, 0.0, 2.2)).collides);
+  EXPECT_THROW(EdgeMotion::straight(pose, -1.0, 1.0, 1.0), std::invalid_argument);
+}
+
 TEST(MotionChecker, RotationPhaseIsChecked) {
   const MotionChecker checker = BoxWorld().checker();
   // Turning in place 0.05 m from the block: ends are free (facing along the face), the turn is

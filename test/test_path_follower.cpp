@@ -55,3 +55,66 @@ TEST(PathFollower, EmptyPathMeansReached) {
   PathFollower follower;
   EXPECT_TRUE(follower.update(Pose2{}).reached);
 }
+
+namespace {
+
+// The farthest the simulated Husky strays from `path`, followed in `mode` at 1 m/s, and whether
+// it arrived; `predicted` gets the rollout of the same follower from the start.
+double worstCrossTrack(const std::vector<Pose2>& path, const Following mode, bool& reached,
+                       std::vector<Pose2>& predicted, std::vector<Pose2>& driven) {
+  const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/empty_arena.yaml");
+  Simulation sim(world, SimParams{});
+  FollowerParams params;
+  params.max_linear = 1.0;
+  params.goal_tolerance = 0.1;
+  PathFollower follower(params);
+  follower.setPath(path);
+  predicted = rollout(follower, sim.robotPose(), FollowerCommand{}, 60.0, 0.05, mode);
+  driven = {sim.robotPose()};
+  double worst = 0.0;
+  reached = false;
+  for (int i = 0; i < 20 * 60 && !reached; ++i) {
+    const FollowerCommand c = follower.update(sim.robotPose(), 1.0, mode);
+    reached = c.reached;
+    sim.command(c.linear, c.angular);
+    sim.advance(0.05);
+    driven.push_back(sim.robotPose());
+    worst = std::max(worst, distanceToPath(path, sim.robotPose()));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(PathFollower, DrivesTheEdgesExactlyWhenAsked) {
+  // The right angle at (-8, -4): pure pursuit cuts it, edge following turns on the spot there.
+  const std::vector<Pose2> path{{-8, -8, M_PI / 2}, {-8, -4, M_PI / 2}, {-2, -4, 0}};
+  bool reached = false;
+  std::vector<Pose2> predicted, driven;
+  const double pursuit = worstCrossTrack(path, Following::kPursuit, reached, predicted, driven);
+  EXPECT_TRUE(reached);
+  const double edges = worstCrossTrack(path, Following::kEdges, reached, predicted, driven);
+  EXPECT_TRUE(reached);
+  EXPECT_LT(edges, 0.08) << "the edges, as the planner checked them";
+  EXPECT_GT(pursuit, 2.0 * edges) << "pursuit cuts the corner (" << pursuit << " m)";
+}
+
+TEST(PathFollower, RolloutPredictsWhatTheHuskyDrives) {
+  const std::vector<Pose2> path{{-8, -8, 0}, {-8, -4, M_PI / 2}, {-2, -4, 0}, {-2, 2, M_PI / 2}};
+  for (const Following mode : {Following::kPursuit, Following::kEdges}) {
+    bool reached = false;
+    std::vector<Pose2> predicted, driven;
+    worstCrossTrack(path, mode, reached, predicted, driven);
+    ASSERT_TRUE(reached);
+    // Over the first 3 s (twice what the replanner checks), step by step; measured: 0.10 m
+    // (pursuit), 0.05 m (edges). Pure pursuit above cut the corner by 0.14 m, the edges 0.04 m.
+    double worst = 0.0;
+    for (size_t i = 0; i < 60 && i < predicted.size() && i < driven.size(); ++i) {
+      worst =
+          std::max(worst, std::hypot(predicted[i].x - driven[i].x, predicted[i].y - driven[i].y));
+    }
+    EXPECT_LT(worst, 0.15) << (mode == Following::kPursuit ? "pursuit" : "edges");
+    // It ends where the follower stops: at the end of the path.
+    EXPECT_LT(std::hypot(predicted.back().x + 2.0, predicted.back().y - 2.0), 0.15);
+  }
+}

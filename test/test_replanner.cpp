@@ -81,6 +81,52 @@ TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
   EXPECT_EQ(collisions, 0) << "the Husky passed where the robot stood";
 }
 
+TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
+  // A Husky drives south along x = 0.8, through the standing robot's nose (it faces east, its
+  // front at x = 0.5). No plan (one iteration) and no escape (no candidates): every turn on the
+  // spot sweeps the nose into the lane. Backing off is the way out; without it the Husky hits.
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[0.8, 7.0], [0.8, -8.0]], mode: patrol, "
+      "speed: 0.6, drive: kinematic}\n";
+  const World world = parseWorld(text, "t.yaml");
+  for (const int steps : {3, 0}) {
+    SCOPED_TRACE(steps == 0 ? "no back-off" : "back-off");
+    Simulation sim(world, SimParams{});
+    std::mt19937_64 rng(1);
+    ReplannerParams params;
+    params.iterations = 1;
+    params.escape_candidates = 0;
+    params.back_off_steps = steps;
+    Replanner replanner(world, world.robot.footprint, params, rng);
+    replanner.setGoal(Point2{8.0, 8.0});
+    long collisions = 0;
+    bool backed = false;
+    while (sim.time() < 20.0) {
+      replanner.onScan(scanOf(sim));
+      const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+      if (replanner.stats().last_reason == "back off") {
+        backed = true;
+        EXPECT_LT(command.linear, 0.0);
+        EXPECT_EQ(command.angular, 0.0);
+      }
+      sim.command(command.linear, command.angular);
+      sim.advance(0.05);
+      collisions += static_cast<long>(sim.takeCollisionEvents().size());
+    }
+    EXPECT_EQ(backed, steps > 0);
+    if (steps > 0) {
+      EXPECT_EQ(collisions, 0) << "the Husky passed in front of the robot";
+      EXPECT_LT(sim.robotPose().x, -0.3) << "backed off, and not farther than needed";
+      EXPECT_GT(sim.robotPose().x, -2.0);
+    } else {
+      EXPECT_GT(collisions, 0) << "standing still, the robot is hit: the case is a real one";
+    }
+  }
+}
+
 TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
   // Informed RRT* ends its paths anywhere in the goal region, often at its rim: the follower must
   // still bring the robot within the goal tolerance (it once stopped short and replanned forever).

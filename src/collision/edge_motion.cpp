@@ -63,6 +63,17 @@ EdgeMotion::EdgeMotion(const Pose2& from, const Pose2& to, const double t0, cons
   build(from, to, t0, t1, timing);
 }
 
+EdgeMotion EdgeMotion::straight(const Pose2& from, const double distance, const double t0,
+                                const double t1) {
+  if (!(t1 > t0)) throw std::invalid_argument("a straight motion needs t1 > t0");
+  EdgeMotion motion;
+  const Pose2 to{from.x + distance * std::cos(from.yaw), from.y + distance * std::sin(from.yaw),
+                 from.yaw};
+  motion.phases_[0] = MotionPhase{t0, t1, from, to};
+  motion.count_ = 1;
+  return motion;
+}
+
 void EdgeMotion::build(const Pose2& from, const Pose2& to, const double t0, const double t1,
                        const EdgeTiming& timing) {
   const Shape shape = shapeOf(from, to);

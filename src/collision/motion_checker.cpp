@@ -140,10 +140,6 @@ CheckResult MotionChecker::checkStaticEdge(const Pose2& from, const Pose2& to) c
   return checkMotion(EdgeMotion(from, to, 0.0, params_.timing), false);
 }
 
-CheckResult MotionChecker::checkMotion(const EdgeMotion& motion) const {
-  return checkMotion(motion, true);
-}
-
 CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const bool with_moving) const {
   CheckResult result;
   const Pose2 start = motion.phase(0).begin;

@@ -152,22 +152,66 @@ bool Replanner::escape(const Pose2& pose, const double now) {
   }
   std::sort(candidates.begin(), candidates.end(),
             [](const auto& l, const auto& r) { return l.first < r.first; });
+  // The one nearest the goal where the robot can wait out the whole horizon; failing that, the
+  // one where it can wait longest, if at least escape_wait (a pose that is free for a few seconds
+  // in an obstacle's lane is no escape).
+  double longest = params_.escape_wait;
+  std::vector<Pose2> best;
   for (const auto& [distance, to] : candidates) {
     if (checker->checkEdge(pose, to, now).collides) continue;
     const double arrival = now + checker->edgeDuration(pose, to);
     const Pose2 there{to.x, to.y, std::atan2(to.y - pose.y, to.x - pose.x)};
-    if (checker->checkEdge(there, there, arrival, arrival + params_.escape_wait).collides) continue;
-    follower_.setPath({pose, there});
-    path_caution_ = Caution::kTight;  // replanned with full caution once it is safe again
-    stats_.last_reason = "escape";
-    return true;
+    const CheckResult waiting =
+        checker->checkEdge(there, there, arrival, arrival + params_.horizon);
+    const double wait = waiting.collides ? waiting.time_of_contact - arrival : params_.horizon;
+    if (wait < longest) continue;
+    longest = wait;
+    best = {pose, there};
+    if (!waiting.collides) break;
   }
-  return false;
+  if (best.empty()) return false;
+  follower_.setPath(best);
+  path_caution_ = Caution::kTight;  // replanned with full caution once it is safe again
+  stats_.last_reason = "escape";
+  return true;
+}
+
+FollowerCommand Replanner::recover(const Pose2& pose, const double now) {
+  if (state_ == ReplannerState::kFailed) return FollowerCommand{};
+  const FollowerCommand command = unstick(pose, now);
+  if (command.linear != 0.0) return command;
+  return backOff(pose, now);
+}
+
+FollowerCommand Replanner::backOff(const Pose2& pose, const double now) {
+  FollowerCommand command;
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(Caution::kTight);
+  const CheckResult standing = checker->checkEdge(pose, pose, now, now + params_.escape_trigger);
+  if (!standing.collides) return command;
+  // Back off when, some way back, the robot can wait safely, and the way there is free: of blocks,
+  // of everything else, and of what is coming except where the robot already is inside its
+  // prediction (getting out of it is better than standing there).
+  for (int i = 1; i <= params_.back_off_steps; ++i) {
+    const double d = params_.back_off_distance * i / params_.back_off_steps;
+    const double arrival = now + d / params_.back_off_speed;
+    const EdgeMotion motion = EdgeMotion::straight(pose, -d, now, arrival);
+    if (checker->checkMotion(motion, false).collides) break;  // a wall or a block behind
+    const CheckResult way = checker->checkMotion(motion);
+    if (way.collides && (way.obstacle != standing.obstacle ||
+                         way.time_of_contact > now + checker->params().time_tolerance)) {
+      continue;
+    }
+    const Pose2 there = motion.at(arrival);
+    if (checker->checkEdge(there, there, arrival, arrival + params_.escape_wait).collides) continue;
+    command.linear = -params_.back_off_speed;
+    stats_.last_reason = "back off";
+    return command;
+  }
+  return command;
 }
 
 FollowerCommand Replanner::unstick(const Pose2& pose, const double now) {
   FollowerCommand command;
-  if (state_ == ReplannerState::kFailed) return command;
   const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(Caution::kTight);
   if (!checker->checkStaticPose(pose).collides) return command;  // not touching a block: wait
   for (const double d : {-params_.unstick_distance, params_.unstick_distance}) {
@@ -178,6 +222,19 @@ FollowerCommand Replanner::unstick(const Pose2& pose, const double now) {
     return command;
   }
   return command;
+}
+
+bool Replanner::drivesIntoSomething(const MotionChecker& checker, const Pose2& pose,
+                                    const double now, const Following mode) const {
+  const std::vector<Pose2> poses =
+      rollout(follower_, pose, last_command_, params_.rollout_time, params_.rollout_step, mode);
+  for (size_t i = 1; i < poses.size(); ++i) {
+    const double t = now + (i - 1) * params_.rollout_step;
+    if (checker.checkEdge(poses[i - 1], poses[i], t, t + params_.rollout_step).collides) {
+      return true;
+    }
+  }
+  return false;
 }
 
 double Replanner::speedScale(const Pose2& pose, const double now) const {
@@ -192,6 +249,11 @@ double Replanner::speedScale(const Pose2& pose, const double now) const {
 }
 
 FollowerCommand Replanner::control(const Pose2& pose, const double now) {
+  last_command_ = decide(pose, now);
+  return last_command_;
+}
+
+FollowerCommand Replanner::decide(const Pose2& pose, const double now) {
   FollowerCommand stop;
   if (!has_goal_ || state_ == ReplannerState::kFailed) return stop;
   if (norm(goal_.x - pose.x, goal_.y - pose.y) <= params_.goal_tolerance) {
@@ -202,7 +264,7 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
   if (follower_.path().empty()) {
     state_ = plans_ == 0 ? ReplannerState::kPlanning : ReplannerState::kReplanning;
     if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
-      return unstick(pose, now);  // else stop, and try again next cycle (unless failed for good)
+      return recover(pose, now);  // else stop, and try again next cycle (unless failed for good)
     }
   } else {
     std::string reason = unsafe(*checkerWithPredictions(path_caution_), pose, now);
@@ -214,12 +276,17 @@ FollowerCommand Replanner::control(const Pose2& pose, const double now) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
       if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
-        return unstick(pose, now);
+        return recover(pose, now);
       }
     }
   }
   state_ = ReplannerState::kFollowing;
-  FollowerCommand command = follower_.update(pose, speedScale(pose, now));
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(path_caution_);
+  const Following mode = drivesIntoSomething(*checker, pose, now, Following::kPursuit) &&
+                                 !drivesIntoSomething(*checker, pose, now, Following::kEdges)
+                             ? Following::kEdges
+                             : Following::kPursuit;
+  FollowerCommand command = follower_.update(pose, speedScale(pose, now), mode);
   if (command.reached) {
     // The path ends in the goal region but the robot is not there yet: plan the last bit.
     follower_.setPath({});

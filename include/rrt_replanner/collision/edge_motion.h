@@ -37,6 +37,10 @@ class EdgeMotion {
   // Throws std::invalid_argument if t1 < t0, or if t1 == t0 for a motion that moves.
   EdgeMotion(const Pose2& from, const Pose2& to, double t0, double t1, const EdgeTiming& timing);
 
+  // Driving straight along from.yaw by `distance` (negative: backing) over [t0, t1], the yaw kept:
+  // the one motion that is not an edge (recovery manoeuvres). Throws unless t1 > t0.
+  static EdgeMotion straight(const Pose2& from, double distance, double t0, double t1);
+
   // Time the motion takes at the given speeds.
   static double naturalDuration(const Pose2& from, const Pose2& to, const EdgeTiming& timing);
 
@@ -47,6 +51,7 @@ class EdgeMotion {
   Pose2 at(double t) const;
 
  private:
+  EdgeMotion() = default;
   void build(const Pose2& from, const Pose2& to, double t0, double t1, const EdgeTiming& timing);
 
   std::array<MotionPhase, 3> phases_{};

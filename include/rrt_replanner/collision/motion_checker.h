@@ -57,7 +57,8 @@ class MotionChecker {
   CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0 = 0.0) const;
   // The same edge stretched over [t0, t1] (from == to: waiting there).
   CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0, double t1) const;
-  CheckResult checkMotion(const EdgeMotion& motion) const;
+  // Any motion; with_moving == false: against what never moves only.
+  CheckResult checkMotion(const EdgeMotion& motion, bool with_moving = true) const;
   // Edges against what never moves (the arena, walls and blocks), times from 0: what a goal's
   // validity and a tree that outlives the predictions (Dynamic RRT) are checked against.
   CheckResult checkStaticEdge(const Pose2& from, const Pose2& to) const;
@@ -73,7 +74,6 @@ class MotionChecker {
   const AlignedRect& robotRect() const { return robot_; }
 
  private:
-  CheckResult checkMotion(const EdgeMotion& motion, bool with_moving) const;
   // Earliest contact with the static boxes, before `best` (NaN: none yet).
   void checkStatic(const EdgeMotion& motion, CheckResult& result) const;
   void checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,

@@ -45,6 +45,18 @@ struct ReplannerParams {
   double escape_wait{3.0};
   double escape_radius{2.5};
   int escape_candidates{40};
+  // When no escape is found either, the robot backs straight off (the laser does not see behind
+  // it, so only as a last resort), by the shortest of back_off_steps distances up to
+  // back_off_distance after which it can wait escape_wait seconds safely. A robot stopped with its
+  // nose in an obstacle's lane cannot turn on the spot without sweeping into it.
+  double back_off_distance{1.5};  // m
+  int back_off_steps{3};
+  double back_off_speed{1.0};  // m/s
+  // Every cycle the follower's next rollout_time seconds are predicted (rollout(), in steps of
+  // rollout_step) and checked like the path; where pure pursuit would cut into something that the
+  // path's straight edges avoid, the follower drives the edges exactly instead.
+  double rollout_time{1.5};   // s
+  double rollout_step{0.05};  // s
 };
 
 enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached, kFailed };
@@ -90,13 +102,23 @@ class Replanner {
   const ReplanningPlanner& planner() const { return *planner_; }
 
  private:
+  // control(), without remembering the command.
+  FollowerCommand decide(const Pose2& pose, double now);
   std::shared_ptr<const MotionChecker> checkerWithPredictions(Caution caution) const;
   // Empty when the rest of the path is safe over the horizon, else why not.
   std::string unsafe(const MotionChecker& checker, const Pose2& pose, double now) const;
   // Plans from `pose` at `now`, with less caution while the start itself is in collision.
   bool plan(const Pose2& pose, double now);
+  // The command when no plan and no escape was found: unstick() from a block, else backOff(),
+  // else a stop.
+  FollowerCommand recover(const Pose2& pose, double now);
   // The command that gets a robot touching a block free (a stop when there is none).
   FollowerCommand unstick(const Pose2& pose, double now);
+  // Backing straight off something coming at the robot (a stop when that is not safe either).
+  FollowerCommand backOff(const Pose2& pose, double now);
+  // Whether the follower, driving `mode` from `pose` at `now`, meets anything within rollout_time.
+  bool drivesIntoSomething(const MotionChecker& checker, const Pose2& pose, double now,
+                           Following mode) const;
   // The follower's speed scale near tracked obstacles at time `now`.
   double speedScale(const Pose2& pose, double now) const;
   // The escape above; false when the robot may stand still or nowhere is safe.
@@ -117,6 +139,7 @@ class Replanner {
   ReplannerStats stats_;
   long plans_{0};
   Caution path_caution_{Caution::kFull};  // how the current path was planned and is checked
+  FollowerCommand last_command_;          // what the robot is doing, as far as the rollout knows
 };
 
 }  // namespace rrt_replanner
