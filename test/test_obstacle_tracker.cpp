@@ -65,3 +65,33 @@ TEST(ObstacleTracker, StaticWorldGivesNoTracks) {
   EXPECT_TRUE(tracker.tracks().empty()) << tracker.tracks().size() << " phantom tracks";
   EXPECT_TRUE(tracker.dynamicPoints().empty());
 }
+
+TEST(ObstacleTracker, AHuskyLeavingTheFieldOfViewKeepsItsVelocity) {
+  // A Husky drives south past the robot's left side while the robot turns right on the spot: it
+  // slides out of the laser's 270 degrees behind the robot. The part still in view moves along it
+  // as the robot turns; the track must not take that for the Husky's velocity, nor take where it
+  // entered the field of view for where it was.
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[-1.5, 4.0], [-1.5, -8.0]], mode: patrol, "
+      "speed: 0.4, drive: kinematic}\n";
+  const World world = parseWorld(text, "t.yaml");
+  Simulation sim(world, SimParams{});
+  ObstacleTracker tracker(world, TrackerParams{});
+  double worst = 0.0;
+  for (int i = 0; i < 80; ++i) {  // 4 s
+    sim.command(0.0, -0.6);
+    sim.advance(0.05);
+    tracker.update(scanOf(sim));
+    const ObstacleState truth = sim.obstacles()[0];
+    for (const TrackedObstacle& track : tracker.tracks()) {
+      // A track that claims to know its velocity (within about 0.2 m/s) must know it.
+      if (std::max(track.covariance(2, 2), track.covariance(3, 3)) > 0.05) continue;
+      worst = std::max(
+          worst, std::hypot(track.velocity.x - truth.twist.vx, track.velocity.y - truth.twist.vy));
+    }
+  }
+  EXPECT_LT(worst, 0.3) << "m/s of velocity error";
+}

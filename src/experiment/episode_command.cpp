@@ -12,6 +12,14 @@
 namespace rrt_replanner::experiment {
 namespace {
 
+// The options and flags both verbs share (readCommon), added to a verb's own.
+const std::set<std::string> kCommonFlags{"no-shortcut", "no-back-off", "pursuit-only"};
+std::set<std::string> withCommon(std::set<std::string> options) {
+  options.insert({"max-sim-time", "margin", "horizon", "latency", "max-linear", "accel-noise",
+                  "manoeuvre-time", "reversal-time", "slow-distance"});
+  return options;
+}
+
 // Options both verbs share into settings.
 void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   settings.replanner.checker.margin = arguments.number("margin", settings.replanner.checker.margin);
@@ -24,6 +32,10 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   r.tracker.manoeuvre_time = arguments.number("manoeuvre-time", r.tracker.manoeuvre_time);
   r.tracker.reversal_time = arguments.number("reversal-time", r.tracker.reversal_time);
   r.slow_distance = arguments.number("slow-distance", r.slow_distance);
+  // What each safety piece buys, measured by turning it off (README).
+  if (arguments.flag("no-shortcut")) r.shortcut = false;
+  if (arguments.flag("no-back-off")) r.back_off_steps = 0;
+  if (arguments.flag("pursuit-only")) r.rollout_time = 0.0;
   if (!(r.follower.max_linear > 0.0)) throw UsageError("--max-linear must be positive");
   if (!(r.slow_distance > r.slow_closest)) {
     throw UsageError("--slow-distance must be more than " + std::to_string(r.slow_closest) + " m");
@@ -45,9 +57,8 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
 }  // namespace
 
 int runEpisode(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"world", "algorithm", "iterations", "seed", "max-sim-time",
-                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
-                                   "manoeuvre-time", "reversal-time", "slow-distance"});
+  const Arguments arguments(args, withCommon({"world", "algorithm", "iterations", "seed"}),
+                            kCommonFlags);
   const World world = loadWorld(arguments.text("world"));
   EpisodeSettings settings;
   setAlgorithm(settings,
@@ -81,9 +92,8 @@ int runEpisode(const std::vector<std::string>& args) {
 }
 
 int runTable2(const std::vector<std::string>& args) {
-  const Arguments arguments(args, {"world", "seeds", "iterations", "algorithms", "max-sim-time",
-                                   "margin", "horizon", "latency", "max-linear", "accel-noise",
-                                   "manoeuvre-time", "reversal-time", "slow-distance"});
+  const Arguments arguments(args, withCommon({"world", "seeds", "iterations", "algorithms"}),
+                            kCommonFlags);
   const World world = loadWorld(arguments.text("world"));
   const long seeds = static_cast<long>(arguments.number("seeds", 20));
   if (seeds < 1) throw UsageError("--seeds must be positive");

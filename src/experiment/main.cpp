@@ -62,9 +62,10 @@ verbs:
             [--margin M] [--horizon S] (8 s of path checked against predictions)
             [--latency measured|zero] (planning time passes in the sim, or not: zero is
                                      reproducible bit for bit)
-            [--max-linear V] (0.8 m/s cruise) [--accel-noise A] (1 m/s^2, the tracker's)
-            [--manoeuvre-time S] (0.5) [--reversal-time S] (0: predictions reaching back)
+            [--max-linear V] (1.0 m/s cruise) [--accel-noise A] (1 m/s^2, the tracker's)
+            [--manoeuvre-time S] (0.5) [--reversal-time S] (3: predictions reaching back)
             [--slow-distance M] (2.5: a tracked obstacle this close slows the robot)
+            [--no-shortcut] [--no-back-off] [--pursuit-only] (turn a safety piece off)
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"}, ...}
 

@@ -18,6 +18,14 @@ double distanceToBox(const OrientedBox& box, const Point2& p) {
   return norm(std::max(lx, 0.0), std::max(ly, 0.0));
 }
 
+// A track's covariance when only its position is known, with variance r.
+Eigen::Matrix4d newTrackCovariance(const double r) {
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
+  covariance(0, 0) = covariance(1, 1) = r;
+  covariance(2, 2) = covariance(3, 3) = 1.0;  // speed unknown: about 1 m/s
+  return covariance;
+}
+
 }  // namespace
 
 ObstacleTracker::ObstacleTracker(const World& world, const TrackerParams& params)
@@ -35,6 +43,7 @@ bool ObstacleTracker::isStatic(const Point2& p) const {
 void ObstacleTracker::update(const LaserScanData& scan) {
   // 1. Points in the map frame that the static world does not explain, in scan order.
   dynamic_points_.clear();
+  std::vector<size_t> rays;  // the ray of each dynamic point
   const double c = std::cos(scan.sensor.yaw), s = std::sin(scan.sensor.yaw);
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
@@ -42,13 +51,16 @@ void ObstacleTracker::update(const LaserScanData& scan) {
     const double a = scan.angle_min + i * scan.angle_increment;
     const Point2 p{scan.sensor.x + r * (c * std::cos(a) - s * std::sin(a)),
                    scan.sensor.y + r * (s * std::cos(a) + c * std::sin(a))};
-    if (!isStatic(p)) dynamic_points_.push_back(p);
+    if (isStatic(p)) continue;
+    dynamic_points_.push_back(p);
+    rays.push_back(i);
   }
 
   // 2. Clusters: consecutive points closer than cluster_distance (a scan is ordered by angle).
   struct Cluster {
     Point2 sum{0, 0};
     int count{0};
+    bool partial{false};  // cut by the edge of the laser's field of view
   };
   std::vector<Cluster> clusters;
   for (size_t i = 0; i < dynamic_points_.size(); ++i) {
@@ -60,8 +72,10 @@ void ObstacleTracker::update(const LaserScanData& scan) {
     clusters.back().sum.x += p.x;
     clusters.back().sum.y += p.y;
     ++clusters.back().count;
+    if (rays[i] == 0 || rays[i] + 1 == scan.ranges.size()) clusters.back().partial = true;
   }
   std::vector<Point2> centres;
+  std::vector<bool> partial;
   for (const Cluster& cluster : clusters) {
     if (cluster.count < params_.min_points) continue;
     Point2 centroid{cluster.sum.x / cluster.count, cluster.sum.y / cluster.count};
@@ -73,6 +87,7 @@ void ObstacleTracker::update(const LaserScanData& scan) {
       centroid = Point2{centroid.x + shift * dx / d, centroid.y + shift * dy / d};
     }
     centres.push_back(centroid);
+    partial.push_back(cluster.partial);
   }
 
   // 3. Predict every track to the scan's time (constant velocity, white acceleration noise).
@@ -106,23 +121,40 @@ void ObstacleTracker::update(const LaserScanData& scan) {
   std::sort(pairs.begin(), pairs.end());
   std::vector<bool> track_used(tracks_.size(), false), centre_used(centres.size(), false);
   const double r = params_.measurement_noise * params_.measurement_noise;
+  // A cluster cut by the field of view's edge is part of an obstacle: its centroid slides along
+  // the obstacle as the robot turns, a velocity that is not there. It still says that something
+  // is there, less precisely: it corrects the position (with more noise), not the velocity.
+  const double r_partial = params_.partial_noise * params_.partial_noise;
   for (const auto& [d, t, k] : pairs) {
     if (track_used[t] || centre_used[k]) continue;
     track_used[t] = centre_used[k] = true;
     TrackedObstacle& track = tracks_[t];
+    track.last_seen = scan.time;
+    ++track.hits;
+    if (!partial[k] && !track.seen_whole) {
+      // The first whole view of a track that began at the edge of the field of view: where it
+      // is, from now on; its velocity is still unknown.
+      track.seen_whole = true;
+      track.position = centres[k];
+      track.velocity = Point2{0.0, 0.0};
+      track.covariance = newTrackCovariance(r);
+      continue;
+    }
     // Kalman update with a position measurement.
     Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
     H(0, 0) = H(1, 1) = 1.0;
-    const Eigen::Matrix2d S =
-        H * track.covariance * H.transpose() + r * Eigen::Matrix2d::Identity();
-    const Eigen::Matrix<double, 4, 2> K = track.covariance * H.transpose() * S.inverse();
+    const Eigen::Matrix2d S = H * track.covariance * H.transpose() +
+                              (partial[k] ? r_partial : r) * Eigen::Matrix2d::Identity();
+    Eigen::Matrix<double, 4, 2> K = track.covariance * H.transpose() * S.inverse();
+    if (partial[k]) K.bottomRows<2>().setZero();
     Eigen::Vector4d x(track.position.x, track.position.y, track.velocity.x, track.velocity.y);
     x += K * (Eigen::Vector2d(centres[k].x, centres[k].y) - H * x);
-    track.covariance = (Eigen::Matrix4d::Identity() - K * H) * track.covariance;
+    // Joseph form: right for any gain, the optimal one or the position-only one.
+    const Eigen::Matrix4d I_KH = Eigen::Matrix4d::Identity() - K * H;
+    track.covariance = I_KH * track.covariance * I_KH.transpose() +
+                       (partial[k] ? r_partial : r) * K * K.transpose();
     track.position = Point2{x(0), x(1)};
     track.velocity = Point2{x(2), x(3)};
-    track.last_seen = scan.time;
-    ++track.hits;
   }
   // 5. New tracks for unmatched clusters; drop tracks unseen for too long.
   for (size_t k = 0; k < centres.size(); ++k) {
@@ -130,11 +162,10 @@ void ObstacleTracker::update(const LaserScanData& scan) {
     TrackedObstacle track;
     track.id = next_id_++;
     track.position = centres[k];
-    track.covariance = Eigen::Matrix4d::Zero();
-    track.covariance(0, 0) = track.covariance(1, 1) = r;
-    track.covariance(2, 2) = track.covariance(3, 3) = 1.0;  // speed unknown: about 1 m/s
+    track.covariance = newTrackCovariance(partial[k] ? r_partial : r);
     track.last_seen = scan.time;
     track.hits = 1;
+    track.seen_whole = !partial[k];
     tracks_.push_back(track);
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),

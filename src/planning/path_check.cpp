@@ -1,5 +1,8 @@
 #include "rrt_replanner/planning/path_check.h"
 
+#include <cmath>
+#include <limits>
+
 namespace rrt_replanner {
 
 PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, const double now,
@@ -19,6 +22,34 @@ PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, 
   }
   contact.result = CheckResult{};
   return contact;
+}
+
+std::vector<Pose2> shortcutPath(const MotionChecker& checker, const std::vector<Pose2>& path,
+                                const double t0) {
+  if (path.size() < 3) return path;
+  std::vector<Pose2> result{path.front()};
+  double t = t0;
+  size_t i = 0;
+  while (i + 1 < path.size()) {
+    const Pose2& from = result.back();
+    size_t j = path.size() - 1;
+    Pose2 to;
+    for (; j > i + 1; --j) {
+      to = Pose2{path[j].x, path[j].y, std::atan2(path[j].y - from.y, path[j].x - from.x)};
+      if (!checker.checkEdge(from, to, t).collides) break;
+    }
+    // The next waypoint itself: the planner's own edge (as it was checked, at its time or later).
+    if (j == i + 1) to = path[j];
+    t += checker.edgeDuration(from, to);
+    result.push_back(to);
+    i = j;
+  }
+  // The planner's edges after a shortcut are driven earlier than it checked them: the whole
+  // path again, and the planner's own when that fails.
+  const double everything = std::numeric_limits<double>::infinity();
+  if (firstContactOnPath(checker, result[0], t0, result, 1, everything).result.collides)
+    return path;
+  return result;
 }
 
 }  // namespace rrt_replanner

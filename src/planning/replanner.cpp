@@ -90,9 +90,10 @@ bool Replanner::plan(const Pose2& pose, const double now) {
   const PlanningProblem problem{pose, goal_, now};
   const Termination budget{params_.iterations};
   PlannerStatus status = PlannerStatus::kStartInCollision;
+  std::shared_ptr<const MotionChecker> checker;
   for (const Caution caution : {Caution::kFull, Caution::kNoMargin, Caution::kTight}) {
     path_caution_ = caution;
-    const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(caution);
+    checker = checkerWithPredictions(caution);
     status = planner_->replan(problem, checker, budget);
     if (status == PlannerStatus::kStartInCollision) continue;
     // Free where it stands but wedged against a block by its own margin (it cannot turn on the
@@ -102,6 +103,11 @@ bool Replanner::plan(const Pose2& pose, const double now) {
         checker->checkStaticEdge(pose, Pose2{pose.x, pose.y, pose.yaw + M_PI}).collides &&
         checker->checkStaticEdge(pose, Pose2{pose.x, pose.y, pose.yaw - M_PI}).collides;
     if (!wedged) break;
+  }
+  // Part of the plan, and of its latency: the path the robot will drive.
+  std::vector<Pose2> path;
+  if (status == PlannerStatus::kSolved) {
+    path = params_.shortcut ? shortcutPath(*checker, planner_->path(), now) : planner_->path();
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
@@ -133,7 +139,7 @@ bool Replanner::plan(const Pose2& pose, const double now) {
     }
     return false;
   }
-  follower_.setPath(planner_->path());
+  follower_.setPath(path);
   return true;
 }
 
@@ -224,17 +230,18 @@ FollowerCommand Replanner::unstick(const Pose2& pose, const double now) {
   return command;
 }
 
-bool Replanner::drivesIntoSomething(const MotionChecker& checker, const Pose2& pose,
-                                    const double now, const Following mode) const {
+CheckResult Replanner::rolloutContact(const Pose2& pose, const double now,
+                                      const Following mode) const {
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(path_caution_);
   const std::vector<Pose2> poses =
       rollout(follower_, pose, last_command_, params_.rollout_time, params_.rollout_step, mode);
   for (size_t i = 1; i < poses.size(); ++i) {
     const double t = now + (i - 1) * params_.rollout_step;
-    if (checker.checkEdge(poses[i - 1], poses[i], t, t + params_.rollout_step).collides) {
-      return true;
-    }
+    const CheckResult result =
+        checker->checkEdge(poses[i - 1], poses[i], t, t + params_.rollout_step);
+    if (result.collides) return result;
   }
-  return false;
+  return CheckResult{};
 }
 
 double Replanner::speedScale(const Pose2& pose, const double now) const {
@@ -272,6 +279,15 @@ FollowerCommand Replanner::decide(const Pose2& pose, const double now) {
         !checkerWithPredictions(Caution::kFull)->checkPose(pose, now).collides) {
       reason = "clear again";
     }
+    if (reason.empty()) {
+      // The edges are free, but the robot would not drive them: pure pursuit cuts a corner and
+      // turning on the spot first meets something too (a robot rolling at speed, say).
+      const CheckResult driven = rolloutContact(pose, now, Following::kEdges);
+      if (driven.collides && rolloutContact(pose, now, Following::kPursuit).collides) {
+        reason = "driven: " + driven.obstacle + " at t+" +
+                 std::to_string(driven.time_of_contact - now) + " s";
+      }
+    }
     if (!reason.empty()) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
@@ -281,9 +297,8 @@ FollowerCommand Replanner::decide(const Pose2& pose, const double now) {
     }
   }
   state_ = ReplannerState::kFollowing;
-  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(path_caution_);
-  const Following mode = drivesIntoSomething(*checker, pose, now, Following::kPursuit) &&
-                                 !drivesIntoSomething(*checker, pose, now, Following::kEdges)
+  // Pure pursuit where its arcs are free, else the edges as they were checked.
+  const Following mode = rolloutContact(pose, now, Following::kPursuit).collides
                              ? Following::kEdges
                              : Following::kPursuit;
   FollowerCommand command = follower_.update(pose, speedScale(pose, now), mode);

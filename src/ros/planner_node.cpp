@@ -8,7 +8,7 @@
 // Private parameters (defaults are the core's): world (file with the static map, required),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
 // (1000 per plan), step_length (1.0 m), search_radius (5.0 m), goal_tolerance (0.5 m), margin
-// (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (0.8 m/s), max_angular
+// (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (1.0 m/s), max_angular
 // (1.5 rad/s), use_world_goal (false: wait for /move_base_simple/goal).
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>

@@ -24,13 +24,15 @@ struct TrackerParams {
   double gate{1.5};               // m: farthest association of a cluster with a track
   double accel_noise{1.0};        // m/s^2: process noise of the constant-velocity model
   double measurement_noise{0.1};  // m: cluster centre noise
+  double partial_noise{0.5};      // m: ... of a cluster cut by the laser's field of view
   double max_age{1.0};            // s: tracks unseen longer are dropped
   double obstacle_size{1.0};      // m: expected obstacle extent (a Husky is 0.99 x 0.69 m)
   double manoeuvre_time{0.5};     // s: predictions grow by speed times this on every side
   // s: grown predictions also reach back along the velocity by speed times this: where an
-  // obstacle that turns back (at the end of a patrol) is before the filter has seen it turn.
+  // obstacle that turns back (at the end of a patrol) is before the filter has seen it turn, and
+  // long enough for a robot to cross its lane behind it at 1 m/s (2 s was not, on report.yaml).
   // 0: off.
-  double reversal_time{0.0};
+  double reversal_time{3.0};
 };
 
 struct LaserScanData {
@@ -50,6 +52,7 @@ struct TrackedObstacle {
   Eigen::Matrix4d covariance{Eigen::Matrix4d::Identity()};
   double last_seen{0.0};
   int hits{0};
+  bool seen_whole{false};  // false: so far only cut by the edge of the field of view
 };
 
 class ObstacleTracker {

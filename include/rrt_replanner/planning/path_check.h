@@ -22,4 +22,13 @@ struct PathContact {
 PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, double now,
                                const std::vector<Pose2>& waypoints, size_t first, double horizon);
 
+// The path with the waypoints skipped that a straight edge can skip: from each waypoint, the
+// edge to the farthest later one that is free at the time the robot gets there (driving from
+// path[0] at t0, timed by the checker's speeds). A skipped-to waypoint takes the heading of its
+// new edge. The result is checked whole (later edges are driven earlier than planned); when it
+// fails, the path is returned as it was. Planners' paths zigzag round their tree's nodes; the
+// robot need not.
+std::vector<Pose2> shortcutPath(const MotionChecker& checker, const std::vector<Pose2>& path,
+                                double t0);
+
 }  // namespace rrt_replanner

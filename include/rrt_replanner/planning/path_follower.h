@@ -16,7 +16,7 @@
 namespace rrt_replanner {
 
 struct FollowerParams {
-  double max_linear{0.8};           // m/s (the Husky's limit is 1.0)
+  double max_linear{1.0};           // m/s (the Husky's limit)
   double max_angular{1.5};          // rad/s (2.0)
   double lookahead{0.8};            // m
   double turn_in_place_above{0.6};  // rad of heading error

@@ -53,10 +53,13 @@ struct ReplannerParams {
   int back_off_steps{3};
   double back_off_speed{1.0};  // m/s
   // Every cycle the follower's next rollout_time seconds are predicted (rollout(), in steps of
-  // rollout_step) and checked like the path; where pure pursuit would cut into something that the
-  // path's straight edges avoid, the follower drives the edges exactly instead.
+  // rollout_step) and checked like the path; where pure pursuit would cut into something, the
+  // follower drives the path's edges exactly instead, and where that meets something too, the
+  // robot replans.
   double rollout_time{1.5};   // s
   double rollout_step{0.05};  // s
+  bool shortcut{true};        // drive the planner's path with the waypoints skipped that can be
+                              // (shortcutPath(), checked like the path)
 };
 
 enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached, kFailed };
@@ -116,9 +119,9 @@ class Replanner {
   FollowerCommand unstick(const Pose2& pose, double now);
   // Backing straight off something coming at the robot (a stop when that is not safe either).
   FollowerCommand backOff(const Pose2& pose, double now);
-  // Whether the follower, driving `mode` from `pose` at `now`, meets anything within rollout_time.
-  bool drivesIntoSomething(const MotionChecker& checker, const Pose2& pose, double now,
-                           Following mode) const;
+  // The first contact of the follower driving `mode` from `pose` at `now` within rollout_time,
+  // checked as the path is.
+  CheckResult rolloutContact(const Pose2& pose, double now, Following mode) const;
   // The follower's speed scale near tracked obstacles at time `now`.
   double speedScale(const Pose2& pose, double now) const;
   // The escape above; false when the robot may stand still or nowhere is safe.
