@@ -155,14 +155,14 @@ TEST(PathCheck, ShortcutsSkipWhatAStraightEdgeCanAndOnlyThat) {
   const std::vector<Pose2> zigzag{
       {-6.0, 0.0, 0.0}, {-3.0, 1.0, 0.3}, {0.0, -1.0, -0.6}, {3.0, 1.0, 0.6}, {6.0, 0.0, -0.3}};
   const auto free = checkerWith(world, {});
-  const std::vector<Pose2> straight = shortcutPath(*free, zigzag, 0.0);
+  const std::vector<Pose2> straight = shortcutPath(*free, zigzag, 0.0, 60.0);
   ASSERT_EQ(straight.size(), 2u);
   EXPECT_EQ(straight.back().x, 6.0);
   EXPECT_NEAR(straight.back().yaw, 0.0, 1e-12) << "the heading of the new edge";
   // An obstacle standing at (0, 0.8) blocks the straight edge, not the zigzag's edges: the path
   // keeps a waypoint below it, and whatever is kept is free when the robot gets there.
   const auto standing = checkerWith(world, {obstacle("s", 0.0, 0.8, 1.0)});
-  const std::vector<Pose2> around = shortcutPath(*standing, zigzag, 0.0);
+  const std::vector<Pose2> around = shortcutPath(*standing, zigzag, 0.0, 60.0);
   EXPECT_GT(around.size(), 2u);
   EXPECT_LT(around.size(), zigzag.size());
   EXPECT_FALSE(firstContactOnPath(*standing, around[0], 0.0, around, 1, 60.0).result.collides);
@@ -170,10 +170,10 @@ TEST(PathCheck, ShortcutsSkipWhatAStraightEdgeCanAndOnlyThat) {
   // skipped past either; a path of two waypoints is what it is.
   const auto crossing = checkerWith(world, {obstacle("c", 2.0, -16.0, 1.0, {0.0, 1.0})});
   EXPECT_TRUE(crossing->checkEdge(zigzag.front(), Pose2{6.0, 0.0, 0.0}, 0.0).collides);
-  const std::vector<Pose2> timed = shortcutPath(*crossing, zigzag, 0.0);
+  const std::vector<Pose2> timed = shortcutPath(*crossing, zigzag, 0.0, 60.0);
   EXPECT_GT(timed.size(), 2u);
   EXPECT_FALSE(firstContactOnPath(*crossing, timed[0], 0.0, timed, 1, 60.0).result.collides);
-  EXPECT_EQ(shortcutPath(*crossing, {zigzag[0], zigzag[1]}, 0.0).size(), 2u);
+  EXPECT_EQ(shortcutPath(*crossing, {zigzag[0], zigzag[1]}, 0.0, 60.0).size(), 2u);
 }
 
 TEST(DynamicRrt, PlansRepairsAroundANewObstacleAndReusesTheTree) {

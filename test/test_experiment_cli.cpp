@@ -254,6 +254,26 @@ TEST(ExperimentCli, EpisodeKnobsReachTheCore) {
   EXPECT_GT(length(fast.out), length(slow.out) + 1.0) << slow.out << "\n" << fast.out;
 }
 
+TEST(ExperimentCli, SafetyPiecesTurnOffOneByOne) {
+  // Modified RRT*, seed 7: measured 25.05 s with shortcuts, 33.75 s without (the flag is not
+  // ignored). A flag takes no value.
+  const std::string base = "episode --world " + kWorlds +
+                           "report.yaml --seed 7 --algorithm modified_rrt_star --latency zero";
+  const auto seconds = [](const std::string& out) {
+    const size_t at = out.find("\"sim_time_s\": ");
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 14));
+  };
+  const Invocation with = experiment(base);
+  const Invocation without = experiment(base + " --no-shortcut");
+  ASSERT_EQ(with.status, 0) << with.err;
+  ASSERT_EQ(without.status, 0) << without.err;
+  EXPECT_GT(seconds(without.out), seconds(with.out) + 3.0) << with.out << "\n" << without.out;
+  const Invocation valued = experiment(base + " --no-back-off yes");
+  EXPECT_EQ(valued.status, 2);
+  EXPECT_NE(valued.err.find("unexpected argument 'yes'"), std::string::npos) << valued.err;
+  EXPECT_EQ(experiment(base + " --pursuit-only --max-sim-time 2").status, 0);
+}
+
 TEST(ExperimentCli, Table2RowsPerBudget) {
   const Invocation run =
       experiment("table2 --world " + kWorlds +

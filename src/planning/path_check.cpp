@@ -1,7 +1,6 @@
 #include "rrt_replanner/planning/path_check.h"
 
 #include <cmath>
-#include <limits>
 
 namespace rrt_replanner {
 
@@ -25,21 +24,30 @@ PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, 
 }
 
 std::vector<Pose2> shortcutPath(const MotionChecker& checker, const std::vector<Pose2>& path,
-                                const double t0) {
+                                const double t0, const double horizon) {
   if (path.size() < 3) return path;
   std::vector<Pose2> result{path.front()};
   double t = t0;
   size_t i = 0;
   while (i + 1 < path.size()) {
     const Pose2& from = result.back();
-    size_t j = path.size() - 1;
-    Pose2 to;
-    for (; j > i + 1; --j) {
-      to = Pose2{path[j].x, path[j].y, std::atan2(path[j].y - from.y, path[j].x - from.x)};
-      if (!checker.checkEdge(from, to, t).collides) break;
+    // The planner's own edge to the next waypoint, then as far on as straight edges stay free:
+    // one check per waypoint skipped and one per waypoint kept (farthest-first would try every
+    // pair, and a repair of Dynamic RRT takes less than those checks).
+    size_t j = i + 1;
+    Pose2 to = path[j];
+    for (size_t k = i + 2; k < path.size(); ++k) {
+      const Pose2 candidate{path[k].x, path[k].y,
+                            std::atan2(path[k].y - from.y, path[k].x - from.x)};
+      const bool predicted = t <= t0 + horizon;
+      if ((predicted ? checker.checkEdge(from, candidate, t)
+                     : checker.checkStaticEdge(from, candidate))
+              .collides) {
+        break;
+      }
+      j = k;
+      to = candidate;
     }
-    // The next waypoint itself: the planner's own edge (as it was checked, at its time or later).
-    if (j == i + 1) to = path[j];
     t += checker.edgeDuration(from, to);
     result.push_back(to);
     i = j;

@@ -107,7 +107,8 @@ bool Replanner::plan(const Pose2& pose, const double now) {
   // Part of the plan, and of its latency: the path the robot will drive.
   std::vector<Pose2> path;
   if (status == PlannerStatus::kSolved) {
-    path = params_.shortcut ? shortcutPath(*checker, planner_->path(), now) : planner_->path();
+    path = params_.shortcut ? shortcutPath(*checker, planner_->path(), now, params_.horizon)
+                            : planner_->path();
   }
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();

@@ -22,13 +22,14 @@ struct PathContact {
 PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, double now,
                                const std::vector<Pose2>& waypoints, size_t first, double horizon);
 
-// The path with the waypoints skipped that a straight edge can skip: from each waypoint, the
-// edge to the farthest later one that is free at the time the robot gets there (driving from
-// path[0] at t0, timed by the checker's speeds). A skipped-to waypoint takes the heading of its
-// new edge. The result is checked whole (later edges are driven earlier than planned); when it
-// fails, the path is returned as it was. Planners' paths zigzag round their tree's nodes; the
-// robot need not.
+// The path with the waypoints skipped that a straight edge can skip: from each waypoint kept,
+// straight on to the next waypoints as long as the edge to them is free at the time the robot
+// gets there (driving from path[0] at t0, timed by the checker's speeds; edges that start after
+// t0 + horizon against what never moves, as the planners treat them). A skipped-to waypoint takes
+// the heading of its new edge. The result is checked again over the horizon (later edges are driven
+// earlier than planned); when that fails, the path is returned as it was. Planners' paths zigzag
+// round their tree's nodes; the robot need not.
 std::vector<Pose2> shortcutPath(const MotionChecker& checker, const std::vector<Pose2>& path,
-                                double t0);
+                                double t0, double horizon);
 
 }  // namespace rrt_replanner
