@@ -142,6 +142,10 @@ TEST(PathCheck, AnObstacleCrossingAheadTriggersAndOneBehindDoesNot) {
   EXPECT_EQ(contact.result.obstacle, "ahead");
   EXPECT_EQ(contact.waypoint, 2);
   EXPECT_NEAR(contact.result.time_of_contact, 16.0, 2.0);
+  // A path known to be free of walls and blocks is checked against the traffic alone.
+  EXPECT_EQ(firstContactOnPath(*ahead, path[0], 0.0, path, 1, 30.0, Against::kMoving).waypoint, 2);
+  EXPECT_FALSE(
+      firstContactOnPath(*ahead, path[0], 0.0, path, 1, 30.0, Against::kStatic).result.collides);
   // Crossing x = -4 at t = 16, when the robot is long past it: behind the robot.
   const auto behind = checkerWith(world, {obstacle("behind", -4.0, -16.0, 1.0, {0.0, 1.0})});
   EXPECT_FALSE(firstContactOnPath(*behind, path[0], 0.0, path, 1, 30.0).result.collides);
@@ -207,6 +211,43 @@ TEST(DynamicRrt, PlansRepairsAroundANewObstacleAndReusesTheTree) {
   EXPECT_TRUE(GoalTreeChecks(*drrt.tree(), *blocked, Point2{robot.x, robot.y}, 4.0, 8.0)
                   .collidingEdges()
                   .empty());
+}
+
+TEST(DynamicRrt, EveryRepairedPathIsFreeFromTheRobotsOwnPose) {
+  // The robot hugs a block, facing along it, where most turns on the spot meet the block, and
+  // the repair samples the robot's own position: the tree then has a node under the robot whose
+  // edge leaves with another heading. Repairs check only the traffic along the tree's edges (they
+  // are free of blocks), so the turn onto that edge is the connection's to check. Every path
+  // handed out must be free from the robot's pose, against everything, all the way to the goal.
+  const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml");
+  std::mt19937_64 rng(5);
+  DynamicRrt drrt(PlannerParams{}, 8.0, rng);
+  const Point2 goal{world.robot.goal.x, world.robot.goal.y};
+  const auto traffic = checkerWith(world, {obstacle("far", 12.0, -12.0, 1.0)});
+  ASSERT_EQ(drrt.replan(PlanningProblem{world.robot.start, goal, 0.0}, traffic, Termination{1000}),
+            PlannerStatus::kSolved);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int repaired = 0;
+  for (int i = 0; i < 300; ++i) {
+    // Alongside a block's long side, 0.05-0.15 m clear of it with the margin.
+    const OrientedBox& block = world.blocks[i % world.blocks.size()];
+    const bool east = unit(rng) < 0.5;
+    const double gap = kRobot.max_y + traffic->params().margin + 0.05 + 0.1 * unit(rng);
+    const double x = block.center.x + (east ? 1.0 : -1.0) * (0.5 * block.size_x + gap);
+    const double y = block.center.y + (unit(rng) - 0.5) * block.size_y;
+    const Pose2 robot{x, y, unit(rng) < 0.5 ? M_PI / 2 : -M_PI / 2};
+    if (traffic->checkPose(robot, 10.0).collides) continue;
+    if (drrt.replan(PlanningProblem{robot, goal, 10.0}, traffic, Termination{1000}) !=
+        PlannerStatus::kSolved) {
+      continue;
+    }
+    ++repaired;
+    const PathContact contact = firstContactOnPath(*traffic, robot, 10.0, drrt.path(), 1, 1e9);
+    ASSERT_FALSE(contact.result.collides)
+        << "repair " << i << " from (" << x << ", " << y << "): " << contact.result.obstacle
+        << " on the edge to waypoint " << contact.waypoint;
+  }
+  EXPECT_GT(repaired, 100);
 }
 
 TEST(DynamicRrt, SameSeedSamePathAndProblemsAreStatuses) {

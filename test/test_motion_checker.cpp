@@ -135,6 +135,29 @@ TEST(MotionChecker, WaitingRobotIsHitByAnObstacle) {
   EXPECT_FALSE(checker.checkEdge(wait, wait, 0.0, 5.1).collides);
 }
 
+TEST(MotionChecker, ChecksAgainstWhatItIsAsked) {
+  // A patrol along y = -2 from x = -4 at 1 m/s; the robot drives north at x = 2 (through it at
+  // about t = 5) or east through the block.
+  auto trajectory = std::make_shared<const PathTrajectory>(std::vector<Point2>{{-4, -2}, {4, -2}},
+                                                           PathMode::kPatrol, 1.0);
+  const MotionChecker checker = BoxWorld().checker(
+      0.0, {MovingObstacleModel{"bot", Footprint::centered(1.0, 0.6), trajectory}});
+  const Pose2 south{2, -4, M_PI / 2}, north{2, -0.5, M_PI / 2};
+  const double t0 = 3.0;  // the crossing takes 7 s at 0.5 m/s: the obstacle arrives meanwhile
+  EXPECT_EQ(checker.checkEdge(south, north, t0).obstacle, "bot");
+  EXPECT_EQ(checker.checkMovingEdge(south, north, t0).obstacle, "bot");
+  EXPECT_FALSE(
+      checker.checkMotion(EdgeMotion(south, north, t0, checker.params().timing), Against::kStatic)
+          .collides);
+  const Pose2 west{-3, 0, 0}, east{3, 0, 0};
+  EXPECT_EQ(checker.checkEdge(west, east, 0.0).obstacle, "block");
+  EXPECT_FALSE(checker.checkMovingEdge(west, east, 0.0).collides);
+  EXPECT_EQ(checker.checkStaticEdge(west, east).obstacle, "block");
+  // Outside the arena is what never moves, too.
+  EXPECT_FALSE(checker.checkMovingEdge(Pose2{7, 3, 0}, Pose2{7, 4, 0}, 0.0).collides);
+  EXPECT_TRUE(checker.checkMovingEdge(Pose2{NAN, 3, 0}, east, 0.0).collides);
+}
+
 namespace {
 
 struct RandomCase {

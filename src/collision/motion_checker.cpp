@@ -137,24 +137,33 @@ CheckResult MotionChecker::checkEdge(const Pose2& from, const Pose2& to, const d
 
 CheckResult MotionChecker::checkStaticEdge(const Pose2& from, const Pose2& to) const {
   if (!isFinite(from) || !isFinite(to)) return invalidInput(0.0);
-  return checkMotion(EdgeMotion(from, to, 0.0, params_.timing), false);
+  return checkMotion(EdgeMotion(from, to, 0.0, params_.timing), Against::kStatic);
 }
 
-CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const bool with_moving) const {
+CheckResult MotionChecker::checkMovingEdge(const Pose2& from, const Pose2& to,
+                                           const double t0) const {
+  if (!isFinite(from) || !isFinite(to) || !std::isfinite(t0)) return invalidInput(t0);
+  if (moving_.empty()) return CheckResult{};
+  return checkMotion(EdgeMotion(from, to, t0, params_.timing), Against::kMoving);
+}
+
+CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const Against against) const {
   CheckResult result;
   const Pose2 start = motion.phase(0).begin;
   if (!isFinite(start) || !isFinite(motion.phase(motion.phaseCount() - 1).end) ||
       !std::isfinite(motion.t0()) || !std::isfinite(motion.t1())) {
     return invalidInput(motion.t0());
   }
-  if (!insideArena(scene_->arena(), robot_, robot_radius_, start))
+  const bool with_static = against != Against::kMoving;
+  if (with_static && !insideArena(scene_->arena(), robot_, robot_radius_, start))
     record(result, motion.t0(), "arena");
-  if (!result.collides) checkStatic(motion, result);
-  if (with_moving) {
+  if (with_static && !result.collides) checkStatic(motion, result);
+  if (against != Against::kStatic) {
     for (const MovingObstacleModel& obstacle : moving_) checkMoving(motion, obstacle, result);
   }
-  if (!result.collides && !insideArena(scene_->arena(), robot_, robot_radius_,
-                                       motion.phase(motion.phaseCount() - 1).end)) {
+  if (with_static && !result.collides &&
+      !insideArena(scene_->arena(), robot_, robot_radius_,
+                   motion.phase(motion.phaseCount() - 1).end)) {
     record(result, motion.t1(), "arena");
   }
   return result;

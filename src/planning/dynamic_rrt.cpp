@@ -82,7 +82,11 @@ std::vector<int> GoalTreeChecks::collidingEdges() const {
                      std::min(node.pose.y, parent.y), std::max(node.pose.y, parent.y)};
     const bool near = std::any_of(sweeps.begin(), sweeps.end(),
                                   [&](const Aabb2& sweep) { return overlap(edge, sweep); });
-    if (near && !edgeFree(node.pose, node.parent)) colliding.push_back(n);
+    if (!near) continue;
+    // Walls and blocks were checked when the edge was added (and again when the margin grew).
+    const Pose2 to = driveTarget(node.parent, node.pose.yaw);
+    const double t = earliestTime(Point2{node.pose.x, node.pose.y});
+    if (checker_.checkMovingEdge(node.pose, to, t).collides) colliding.push_back(n);
   }
   return colliding;
 }
@@ -260,8 +264,12 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, c
     bool trimmed = false;
     for (const auto& [time, s] : candidates) {
       ++report_.connections;
-      const Pose2 to = check.driveTarget(s, heading(from, tree_.node(s).pose));
-      if (planarDistance(from, to) > 1e-9 && checker_->checkEdge(from, to, t).collides) continue;
+      // Onto the tree: to the node and the turn onto its edge, which is only a turn when the robot
+      // stands on the node (a repair samples the robot's own position). The tree's edges are free
+      // of walls and blocks, so this edge is what the path check below must not skip.
+      Pose2 to = check.driveTarget(s, heading(from, tree_.node(s).pose));
+      if (tree_.node(s).parent < 0 && planarDistance(from, to) <= 1e-9) to = from;  // at the goal
+      if (checker_->checkEdge(from, to, t).collides) continue;
       any_edge_free = true;
       // The robot's path: the prefix, then up the tree from s to the root.
       std::vector<int> nodes;
@@ -272,7 +280,10 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, c
         if (planarDistance(path.back(), p) <= 1e-9) continue;
         path.push_back(Pose2{p.x, p.y, heading(path.back(), p)});
       }
-      const PathContact contact = firstContactOnPath(*checker_, robot_, now_, path, 1, horizon_);
+      // The prefix and the edge onto the tree were just checked against everything, the tree's
+      // edges against walls and blocks when they were added: what is left is the traffic.
+      const PathContact contact =
+          firstContactOnPath(*checker_, robot_, now_, path, 1, horizon_, Against::kMoving);
       if (!contact.result.collides) {
         path_ = std::move(path);
         waypoints_ = path_;

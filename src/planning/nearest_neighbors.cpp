@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace rrt_replanner {
 
@@ -112,6 +113,23 @@ struct NearestNeighbors::Index {
     if (cells[cell].points.size() > kBucket) splitLeaf(cell);
   }
 
+  void removeAndRenumber(const std::vector<int>& renumbered) {
+    for (Cell& c : cells) {
+      if (c.child[0] >= 0) continue;
+      size_t kept = 0;
+      for (const int i : c.points) {
+        if (renumbered[i] >= 0) c.points[kept++] = renumbered[i];
+      }
+      c.points.resize(kept);
+    }
+    size_t kept = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (renumbered[i] >= 0) points[kept++] = points[i];
+    }
+    points.resize(kept);
+    if (points.empty()) clear();
+  }
+
   void nearest(const int cell, const Point2& q, int& best, double& best_squared) const {
     const Cell& c = cells[cell];
     if (c.child[0] < 0) {
@@ -155,6 +173,13 @@ NearestNeighbors::~NearestNeighbors() = default;
 void NearestNeighbors::clear() { index_->clear(); }
 
 void NearestNeighbors::add(const Point2& p) { index_->add(p); }
+
+void NearestNeighbors::removeAndRenumber(const std::vector<int>& renumbered) {
+  if (renumbered.size() != index_->points.size()) {
+    throw std::invalid_argument("removeAndRenumber: one entry per point expected");
+  }
+  index_->removeAndRenumber(renumbered);
+}
 
 int NearestNeighbors::size() const { return static_cast<int>(index_->points.size()); }
 

@@ -6,12 +6,22 @@ namespace rrt_replanner {
 
 PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, const double now,
                                const std::vector<Pose2>& waypoints, const size_t first,
-                               const double horizon) {
+                               const double horizon, const Against against) {
   PathContact contact;
   Pose2 from = pose;
   double t = now;
   for (size_t i = first; i < waypoints.size() && t < now + horizon; ++i) {
-    contact.result = checker.checkEdge(from, waypoints[i], t);
+    switch (against) {
+      case Against::kEverything:
+        contact.result = checker.checkEdge(from, waypoints[i], t);
+        break;
+      case Against::kStatic:
+        contact.result = checker.checkStaticEdge(from, waypoints[i]);
+        break;
+      case Against::kMoving:
+        contact.result = checker.checkMovingEdge(from, waypoints[i], t);
+        break;
+    }
     if (contact.result.collides) {
       contact.waypoint = static_cast<int>(i);
       return contact;

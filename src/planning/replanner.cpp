@@ -202,7 +202,7 @@ FollowerCommand Replanner::backOff(const Pose2& pose, const double now) {
     const double d = params_.back_off_distance * i / params_.back_off_steps;
     const double arrival = now + d / params_.back_off_speed;
     const EdgeMotion motion = EdgeMotion::straight(pose, -d, now, arrival);
-    if (checker->checkMotion(motion, false).collides) break;  // a wall or a block behind
+    if (checker->checkMotion(motion, Against::kStatic).collides) break;  // a wall or a block behind
     const CheckResult way = checker->checkMotion(motion);
     if (way.collides && (way.obstacle != standing.obstacle ||
                          way.time_of_contact > now + checker->params().time_tolerance)) {

@@ -86,17 +86,16 @@ std::vector<int> Tree::removeSubtrees(const std::vector<int>& roots) {
     kept.push_back(std::move(nodes_[i]));
   }
   // A kept node's parent is kept (else the node would be in a removed subtree); children may go.
-  index_.clear();
   for (TreeNode& n : kept) {
     if (n.parent >= 0) n.parent = renumbered[n.parent];
-    std::vector<int> children;
+    size_t kept_children = 0;
     for (const int c : n.children) {
-      if (renumbered[c] >= 0) children.push_back(renumbered[c]);
+      if (renumbered[c] >= 0) n.children[kept_children++] = renumbered[c];
     }
-    n.children = std::move(children);
-    index_.add(Point2{n.pose.x, n.pose.y});
+    n.children.resize(kept_children);
   }
   nodes_ = std::move(kept);
+  index_.removeAndRenumber(renumbered);
   return renumbered;
 }
 

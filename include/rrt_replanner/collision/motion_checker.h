@@ -34,6 +34,15 @@ struct CheckerParams {
   Narrowphase narrowphase{Narrowphase::kSeparatingAxes};
 };
 
+// What a check looks at. kMoving is for motions known to be free of the rest: a tree's edges,
+// checked against walls and blocks when they were added, and checked again only against the
+// latest predictions.
+enum class Against {
+  kEverything,  // the arena, walls, blocks and moving obstacles
+  kStatic,      // what never moves: the arena, walls and blocks
+  kMoving,      // the moving obstacles alone
+};
+
 struct MovingObstacleModel {
   std::string name;
   Footprint footprint;
@@ -57,8 +66,10 @@ class MotionChecker {
   CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0 = 0.0) const;
   // The same edge stretched over [t0, t1] (from == to: waiting there).
   CheckResult checkEdge(const Pose2& from, const Pose2& to, double t0, double t1) const;
-  // Any motion; with_moving == false: against what never moves only.
-  CheckResult checkMotion(const EdgeMotion& motion, bool with_moving = true) const;
+  // Any motion.
+  CheckResult checkMotion(const EdgeMotion& motion, Against against = Against::kEverything) const;
+  // The edge timed from t0 against the moving obstacles alone (see Against::kMoving).
+  CheckResult checkMovingEdge(const Pose2& from, const Pose2& to, double t0) const;
   // Edges against what never moves (the arena, walls and blocks), times from 0: what a goal's
   // validity and a tree that outlives the predictions (Dynamic RRT) are checked against.
   CheckResult checkStaticEdge(const Pose2& from, const Pose2& to) const;

@@ -12,7 +12,8 @@
 // the horizon. The path handed out is then checked exactly, from the robot's pose and time
 // (firstContactOnPath); a tree edge that fails there is invalidated and trimmed too. Walls and
 // blocks never change, so an edge's static validity holds for the tree's lifetime (at the margin
-// the tree was grown with).
+// the tree was grown with): invalidation and the path check of a repair look at the traffic alone,
+// and the one edge they do not cover, from the robot onto the tree, is checked against everything.
 //
 // Growth uses RRT*'s chooseParent and rewire with costs as lengths to the goal, so the tree the
 // robot keeps reusing stays a good one; repairs use Karaman & Frazzoli's shrinking radius (a tree
@@ -49,8 +50,9 @@ class GoalTreeChecks {
   // Whether driving from `from` to node n is free: statically, and against the predictions at
   // earliestTime(from) when that is within the horizon.
   bool edgeFree(const Pose2& from, int n) const;
-  // The nodes whose edge to their parent the predictions make collide (the root has no edge).
-  // Only edges near the obstacles' predicted sweep over the horizon are checked.
+  // The nodes whose edge to their parent the predictions make collide (the root has no edge),
+  // against the moving obstacles alone. Only edges near the obstacles' predicted sweep over the
+  // horizon are checked.
   std::vector<int> collidingEdges() const;
   // The nodes whose edge to their parent meets a wall or a block (a larger margin than before).
   std::vector<int> staticallyCollidingEdges() const;

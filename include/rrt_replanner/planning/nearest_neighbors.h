@@ -19,6 +19,10 @@ class NearestNeighbors {
   void clear();
   // Points are numbered in the order they are added, from 0.
   void add(const Point2& p);
+  // Drops the points whose entry in `renumbered` is -1 and numbers the others as it says (in the
+  // same order: renumbered[i] counts the points kept before i). The cells stay as they are, so
+  // this costs a pass over the points, not a rebuild.
+  void removeAndRenumber(const std::vector<int>& renumbered);
   int size() const;
   // Index of the closest point (the lowest index among equals); -1 when empty.
   int nearest(const Point2& p) const;

@@ -18,9 +18,11 @@ struct PathContact {
 };
 
 // A robot at `pose` at time `now` driving to waypoints[first], waypoints[first + 1], ... (each
-// edge timed by the checker's speeds), checked until the edge that starts after now + horizon.
+// edge timed by the checker's speeds), checked until the edge that starts after now + horizon,
+// against what `against` says (kMoving: a path known to be free of walls and blocks).
 PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, double now,
-                               const std::vector<Pose2>& waypoints, size_t first, double horizon);
+                               const std::vector<Pose2>& waypoints, size_t first, double horizon,
+                               Against against = Against::kEverything);
 
 // The path with the waypoints skipped that a straight edge can skip: from each waypoint kept,
 // straight on to the next waypoints as long as the edge to them is free at the time the robot
