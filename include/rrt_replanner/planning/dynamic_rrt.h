@@ -27,6 +27,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "rrt_replanner/planning/replanning_planner.h"
@@ -133,7 +134,8 @@ class DynamicRrt : public ReplanningPlanner {
   std::vector<Pose2> path_;
   std::vector<Pose2> waypoints_;  // of the last path found, for the sampling bias
   RepairReport report_;
-  std::vector<int> near_;  // scratch
+  std::vector<int> near_;                           // scratch
+  std::vector<std::pair<double, int>> candidates_;  // scratch
 };
 
 }  // namespace rrt_replanner
