@@ -221,8 +221,9 @@ TEST(ExperimentCli, SimBenchAndEpisodeContracts) {
   const Invocation episode = experiment("episode --world " + kWorlds +
                                         "report.yaml --seed 3 --max-sim-time 3 --latency zero");
   EXPECT_EQ(episode.status, 0) << episode.err;
-  for (const char* key : {"\"reached_goal\": false", "\"collisions\": 0", "\"sim_time_s\": 3",
-                          "\"replans\": ", "\"replan_ms\": {\"median\": "}) {
+  for (const char* key :
+       {"\"reached_goal\": false", "\"collisions\": 0", "\"sim_time_s\": 3", "\"replans\": ",
+        "\"replan_ms\": {\"median\": ", "\"replans_by_outcome\": {\"reused\": {\"replans\": "}) {
     EXPECT_NE(episode.out.find(key), std::string::npos) << key << " in " << episode.out;
   }
   for (const std::string& bad :

@@ -3,6 +3,7 @@
 // without a collision.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -46,7 +47,16 @@ TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
     EXPECT_TRUE(reached) << "at " << sim.robotPose().x << ", " << sim.robotPose().y;
     EXPECT_EQ(collisions, 0);
     EXPECT_EQ(replanner.state(), ReplannerState::kReached);
-    EXPECT_GT(replanner.stats().replans, 0) << "the Huskies made it replan";
+    const ReplannerStats& stats = replanner.stats();
+    EXPECT_GT(stats.replans, 0) << "the Huskies made it replan";
+    ASSERT_EQ(stats.replan_outcomes.size(), stats.replan_ms.size());
+    const long reused = std::count(stats.replan_outcomes.begin(), stats.replan_outcomes.end(),
+                                   ReplanOutcome::kReused);
+    if (algorithm == "drrt") {
+      EXPECT_GT(reused, 0) << "some repairs reconnect to the tree without a sample";
+    } else {
+      EXPECT_EQ(reused, 0) << "every Modified RRT* plan starts from scratch";
+    }
   }
 }
 

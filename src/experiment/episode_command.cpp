@@ -20,6 +20,24 @@ std::set<std::string> withCommon(std::set<std::string> options) {
   return options;
 }
 
+// {"reused": {"replans": n, "ms_median": m}, "searched": ..., "failed": ...}: what the replans
+// came to and what each kind cost (a median of all replans hides that they differ tenfold).
+std::string byOutcome(const std::vector<double>& ms, const std::vector<ReplanOutcome>& outcomes) {
+  JsonObject all;
+  for (const ReplanOutcome outcome :
+       {ReplanOutcome::kReused, ReplanOutcome::kSearched, ReplanOutcome::kFailed}) {
+    std::vector<double> of;
+    for (size_t i = 0; i < ms.size() && i < outcomes.size(); ++i) {
+      if (outcomes[i] == outcome) of.push_back(ms[i]);
+    }
+    all.addRaw(toString(outcome), JsonObject()
+                                      .add("replans", static_cast<long>(of.size()))
+                                      .add("ms_median", quantile(of, 0.5))
+                                      .str());
+  }
+  return all.str();
+}
+
 // Options both verbs share into settings.
 void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   settings.replanner.checker.margin = arguments.number("margin", settings.replanner.checker.margin);
@@ -83,6 +101,7 @@ int runEpisode(const std::vector<std::string>& args) {
                                             .add("p99", quantile(r.replan_ms, 0.99))
                                             .add("max", latency.max)
                                             .str())
+                   .addRaw("replans_by_outcome", byOutcome(r.replan_ms, r.replan_outcomes))
                    .add("algorithm", settings.replanner.algorithm)
                    .add("seed", static_cast<long>(settings.seed))
                    .add("last_replan_reason", r.last_reason)
@@ -117,6 +136,7 @@ int runTable2(const std::vector<std::string>& args) {
     for (const long budget : budgets) {
       settings.replanner.iterations = budget;
       std::vector<double> times, replan_ms;
+      std::vector<ReplanOutcome> outcomes;
       long reached = 0, collisions = 0, with_collisions = 0;
       for (long seed = 0; seed < seeds; ++seed) {
         settings.seed = static_cast<unsigned long>(seed);
@@ -126,6 +146,7 @@ int runTable2(const std::vector<std::string>& args) {
         with_collisions += r.collisions > 0;
         if (r.reached_goal) times.push_back(r.sim_time);
         replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
+        outcomes.insert(outcomes.end(), r.replan_outcomes.begin(), r.replan_outcomes.end());
         std::cerr << "table2: " << algorithm << " " << budget << " seed " << seed + 1 << "/"
                   << seeds << "\r" << std::flush;
       }
@@ -146,6 +167,7 @@ int runTable2(const std::vector<std::string>& args) {
                        .add("replans", static_cast<long>(replan_ms.size()))
                        .add("replan_ms_median", quantile(replan_ms, 0.5))
                        .add("replan_ms_p99", quantile(replan_ms, 0.99))
+                       .addRaw("replans_by_outcome", byOutcome(replan_ms, outcomes))
                        .str()
                 << std::endl;
     }

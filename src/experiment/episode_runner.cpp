@@ -75,6 +75,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   result.replans = replanner.stats().replans;
   result.first_plan_ms = replanner.stats().first_plan_ms;
   result.replan_ms = replanner.stats().replan_ms;
+  result.replan_outcomes = replanner.stats().replan_outcomes;
   result.last_reason = replanner.stats().last_reason;
   return result;
 }

@@ -27,6 +27,7 @@ struct EpisodeResult {
   long replans{0};
   double first_plan_ms{0.0};
   std::vector<double> replan_ms;
+  std::vector<ReplanOutcome> replan_outcomes;  // of each replan, in the same order
   std::string last_reason;
 };
 

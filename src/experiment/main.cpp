@@ -67,13 +67,15 @@ verbs:
             [--slow-distance M] (2.5: a tracked obstacle this close slows the robot)
             [--no-shortcut] [--no-back-off] [--pursuit-only] (turn a safety piece off)
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
-                "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"}, ...}
+                "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"},
+                "replans_by_outcome": {"reused"|"searched"|"failed": {"replans", "ms_median"}},
+                ...} (reused: a path without drawing a sample)
 
   table2   the report's Table 2: episodes at each iteration budget per plan, over K seeds
             --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]
             [--algorithms drrt,modified_rrt_star] (the default) and episode's options
             -> one line per (algorithm, iterations): reached, collisions, time to goal
-               mean/sd/median, replan latency median/p99
+               mean/sd/median, replan latency median/p99 and by outcome (as episode's)
 
   --help  this text
 )";

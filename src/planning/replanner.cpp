@@ -29,6 +29,18 @@ const char* toString(const ReplannerState state) {
   return "unknown";
 }
 
+const char* toString(const ReplanOutcome outcome) {
+  switch (outcome) {
+    case ReplanOutcome::kReused:
+      return "reused";
+    case ReplanOutcome::kSearched:
+      return "searched";
+    case ReplanOutcome::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
 Replanner::Replanner(const World& world, const Footprint& robot, const ReplannerParams& params,
                      std::mt19937_64& rng)
     : params_(params),
@@ -91,10 +103,12 @@ bool Replanner::plan(const Pose2& pose, const double now) {
   const Termination budget{params_.iterations};
   PlannerStatus status = PlannerStatus::kStartInCollision;
   std::shared_ptr<const MotionChecker> checker;
+  long samples = 0;
   for (const Caution caution : {Caution::kFull, Caution::kNoMargin, Caution::kTight}) {
     path_caution_ = caution;
     checker = checkerWithPredictions(caution);
     status = planner_->replan(problem, checker, budget);
+    samples += planner_->lastSamples();
     if (status == PlannerStatus::kStartInCollision) continue;
     // Free where it stands but wedged against a block by its own margin (it cannot turn on the
     // spot either way): it may leave with less caution.
@@ -117,6 +131,9 @@ bool Replanner::plan(const Pose2& pose, const double now) {
       stats_.first_plan_ms = ms;
     } else {
       stats_.replan_ms.push_back(ms);
+      stats_.replan_outcomes.push_back(status != PlannerStatus::kSolved ? ReplanOutcome::kFailed
+                                       : samples == 0                   ? ReplanOutcome::kReused
+                                                                        : ReplanOutcome::kSearched);
       ++stats_.replans;
     }
   } else {

@@ -85,6 +85,7 @@ class DynamicRrt : public ReplanningPlanner {
                        const Termination& budget) override;
   const std::vector<Pose2>& path() const override { return path_; }
   const Tree* tree() const override { return &tree_; }
+  long lastSamples() const override { return report_.iterations; }
   const RepairReport& lastRepair() const { return report_; }
 
   // Probability of sampling the robot while repairing (growing: PlannerParams::goal_bias).

@@ -27,6 +27,7 @@ class ModifiedRrtStar : public ReplanningPlanner {
                        const Termination& budget) override;
   const std::vector<Pose2>& path() const override { return path_; }
   const Tree* tree() const override { return planner_ ? &planner_->tree() : nullptr; }
+  long lastSamples() const override { return planner_ ? planner_->iterations() : 0; }
 
  private:
   std::string name_;

@@ -65,13 +65,24 @@ struct ReplannerParams {
 enum class ReplannerState { kIdle, kPlanning, kFollowing, kReplanning, kReached, kFailed };
 const char* toString(ReplannerState state);
 
+// What a replan came to. The kinds cost differently (Dynamic RRT: a reconnection to the repaired
+// tree is a tenth of a millisecond, a repair that grows it several tenths, one that fails more):
+// the median of all replans moves with their shares.
+enum class ReplanOutcome {
+  kReused,    // a path, without drawing a sample
+  kSearched,  // a path, after drawing samples
+  kFailed,    // no path within the budget
+};
+const char* toString(ReplanOutcome outcome);
+
 struct ReplannerStats {
   long replans{0};                // searches after the first
   double first_plan_ms{0.0};      // wall time of the first search for this goal
   std::vector<double> replan_ms;  // wall time of every later search (a problem rejected at once
                                   // is none)
-  long rejected{0};               // plans rejected before any search (start in collision, ...)
-  std::string last_reason;        // why the last replan happened, or why planning failed
+  std::vector<ReplanOutcome> replan_outcomes;  // of each, in the same order
+  long rejected{0};         // plans rejected before any search (start in collision, ...)
+  std::string last_reason;  // why the last replan happened, or why planning failed
 };
 
 // How strictly a path is checked, from the strictest. A robot that finds itself inside its safety

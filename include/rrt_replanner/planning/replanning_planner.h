@@ -32,6 +32,9 @@ class ReplanningPlanner {
   virtual const std::vector<Pose2>& path() const = 0;
   // The search tree, to show (null before the first replan).
   virtual const Tree* tree() const = 0;
+  // Samples the last replan drew: 0 when it answered from what it kept (Dynamic RRT reconnecting
+  // to its repaired tree), the whole budget for a planner that starts from scratch.
+  virtual long lastSamples() const = 0;
 };
 
 // Builds a replanning algorithm by name (replanningPlannerNames); throws std::invalid_argument for
