@@ -9,5 +9,6 @@ int64 replans                 # searches after the first plan for this goal
 float64 first_plan_ms         # wall time of the first search for this goal
 time last_replan_time         # when the last replan ran (zero before one)
 float64 last_replan_ms        # its wall time
+string last_replan_outcome    # reused (a path without drawing a sample), searched, failed; "" before one
 string reason                 # why the last replan happened, or why planning failed
 int32 tracked_obstacles       # moving obstacles tracked from /scan now

@@ -27,6 +27,9 @@ class ClosedLoop(unittest.TestCase):
         self.assertEqual(status.state, "reached", status.reason)
         time.sleep(0.2)  # contact events of the last moments
         self.assertEqual([c.obstacle for c in collisions], [])
+        # The report's world always makes it replan; each replan says what it came to.
+        self.assertGreater(status.replans, 0)
+        self.assertIn(status.last_replan_outcome, ("reused", "searched", "failed"))
         sim_time = status.header.stamp.to_sec() - start
         rospy.loginfo("%s reached the goal in %.1f s of sim time, %.1f s of wall time, %d replans",
                       status.algorithm, sim_time, time.monotonic() - wall_begin, status.replans)

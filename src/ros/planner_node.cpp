@@ -234,6 +234,8 @@ class PlannerNode {
     status.first_plan_ms = stats.first_plan_ms;
     status.last_replan_time = last_replan_time_;
     status.last_replan_ms = stats.replan_ms.empty() ? 0.0 : stats.replan_ms.back();
+    status.last_replan_outcome =
+        stats.replan_outcomes.empty() ? "" : toString(stats.replan_outcomes.back());
     status.reason = stats.last_reason;
     status.tracked_obstacles = static_cast<int>(replanner_.tracker().tracks().size());
     status_.publish(status);
