@@ -1,10 +1,10 @@
 #include "rrt_replanner/world/urdf_robot.h"
 
+#include <urdf_parser/urdf_parser.h>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <urdf_parser/urdf_parser.h>
 
 namespace rrt_replanner {
 namespace {
@@ -52,9 +52,12 @@ UrdfShape shapeOf(const urdf::Geometry& geometry, const std::string& link_name) 
 
 Eigen::Vector3d UrdfShape::halfExtents() const {
   switch (type) {
-    case Type::kBox: return 0.5 * size;
-    case Type::kCylinder: return Eigen::Vector3d(size.x(), size.x(), 0.5 * size.y());
-    case Type::kSphere: return Eigen::Vector3d::Constant(size.x());
+    case Type::kBox:
+      return 0.5 * size;
+    case Type::kCylinder:
+      return Eigen::Vector3d(size.x(), size.x(), 0.5 * size.y());
+    case Type::kSphere:
+      return Eigen::Vector3d::Constant(size.x());
   }
   return Eigen::Vector3d::Zero();
 }
@@ -128,10 +131,18 @@ UrdfRobot loadUrdfRobot(const std::string& file) {
       out.joint = joint->name;
       out.parent = joint->parent_link_name;
       switch (joint->type) {
-        case urdf::Joint::FIXED: out.joint_type = "fixed"; break;
-        case urdf::Joint::CONTINUOUS: out.joint_type = "continuous"; break;
-        case urdf::Joint::REVOLUTE: out.joint_type = "revolute"; break;
-        default: out.joint_type = "other"; break;
+        case urdf::Joint::FIXED:
+          out.joint_type = "fixed";
+          break;
+        case urdf::Joint::CONTINUOUS:
+          out.joint_type = "continuous";
+          break;
+        case urdf::Joint::REVOLUTE:
+          out.joint_type = "revolute";
+          break;
+        default:
+          out.joint_type = "other";
+          break;
       }
       out.axis = out.pose.linear() * Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
     }

@@ -23,9 +23,9 @@ struct UrdfShape {
 struct UrdfLink {
   std::string name;
   Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  // in base_link
-  double mass{0.0};                                        // 0 when the link has no inertial
-  Eigen::Vector3d com{0, 0, 0};                            // in base_link
-  Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};        // about com, base_link's axes
+  double mass{0.0};                                       // 0 when the link has no inertial
+  Eigen::Vector3d com{0, 0, 0};                           // in base_link
+  Eigen::Matrix3d inertia{Eigen::Matrix3d::Zero()};       // about com, base_link's axes
   std::vector<UrdfShape> shapes;
   std::string joint;       // the joint from its parent ("" for the root)
   std::string joint_type;  // "fixed", "continuous", "revolute", ...
