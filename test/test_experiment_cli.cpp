@@ -275,6 +275,18 @@ TEST(ExperimentCli, SafetyPiecesTurnOffOneByOne) {
   EXPECT_EQ(experiment(base + " --pursuit-only --max-sim-time 2").status, 0);
 }
 
+TEST(ExperimentCli, GoingOnOutOfALaneInsteadOfStoppingInIt) {
+  // traffic.yaml seed 83 (README, "Caution and recovery"): mid-way across husky_obs_1's lane the
+  // path turns unsafe and no plan is found; stopping there, then backing off along the lane,
+  // the robot was touched (one contact event, 93 s to the goal). Driving on along its path, out
+  // of the lane ahead of the Husky, it is not.
+  const Invocation run = experiment("episode --world " + kWorlds +
+                                    "traffic.yaml --seed 83 --algorithm drrt --latency zero");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.out.find("\"reached_goal\": true, \"collisions\": 0,"), std::string::npos)
+      << run.out << run.err;
+}
+
 TEST(ExperimentCli, Table2RowsPerBudget) {
   const Invocation run =
       experiment("table2 --world " + kWorlds +

@@ -200,6 +200,25 @@ bool Replanner::escape(const Pose2& pose, const double now) {
   return true;
 }
 
+bool Replanner::goOn(const Pose2& pose, const double now, const std::vector<Pose2>& driving) {
+  if (driving.size() < 2) return false;
+  const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(Caution::kTight);
+  const CheckResult standing = checker->checkEdge(pose, pose, now, now + params_.escape_trigger);
+  if (!standing.collides) return false;  // standing is safe: wait for a plan
+  PathFollower follower(params_.follower);
+  follower.setPath(driving);
+  follower.update(pose);  // finds the segment the robot is on
+  const PathContact contact =
+      firstContactOnPath(*checker, pose, now, driving, follower.segment() + 1, params_.horizon);
+  if (contact.result.collides && contact.result.time_of_contact < now + params_.escape_wait) {
+    return false;
+  }
+  follower_.setPath(driving);
+  path_caution_ = Caution::kTight;
+  stats_.last_reason = "go on";
+  return true;
+}
+
 FollowerCommand Replanner::recover(const Pose2& pose, const double now) {
   if (state_ == ReplannerState::kFailed) return FollowerCommand{};
   const FollowerCommand command = unstick(pose, now);
@@ -309,7 +328,9 @@ FollowerCommand Replanner::decide(const Pose2& pose, const double now) {
     if (!reason.empty()) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
-      if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now))) {
+      const std::vector<Pose2> driving = follower_.path();
+      if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now)) &&
+          (state_ == ReplannerState::kFailed || !goOn(pose, now, driving))) {
         return recover(pose, now);
       }
     }

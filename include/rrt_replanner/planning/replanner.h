@@ -137,6 +137,10 @@ class Replanner {
   double speedScale(const Pose2& pose, double now) const;
   // The escape above; false when the robot may stand still or nowhere is safe.
   bool escape(const Pose2& pose, double now);
+  // No plan, no escape, and something will reach the standing robot: whether driving on along
+  // the path it was driving is free for escape_wait (leaving a lane ahead of the Husky that comes
+  // up it beats stopping in it); if so, that path is the follower's again.
+  bool goOn(const Pose2& pose, double now, const std::vector<Pose2>& driving);
 
   ReplannerParams params_;
   std::mt19937_64& rng_;
