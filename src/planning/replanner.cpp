@@ -328,9 +328,9 @@ FollowerCommand Replanner::decide(const Pose2& pose, const double now) {
     if (!reason.empty()) {
       stats_.last_reason = reason;
       state_ = ReplannerState::kReplanning;
-      const std::vector<Pose2> driving = follower_.path();
-      if (!plan(pose, now) && (state_ == ReplannerState::kFailed || !escape(pose, now)) &&
-          (state_ == ReplannerState::kFailed || !goOn(pose, now, driving))) {
+      const std::vector<Pose2> driving = follower_.path();  // a failed plan clears it
+      if (!plan(pose, now) && (state_ == ReplannerState::kFailed ||
+                               (!escape(pose, now) && !goOn(pose, now, driving)))) {
         return recover(pose, now);
       }
     }
