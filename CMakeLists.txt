@@ -58,6 +58,7 @@ target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} yaml-cpp)
 add_library(rrt_replanner_collision
   src/collision/convex_2d.cpp
   src/collision/edge_motion.cpp
+  src/collision/edges_from_pose.cpp
   src/collision/fcl_hull.cpp
   src/collision/motion_checker.cpp
   src/collision/static_scene.cpp
@@ -165,6 +166,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_collision
     test/oracle.cpp
     test/test_convex_2d.cpp
+    test/test_edges_from_pose.cpp
     test/test_motion_checker.cpp
     test/test_report_failure_cases.cpp
   )

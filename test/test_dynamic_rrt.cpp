@@ -131,6 +131,35 @@ TEST(Invalidation, FindsExactlyTheEdgesAnObstacleBlocks) {
             (std::vector<int>{8}));
 }
 
+TEST(Invalidation, ASampleBlockedAtEveryYawHasNoFreeEdge) {
+  // Growth drops such a sample before checking its neighbours' edges: it must be one that none of
+  // them would take, at the time the checks use (and with predictions only within the horizon).
+  const World world = emptyWorld();
+  Tree tree(EdgeTiming{}, TreeDirection::kToRoot);
+  buildTree(tree);
+  const auto checker = checkerWith(
+      world, {obstacle("a", 4.0, 3.2, 1.0), obstacle("b", -6.0, 2.0, 1.0, Point2{1.0, 0.0})});
+  int blocked = 0;
+  for (const double horizon : {30.0, 3.0}) {
+    const GoalTreeChecks checks(tree, *checker, Point2{0.0, 0.0}, 0.0, horizon);
+    for (double x = -9.5; x <= 9.5; x += 0.25) {
+      for (double y = -9.5; y <= 9.5; y += 0.25) {
+        if (!checks.blockedAt(Point2{x, y})) continue;
+        ++blocked;
+        for (int n = 0; n < tree.size(); ++n) {
+          const Pose2& p = tree.node(n).pose;
+          const Pose2 from{x, y, std::atan2(p.y - y, p.x - x)};
+          EXPECT_FALSE(checks.edgeFree(from, n)) << "(" << x << ", " << y << ") to node " << n;
+        }
+      }
+    }
+  }
+  EXPECT_GT(blocked, 100);  // near the walls, around both obstacles
+  // b drives along y = 2 and is at (0, 2) at t = 6: the robot could be at (0, 2) at t = 4.
+  EXPECT_FALSE(GoalTreeChecks(tree, *checker, Point2{0.0, 0.0}, 0.0, 30.0).blockedAt({0.0, 2.0}));
+  EXPECT_TRUE(GoalTreeChecks(tree, *checker, Point2{0.0, -1.0}, 0.0, 30.0).blockedAt({0.0, 2.0}));
+}
+
 TEST(PathCheck, AnObstacleCrossingAheadTriggersAndOneBehindDoesNot) {
   const World world = emptyWorld();
   // The robot drives from (-6, 0) to (6, 0) at 0.5 m/s: at x = 2 after 16 s.

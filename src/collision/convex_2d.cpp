@@ -17,6 +17,10 @@ double AlignedRect::radiusAboutOrigin() const {
                     std::max(std::abs(min_y), std::abs(max_y)));
 }
 
+double AlignedRect::inscribedRadiusAboutOrigin() const {
+  return std::max(0.0, std::min({-min_x, max_x, -min_y, max_y}));
+}
+
 std::array<Point2, 4> placedCorners(const AlignedRect& rect, const Pose2& pose) {
   const double c = std::cos(pose.yaw);
   const double s = std::sin(pose.yaw);

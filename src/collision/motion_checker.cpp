@@ -91,7 +91,8 @@ MotionChecker::MotionChecker(std::shared_ptr<const StaticScene> scene,
       moving_(std::move(moving_obstacles)),
       params_(params),
       robot_(AlignedRect::of(robot_footprint.inflated(params.margin))),
-      robot_radius_(robot_.radiusAboutOrigin()) {
+      robot_radius_(robot_.radiusAboutOrigin()),
+      robot_inscribed_radius_(robot_.inscribedRadiusAboutOrigin()) {
   if (!scene_) throw std::invalid_argument("MotionChecker needs a scene");
   if (!(std::isfinite(params.margin) && params.margin >= 0.0)) {
     throw std::invalid_argument("margin must be finite and >= 0");
@@ -167,6 +168,39 @@ CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const Against a
     record(result, motion.t1(), "arena");
   }
   return result;
+}
+
+bool MotionChecker::collidesAtEveryYaw(const Point2& p, const double t,
+                                       const Against against) const {
+  const double r = robot_inscribed_radius_;
+  if (!(r > 0.0) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(t)) return false;
+  // Strict inequalities: a disk that only touches is left to the exact checks.
+  if (against != Against::kMoving) {
+    const Arena& arena = scene_->arena();
+    if (std::abs(p.x) + r > 0.5 * arena.size_x || std::abs(p.y) + r > 0.5 * arena.size_y) {
+      return true;  // some corner is outside at every yaw
+    }
+    thread_local std::vector<int> candidates;
+    candidates.clear();
+    scene_->candidates(Aabb2{p.x - r, p.x + r, p.y - r, p.y + r}, candidates);
+    for (const int index : candidates) {
+      const OrientedBox& box = scene_->boxes()[index];
+      const Pose2 local = inFrame(box.center, Pose2{p.x, p.y, 0.0});
+      if (distanceToRect(Point2{local.x, local.y}, AlignedRect::centered(box.size_x, box.size_y)) <
+          r) {
+        return true;
+      }
+    }
+  }
+  if (against != Against::kStatic) {
+    for (const MovingObstacleModel& obstacle : moving_) {
+      const Pose2 local = inFrame(obstacle.trajectory->pose(t), Pose2{p.x, p.y, 0.0});
+      if (distanceToRect(Point2{local.x, local.y}, AlignedRect::of(obstacle.footprint)) < r) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) const {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "rrt_replanner/collision/edges_from_pose.h"
 #include "rrt_replanner/planning/path_check.h"
 
 namespace rrt_replanner {
@@ -54,6 +55,12 @@ bool GoalTreeChecks::edgeFree(const Pose2& from, const int n) const {
     return !checker_.checkStaticEdge(from, to).collides;
   }
   return !checker_.checkEdge(from, to, t).collides;
+}
+
+bool GoalTreeChecks::blockedAt(const Point2& p) const {
+  const double t = earliestTime(p);
+  const bool with_moving = !checker_.movingObstacles().empty() && t <= now_ + horizon_;
+  return checker_.collidesAtEveryYaw(p, t, with_moving ? Against::kEverything : Against::kStatic);
 }
 
 std::vector<int> GoalTreeChecks::collidingEdges() const {
@@ -113,6 +120,7 @@ DynamicRrt::DynamicRrt(const PlannerParams& params, const double horizon, std::m
 
 void DynamicRrt::reset() {
   tree_.clear();
+  from_robot_.reset();
   path_.clear();
   waypoints_.clear();
 }
@@ -167,10 +175,14 @@ int DynamicRrt::grow(const bool repairing) {
   const double f = std::min(1.0, params_.step_length / distance);
   const Point2 q{from.x + f * (target.x - from.x), from.y + f * (target.y - from.y)};
   if (!checker_->scene().arena().contains(q)) return -1;
+  // Most samples that find no parent lie where the robot meets a block or a predicted obstacle
+  // whatever its heading (a repair samples around the robot, where the traffic is): one distance
+  // per obstacle says so, instead of a swept check for each of the dozen neighbours' edges.
+  const GoalTreeChecks check = checks();
+  if (check.blockedAt(q)) return -1;
 
   // chooseParent: the neighbour that gives q the shortest way to the goal through a free edge,
   // cheapest first (the first free one wins).
-  const GoalTreeChecks check = checks();
   // A first plan is the report's RRT* (fixed radius); a repair works in a tree grown dense.
   const double radius = repairing ? shrinkingRadius(params_, sampler_->measure(), tree_.size())
                                   : params_.search_radius;
@@ -225,29 +237,37 @@ int DynamicRrt::grow(const bool repairing) {
 }
 
 bool DynamicRrt::connect(const int only) {
+  // Within one replan the robot's pose, the time and the predictions stay: every connection
+  // attempt shares what the earlier ones learned about the edges from the robot and the moves.
+  if (!from_robot_) {
+    from_robot_.emplace(*checker_, robot_, now_);
+    from_bridge_.clear();
+    from_bridge_.resize(2 * kBridgeDirections);
+  }
+  EdgesFromPose& from_robot = *from_robot_;
   bool any_edge_free = false;
-  if (connectFrom({robot_}, now_, only, kConnectionCandidates, any_edge_free)) return true;
+  if (connectFrom({robot_}, from_robot, only, kConnectionCandidates, any_edge_free)) return true;
   if (only >= 0 || any_edge_free) return false;
   // No tree node is reachable straight from the robot (turning on the spot next to a block, say):
   // try one short first move in each direction, the robot's heading first, then the tree.
-  for (const double fraction : {1.0, 0.5}) {
+  for (const int half : {2, 1}) {
+    const double fraction = 0.5 * half;
     for (int k = 0; k < kBridgeDirections; ++k) {
       const int side = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2, ...
       const double yaw = wrapAngle(robot_.yaw + side * 2.0 * M_PI / kBridgeDirections);
       const double d = fraction * params_.step_length;
       const Pose2 via{robot_.x + d * std::cos(yaw), robot_.y + d * std::sin(yaw), yaw};
-      if (checker_->checkEdge(robot_, via, now_).collides) continue;
+      if (from_robot.check(via).collides) continue;
+      std::optional<EdgesFromPose>& from_via = from_bridge_[(half - 1) * kBridgeDirections + k];
+      if (!from_via) from_via.emplace(*checker_, via, now_ + checker_->edgeDuration(robot_, via));
       bool unused = false;
-      if (connectFrom({robot_, via}, now_ + checker_->edgeDuration(robot_, via), -1,
-                      kBridgeCandidates, unused)) {
-        return true;
-      }
+      if (connectFrom({robot_, via}, *from_via, -1, kBridgeCandidates, unused)) return true;
     }
   }
   return false;
 }
 
-bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, const int only,
+bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& edges, const int only,
                              const size_t max_candidates, bool& any_edge_free) {
   const Pose2& from = prefix.back();
   // Connections may trim the tree, which renumbers it: start over after each trim, a bounded
@@ -277,7 +297,7 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, const double t, c
       // of walls and blocks, so this edge is what the path check below must not skip.
       Pose2 to = check.driveTarget(s, heading(from, tree_.node(s).pose));
       if (tree_.node(s).parent < 0 && planarDistance(from, to) <= 1e-9) to = from;  // at the goal
-      if (checker_->checkEdge(from, to, t).collides) continue;
+      if (edges.check(to).collides) continue;
       any_edge_free = true;
       // The robot's path: the prefix, then up the tree from s to the root.
       std::vector<int> nodes;
@@ -320,6 +340,7 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
                                  const Termination& budget) {
   report_ = RepairReport{};
   path_.clear();
+  from_robot_.reset();
   const PlannerStatus status = checkProblem(*checker, problem);
   if (status != PlannerStatus::kNoSolutionYet) return status;
   checker_ = std::move(checker);

@@ -26,6 +26,9 @@ struct AlignedRect {
   AlignedRect grown(double d) const { return {min_x - d, max_x + d, min_y - d, max_y + d}; }
   // Largest distance from the frame's origin to the rectangle.
   double radiusAboutOrigin() const;
+  // Radius of the largest disk about the frame's origin inside the rectangle (0 when the origin
+  // is not inside): the part of a footprint that covers the same ground at every yaw.
+  double inscribedRadiusAboutOrigin() const;
 };
 
 // The four corners of `rect` placed at `pose`, counter-clockwise.

@@ -75,6 +75,12 @@ class MotionChecker {
   CheckResult checkStaticEdge(const Pose2& from, const Pose2& to) const;
   CheckResult checkStaticPose(const Pose2& pose) const { return checkStaticEdge(pose, pose); }
 
+  // Whether the disk inscribed in the robot's footprint (with the margin) about its origin, at p
+  // at time t, meets something: then the footprint at p meets it at every yaw, and every motion
+  // that starts at p at t collides. One distance per nearby obstacle instead of a swept check per
+  // edge: a sampling planner drops a new point with it before checking the edges of its
+  // neighbours. Exact for the disk, so never true when the footprint is free at some yaw.
+  bool collidesAtEveryYaw(const Point2& p, double t, Against against = Against::kEverything) const;
   double edgeDuration(const Pose2& from, const Pose2& to) const {
     return EdgeMotion::naturalDuration(from, to, params_.timing);
   }
@@ -96,6 +102,7 @@ class MotionChecker {
   CheckerParams params_;
   AlignedRect robot_;
   double robot_radius_{0.0};
+  double robot_inscribed_radius_{0.0};
   SweepSettings sweep_;
 };
 

@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "rrt_replanner/collision/edges_from_pose.h"
 #include "rrt_replanner/planning/replanning_planner.h"
 #include "rrt_replanner/planning/sampler.h"
 
@@ -51,6 +52,10 @@ class GoalTreeChecks {
   // Whether driving from `from` to node n is free: statically, and against the predictions at
   // earliestTime(from) when that is within the horizon.
   bool edgeFree(const Pose2& from, int n) const;
+  // Whether every edge from p fails edgeFree, whatever node it goes to, because the robot meets
+  // something at p at every yaw (MotionChecker::collidesAtEveryYaw, under the same rule for the
+  // predictions as edgeFree). False says nothing.
+  bool blockedAt(const Point2& p) const;
   // The nodes whose edge to their parent the predictions make collide (the root has no edge),
   // against the moving obstacles alone. Only edges near the obstacles' predicted sweep over the
   // horizon are checked.
@@ -116,10 +121,10 @@ class DynamicRrt : public ReplanningPlanner {
   // the horizon, or, when no edge from the robot is free, through one short move first; trims
   // tree edges that fail the exact check. `only`: try that node alone, straight from the robot.
   bool connect(int only = -1);
-  // The same from the end of `prefix` (the robot's pose first), reached at time t, trying at
+  // The same from the end of `prefix` (the robot's pose first), where `edges` start, trying at
   // most `max_candidates` nodes; any_edge_free: whether some edge from there was free.
-  bool connectFrom(const std::vector<Pose2>& prefix, double t, int only, size_t max_candidates,
-                   bool& any_edge_free);
+  bool connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& edges, int only,
+                   size_t max_candidates, bool& any_edge_free);
 
   PlannerParams params_;
   double horizon_;
@@ -135,6 +140,9 @@ class DynamicRrt : public ReplanningPlanner {
   std::vector<Pose2> path_;
   std::vector<Pose2> waypoints_;  // of the last path found, for the sampling bias
   RepairReport report_;
+  // This replan's edges from the robot and from the end of each short first move (connect()).
+  std::optional<EdgesFromPose> from_robot_;
+  std::vector<std::optional<EdgesFromPose>> from_bridge_;
   std::vector<int> near_;                           // scratch
   std::vector<std::pair<double, int>> candidates_;  // scratch
 };
