@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 
 #include "rrt_replanner/collision/edges_from_pose.h"
 #include "rrt_replanner/planning/path_check.h"
@@ -188,21 +187,21 @@ int DynamicRrt::grow(const bool repairing) {
                                   : params_.search_radius;
   tree_.near(q, radius, near_);
   if (std::find(near_.begin(), near_.end(), nearest) == near_.end()) near_.push_back(nearest);
-  // A min-heap, not a sort: the first candidate usually wins, and when the robot is boxed in and
-  // none does, every one is checked anyway (same order, same answer).
+  // Cheapest first by taking the minimum each time, not sorting: the first candidate usually wins,
+  // and when the robot is boxed in and none does, every one is checked anyway (same order, same
+  // answer).
   std::vector<std::pair<double, int>>& candidates = candidates_;
   candidates.clear();
   for (const int n : near_) {
     const TreeNode& node = tree_.node(n);
     candidates.emplace_back(node.cost + norm(node.pose.x - q.x, node.pose.y - q.y), n);
   }
-  const auto cheaper_last = std::greater<std::pair<double, int>>();
-  std::make_heap(candidates.begin(), candidates.end(), cheaper_last);
   int parent = -1;
   Pose2 pose;
   while (!candidates.empty()) {
-    std::pop_heap(candidates.begin(), candidates.end(), cheaper_last);
-    const int n = candidates.back().second;
+    const auto best = std::min_element(candidates.begin(), candidates.end());
+    const int n = best->second;
+    *best = candidates.back();
     candidates.pop_back();
     const Pose2& p = tree_.node(n).pose;
     pose = Pose2{q.x, q.y, std::atan2(p.y - q.y, p.x - q.x)};
