@@ -23,6 +23,7 @@
 // budget (the tree keeps what grew: the next call goes on from there).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <random>
@@ -102,9 +103,12 @@ class DynamicRrt : public ReplanningPlanner {
   static constexpr double kRepairShare = 0.1;
   // A repair prunes a tree of this many times the iteration budget (farthest leaves first).
   static constexpr long kMaxTreeSize = 2;
-  // Connections tried per attempt (nearest in time to the goal first).
-  static constexpr size_t kConnectionCandidates = 16;
-  static constexpr size_t kBridgeCandidates = 4;  // from the end of each short first move
+  // Connections tried per attempt, nearest in time to the goal first: from the robot, every node
+  // within the search radius (edges that turn into something cost next to nothing, see
+  // EdgesFromPose; the 16 best alone left robots waiting: 892 failed replans in 40 zero-latency
+  // traffic episodes against 589), from the end of each short first move the first few.
+  static constexpr size_t kConnectionCandidates = std::numeric_limits<size_t>::max();
+  static constexpr size_t kBridgeCandidates = 4;
   // Directions of the short first moves tried when no node is reachable straight from the robot.
   static constexpr int kBridgeDirections = 12;
 
