@@ -137,6 +137,44 @@ TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
   }
 }
 
+TEST(Replanner, PullsAwayWhenAnObstacleComesAtItsTail) {
+  // The same Husky through the robot's tail instead (x = -0.8; the robot's back is at x = -0.5):
+  // backing would meet it, driving straight on gets the tail out of its lane.
+  const std::string text =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[-0.8, 7.0], [-0.8, -8.0]], mode: patrol, "
+      "speed: 0.6, drive: kinematic}\n";
+  const World world = parseWorld(text, "t.yaml");
+  Simulation sim(world, SimParams{});
+  std::mt19937_64 rng(1);
+  ReplannerParams params;
+  params.iterations = 1;
+  params.escape_candidates = 0;
+  Replanner replanner(world, world.robot.footprint, params, rng);
+  replanner.setGoal(Point2{8.0, 8.0});
+  long collisions = 0;
+  bool pulled = false;
+  while (sim.time() < 20.0) {
+    replanner.onScan(scanOf(sim));
+    const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+    EXPECT_NE(replanner.stats().last_reason, "back off");
+    if (replanner.stats().last_reason == "pull away") {
+      pulled = true;
+      EXPECT_GT(command.linear, 0.0);
+      EXPECT_EQ(command.angular, 0.0);
+    }
+    sim.command(command.linear, command.angular);
+    sim.advance(0.05);
+    collisions += static_cast<long>(sim.takeCollisionEvents().size());
+  }
+  EXPECT_TRUE(pulled);
+  EXPECT_EQ(collisions, 0) << "the Husky passed behind the robot";
+  EXPECT_GT(sim.robotPose().x, 0.3) << "pulled away, and not farther than needed";
+  EXPECT_LT(sim.robotPose().x, 2.0);
+}
+
 TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
   // Informed RRT* ends its paths anywhere in the goal region, often at its rim: the follower must
   // still bring the robot within the goal tolerance (it once stopped short and replanned forever).

@@ -231,14 +231,24 @@ FollowerCommand Replanner::backOff(const Pose2& pose, const double now) {
   const std::shared_ptr<const MotionChecker> checker = checkerWithPredictions(Caution::kTight);
   const CheckResult standing = checker->checkEdge(pose, pose, now, now + params_.escape_trigger);
   if (!standing.collides) return command;
-  // Back off when, some way back, the robot can wait safely, and the way there is free: of blocks,
-  // of everything else, and of what is coming except where the robot already is inside its
+  // Straight away from what is coming: back when it comes at the front half, on when it comes
+  // from behind (a Husky closing in on the robot's tail: backing would meet it).
+  double away = -1.0;
+  for (const MovingObstacleModel& obstacle : checker->movingObstacles()) {
+    if (obstacle.name != standing.obstacle) continue;
+    const Pose2 there = obstacle.trajectory->pose(now);
+    if (std::cos(pose.yaw) * (there.x - pose.x) + std::sin(pose.yaw) * (there.y - pose.y) < 0.0) {
+      away = 1.0;
+    }
+  }
+  // Go when, some way off, the robot can wait safely, and the way there is free: of blocks, of
+  // everything else, and of what is coming except where the robot already is inside its
   // prediction (getting out of it is better than standing there).
   for (int i = 1; i <= params_.back_off_steps; ++i) {
     const double d = params_.back_off_distance * i / params_.back_off_steps;
     const double arrival = now + d / params_.back_off_speed;
-    const EdgeMotion motion = EdgeMotion::straight(pose, -d, now, arrival);
-    if (checker->checkMotion(motion, Against::kStatic).collides) break;  // a wall or a block behind
+    const EdgeMotion motion = EdgeMotion::straight(pose, away * d, now, arrival);
+    if (checker->checkMotion(motion, Against::kStatic).collides) break;  // a wall or a block
     const CheckResult way = checker->checkMotion(motion);
     if (way.collides && (way.obstacle != standing.obstacle ||
                          way.time_of_contact > now + checker->params().time_tolerance)) {
@@ -246,8 +256,8 @@ FollowerCommand Replanner::backOff(const Pose2& pose, const double now) {
     }
     const Pose2 there = motion.at(arrival);
     if (checker->checkEdge(there, there, arrival, arrival + params_.escape_wait).collides) continue;
-    command.linear = -params_.back_off_speed;
-    stats_.last_reason = "back off";
+    command.linear = away * params_.back_off_speed;
+    stats_.last_reason = away < 0.0 ? "back off" : "pull away";
     return command;
   }
   return command;

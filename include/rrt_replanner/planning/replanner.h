@@ -46,9 +46,10 @@ struct ReplannerParams {
   double escape_radius{2.5};
   int escape_candidates{40};
   // When no escape is found either, the robot backs straight off (the laser does not see behind
-  // it, so only as a last resort), by the shortest of back_off_steps distances up to
-  // back_off_distance after which it can wait escape_wait seconds safely. A robot stopped with its
-  // nose in an obstacle's lane cannot turn on the spot without sweeping into it.
+  // it, so only as a last resort), or pulls straight away when what comes is behind it, by the
+  // shortest of back_off_steps distances up to back_off_distance after which it can wait
+  // escape_wait seconds safely. A robot stopped with its nose (or its tail) in an obstacle's lane
+  // cannot turn on the spot without sweeping into it.
   double back_off_distance{1.5};  // m
   int back_off_steps{3};
   double back_off_speed{1.0};  // m/s
@@ -128,7 +129,8 @@ class Replanner {
   FollowerCommand recover(const Pose2& pose, double now);
   // The command that gets a robot touching a block free (a stop when there is none).
   FollowerCommand unstick(const Pose2& pose, double now);
-  // Backing straight off something coming at the robot (a stop when that is not safe either).
+  // Backing straight off something coming at the robot's front half, or pulling straight away from
+  // something coming at its tail (a stop when that is not safe either).
   FollowerCommand backOff(const Pose2& pose, double now);
   // The first contact of the follower driving `mode` from `pose` at `now` within rollout_time,
   // checked as the path is.
