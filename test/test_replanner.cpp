@@ -91,88 +91,85 @@ TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
   EXPECT_EQ(collisions, 0) << "the Husky passed where the robot stood";
 }
 
-TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
-  // A Husky drives south along x = 0.8, through the standing robot's nose (it faces east, its
-  // front at x = 0.5). No plan (one iteration) and no escape (no candidates): every turn on the
-  // spot sweeps the nose into the lane. Backing off is the way out; without it the Husky hits.
-  const std::string text =
-      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
-      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
-      "moving_obstacles:\n"
-      "  - {name: m, urdf: husky.urdf, path: [[0.8, 7.0], [0.8, -8.0]], mode: patrol, "
-      "speed: 0.6, drive: kinematic}\n";
-  const World world = parseWorld(text, "t.yaml");
-  for (const int steps : {3, 0}) {
-    SCOPED_TRACE(steps == 0 ? "no back-off" : "back-off");
-    Simulation sim(world, SimParams{});
-    std::mt19937_64 rng(1);
-    ReplannerParams params;
-    params.iterations = 1;
-    params.escape_candidates = 0;
-    params.back_off_steps = steps;
-    Replanner replanner(world, world.robot.footprint, params, rng);
-    replanner.setGoal(Point2{8.0, 8.0});
-    long collisions = 0;
-    bool backed = false;
-    while (sim.time() < 20.0) {
-      replanner.onScan(scanOf(sim));
-      const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
-      if (replanner.stats().last_reason == "back off") {
-        backed = true;
-        EXPECT_LT(command.linear, 0.0);
-        EXPECT_EQ(command.angular, 0.0);
-      }
-      sim.command(command.linear, command.angular);
-      sim.advance(0.05);
-      collisions += static_cast<long>(sim.takeCollisionEvents().size());
-    }
-    EXPECT_EQ(backed, steps > 0);
-    if (steps > 0) {
-      EXPECT_EQ(collisions, 0) << "the Husky passed in front of the robot";
-      EXPECT_LT(sim.robotPose().x, -0.3) << "backed off, and not farther than needed";
-      EXPECT_GT(sim.robotPose().x, -2.0);
-    } else {
-      EXPECT_GT(collisions, 0) << "standing still, the robot is hit: the case is a real one";
-    }
-  }
-}
+namespace {
 
-TEST(Replanner, PullsAwayWhenAnObstacleComesAtItsTail) {
-  // The same Husky through the robot's tail instead (x = -0.8; the robot's back is at x = -0.5):
-  // backing would meet it, driving straight on gets the tail out of its lane.
+// A robot standing at the origin, facing east, that finds no plan (one iteration) and no escape
+// (no candidates), while a Husky drives south at 0.6 m/s along x = lane. 20 s of it.
+struct Standoff {
+  long collisions{0};
+  std::vector<std::pair<std::string, FollowerCommand>> recoveries;  // "back off", "pull away"
+  Pose2 end;
+};
+
+Standoff standOff(const double lane, const int back_off_steps) {
   const std::string text =
       "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
       "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
       "moving_obstacles:\n"
-      "  - {name: m, urdf: husky.urdf, path: [[-0.8, 7.0], [-0.8, -8.0]], mode: patrol, "
-      "speed: 0.6, drive: kinematic}\n";
+      "  - {name: m, urdf: husky.urdf, path: [[" +
+      std::to_string(lane) + ", 7.0], [" + std::to_string(lane) +
+      ", -8.0]], mode: patrol, speed: 0.6, drive: kinematic}\n";
   const World world = parseWorld(text, "t.yaml");
   Simulation sim(world, SimParams{});
   std::mt19937_64 rng(1);
   ReplannerParams params;
   params.iterations = 1;
   params.escape_candidates = 0;
+  params.back_off_steps = back_off_steps;
   Replanner replanner(world, world.robot.footprint, params, rng);
   replanner.setGoal(Point2{8.0, 8.0});
-  long collisions = 0;
-  bool pulled = false;
+  Standoff run;
   while (sim.time() < 20.0) {
     replanner.onScan(scanOf(sim));
     const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
-    EXPECT_NE(replanner.stats().last_reason, "back off");
-    if (replanner.stats().last_reason == "pull away") {
-      pulled = true;
-      EXPECT_GT(command.linear, 0.0);
-      EXPECT_EQ(command.angular, 0.0);
-    }
+    const std::string& reason = replanner.stats().last_reason;
+    if (reason == "back off" || reason == "pull away") run.recoveries.emplace_back(reason, command);
     sim.command(command.linear, command.angular);
     sim.advance(0.05);
-    collisions += static_cast<long>(sim.takeCollisionEvents().size());
+    run.collisions += static_cast<long>(sim.takeCollisionEvents().size());
   }
-  EXPECT_TRUE(pulled);
-  EXPECT_EQ(collisions, 0) << "the Husky passed behind the robot";
-  EXPECT_GT(sim.robotPose().x, 0.3) << "pulled away, and not farther than needed";
-  EXPECT_LT(sim.robotPose().x, 2.0);
+  run.end = sim.robotPose();
+  return run;
+}
+
+}  // namespace
+
+TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
+  // The Husky's lane x = 0.8 runs through the robot's nose (its front is at x = 0.5): every turn
+  // on the spot sweeps the nose into the lane. Backing off is the way out; without it the Husky
+  // hits.
+  for (const int steps : {3, 0}) {
+    SCOPED_TRACE(steps == 0 ? "no back-off" : "back-off");
+    const Standoff run = standOff(0.8, steps);
+    EXPECT_EQ(run.recoveries.empty(), steps == 0);
+    for (const auto& [reason, command] : run.recoveries) {
+      EXPECT_EQ(reason, "back off");
+      EXPECT_LT(command.linear, 0.0);
+      EXPECT_EQ(command.angular, 0.0);
+    }
+    if (steps > 0) {
+      EXPECT_EQ(run.collisions, 0) << "the Husky passed in front of the robot";
+      EXPECT_LT(run.end.x, -0.3) << "backed off, and not farther than needed";
+      EXPECT_GT(run.end.x, -2.0);
+    } else {
+      EXPECT_GT(run.collisions, 0) << "standing still, the robot is hit: the case is a real one";
+    }
+  }
+}
+
+TEST(Replanner, PullsAwayWhenAnObstacleComesAtItsTail) {
+  // The lane through the robot's tail instead (x = -0.8; its back is at x = -0.5): backing would
+  // meet the Husky, driving straight on gets the tail out of its lane.
+  const Standoff run = standOff(-0.8, ReplannerParams{}.back_off_steps);
+  EXPECT_FALSE(run.recoveries.empty());
+  for (const auto& [reason, command] : run.recoveries) {
+    EXPECT_EQ(reason, "pull away");
+    EXPECT_GT(command.linear, 0.0);
+    EXPECT_EQ(command.angular, 0.0);
+  }
+  EXPECT_EQ(run.collisions, 0) << "the Husky passed behind the robot";
+  EXPECT_GT(run.end.x, 0.3) << "pulled away, and not farther than needed";
+  EXPECT_LT(run.end.x, 2.0);
 }
 
 TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
