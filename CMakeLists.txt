@@ -41,6 +41,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${urdfdo
 add_library(rrt_replanner_world
   src/world/angles.cpp
   src/world/footprint.cpp
+  src/world/input_resolution.cpp
   src/world/path_trajectory.cpp
   src/world/urdf_footprint.cpp
   src/world/urdf_robot.cpp
@@ -155,6 +156,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
     test/test_angles.cpp
     test/test_footprint.cpp
+    test/test_input_resolution.cpp
     test/test_trajectory.cpp
     test/test_world_loader.cpp
   )

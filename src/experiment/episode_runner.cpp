@@ -12,6 +12,7 @@
 #include "json_writer.h"
 #include "rrt_replanner/planning/replanner.h"
 #include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/input_resolution.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "scan_from_sim.h"
 #include "statistics.h"
@@ -47,7 +48,8 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
       next_scan += scan_period;
     }
     const auto begin = std::chrono::steady_clock::now();
-    const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+    const FollowerCommand command =
+        replanner.control(atInputResolution(sim.robotPose()), atStampResolution(sim.time()));
     const double cost =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (command.reached) {

@@ -1,11 +1,14 @@
 // Glue between the two cores that do not include each other (DESIGN.md, "Layers"): a scan of the
-// simulator as the perception core takes it, with the laser's pose in the map frame.
+// simulator as the perception core takes it, with the laser's pose in the map frame. Its numbers
+// are those a sensor_msgs/LaserScan carries (float32 angles and limits), so that an episode sees
+// what planner_node sees over ROS (input_resolution.h).
 #pragma once
 
 #include <cmath>
 
 #include "rrt_replanner/planning/obstacle_tracker.h"
 #include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/input_resolution.h"
 
 namespace rrt_replanner::experiment {
 
@@ -13,16 +16,16 @@ inline LaserScanData scanFromSimulation(Simulation& sim) {
   LaserScanData scan;
   scan.ranges = sim.scan();
   const LaserParams& laser = sim.laser();
-  scan.angle_min = laser.angleMin();
-  scan.angle_increment = laser.angleIncrement();
-  scan.range_min = laser.range_min;
-  scan.range_max = laser.range_max;
+  scan.angle_min = static_cast<float>(laser.angleMin());
+  scan.angle_increment = static_cast<float>(laser.angleIncrement());
+  scan.range_min = static_cast<float>(laser.range_min);
+  scan.range_max = static_cast<float>(laser.range_max);
   const Pose2 base = sim.robotPose();
   const Eigen::Vector3d offset = sim.laserInBase().translation();
   const double c = std::cos(base.yaw), s = std::sin(base.yaw);
-  scan.sensor = Pose2{base.x + c * offset.x() - s * offset.y(),
-                      base.y + s * offset.x() + c * offset.y(), base.yaw};
-  scan.time = sim.time();
+  scan.sensor = atInputResolution(Pose2{base.x + c * offset.x() - s * offset.y(),
+                                        base.y + s * offset.x() + c * offset.y(), base.yaw});
+  scan.time = atStampResolution(sim.time());
   return scan;
 }
 
