@@ -10,10 +10,10 @@ endif()
 # ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
   roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_ros tf2_geometry_msgs message_filters message_generation)
+  tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
-add_message_files(FILES Collision.msg ObstacleStates.msg PlanningStatus.msg)
+add_message_files(FILES Collision.msg LockstepPeriod.msg ObstacleStates.msg PlanningStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.
@@ -104,16 +104,22 @@ target_include_directories(rrt_replanner_sim SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
 target_link_libraries(rrt_replanner_sim rrt_replanner_world ${ODE_LIBRARIES})
 
 # --- nodes: thin translators between ROS and the cores ------------------------------------------
-add_executable(sim_node src/ros/sim_node.cpp src/ros/sim_publisher.cpp)
+add_executable(sim_node src/ros/connections.cpp src/ros/lockstep_server.cpp src/ros/sim_node.cpp
+  src/ros/sim_publisher.cpp)
 target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
 
-add_executable(planner_node src/ros/planner_node.cpp src/ros/planner_messages.cpp)
-target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
-add_dependencies(planner_node ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(planner_node rrt_replanner_planning rrt_replanner_collision
+# The replanner fed with ROS messages: planner_node's and `experiment replay`'s translator.
+add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/ros_replanner.cpp)
+target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
+add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
   rrt_replanner_world ${catkin_LIBRARIES})
+
+add_executable(planner_node src/ros/planner_node.cpp)
+target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(planner_node rrt_replanner_ros ${catkin_LIBRARIES})
 
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment

@@ -33,9 +33,9 @@
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
-  <depend>message_filters</depend>
   <exec_depend>robot_state_publisher</exec_depend>
 
   <test_depend>gtest</test_depend>

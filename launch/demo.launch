@@ -24,6 +24,7 @@
     <arg name="iterations" value="$(arg iterations)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="use_world_goal" value="true"/>
+    <arg name="lockstep" value="true"/>
   </include>
   <include if="$(eval bag != '')" file="$(find rrt_replanner)/launch/record.launch">
     <arg name="bag" value="$(arg bag)"/>

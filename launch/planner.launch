@@ -6,6 +6,7 @@
   <arg name="iterations" default="1000"/>
   <arg name="seed" default="0"/>
   <arg name="use_world_goal" default="false" doc="else wait for /move_base_simple/goal"/>
+  <arg name="lockstep" default="false" doc="answer sim_node's lockstep periods (sim.launch lockstep:=true)"/>
   <param name="/use_sim_time" value="true"/>
   <node pkg="rrt_replanner" type="planner_node" name="planner" required="true" output="screen">
     <param name="world" value="$(arg world)"/>
@@ -13,5 +14,6 @@
     <param name="iterations" value="$(arg iterations)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="use_world_goal" value="$(arg use_world_goal)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
   </node>
 </launch>

@@ -6,7 +6,7 @@
   <arg name="seed" default="0"/>
   <arg name="speed" default="1.0" doc="sim time per wall second; 0 = as fast as possible"/>
   <arg name="paused" default="false"/>
-  <arg name="lockstep" default="false" doc="wait for a /cmd_vel every 0.05 s of sim time"/>
+  <arg name="lockstep" default="false" doc="wait for lockstep/cmd_vel every 0.05 s of sim time (planner.launch lockstep:=true)"/>
   <param name="/use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(arg urdf)"/>
   <node pkg="rrt_replanner" type="sim_node" name="sim" required="true" output="screen">

@@ -52,7 +52,7 @@ rrt_start_master
 rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:=true \
   _lockstep:="$LOCKSTEP"
 rrt_start_planner "$WORLD" _algorithm:="$ALGORITHM" _iterations:="$ITERATIONS" _seed:="$SEED" \
-  _use_world_goal:=true
+  _use_world_goal:=true _lockstep:="$LOCKSTEP"
 if [ -n "$BAG" ]; then
   rrt_start_bag "$BAG"
   rrt_say "recording to $BAG"

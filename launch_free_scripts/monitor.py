@@ -37,6 +37,7 @@ def quantile(values, p):
 class Monitor:
     def __init__(self):
         self.status = None
+        self.ended = None  # the first status that said reached or failed: when the run ended
         self.collisions = []
         self.replan_ms = []
         self.replans_seen = 0
@@ -51,6 +52,8 @@ class Monitor:
         if msg.replans > self.replans_seen:
             self.replan_ms.append(msg.last_replan_ms)
             self.replans_seen = msg.replans
+        if self.ended is None and msg.state in ("reached", "failed"):
+            self.ended = msg
         self.status = msg
 
     def on_collision(self, msg):
@@ -107,11 +110,14 @@ def main():
         time.sleep(0.1)
     try:
         rospy.wait_for_service("/sim/pause", timeout=60.0)
+        # The paused simulation's clock is where the run starts: read before it moves on.
+        while rospy.get_time() == 0.0 and not rospy.is_shutdown():
+            time.sleep(0.01)
+        start = rospy.get_time()
         rospy.ServiceProxy("/sim/pause", SetBool)(False)
     except (rospy.ROSException, rospy.ServiceException) as error:
         print("monitor: cannot unpause sim_node: %s" % error, file=sys.stderr)
         return 2
-    start = rospy.get_time()
     wall_start = time.monotonic()
     next_progress = args.progress
     while not rospy.is_shutdown():
@@ -129,7 +135,7 @@ def main():
                                         s.tracked_obstacles), file=sys.stderr)
         time.sleep(0.02)
     s = monitor.status
-    sim_time = (s.header.stamp.to_sec() if s is not None and s.state == "reached"
+    sim_time = (monitor.ended.header.stamp.to_sec() if monitor.ended is not None
                 else rospy.get_time()) - start
     wall_time = time.monotonic() - wall_start
     reached = s is not None and s.state == "reached"

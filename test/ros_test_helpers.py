@@ -28,10 +28,20 @@ class StatusWatcher:
         return False
 
 
+def paused_clock(wall_seconds):
+    """The paused simulation's clock: the sim time the run starts at."""
+    deadline = time.monotonic() + wall_seconds
+    while rospy.get_time() == 0.0 and time.monotonic() < deadline and not rospy.is_shutdown():
+        time.sleep(0.01)
+    return rospy.get_time()
+
+
 def start_simulation(watcher, wall_seconds=60.0):
-    """Waits for planner_node's first status, then unpauses sim_node; returns the sim time."""
+    """Waits for planner_node's first status, then unpauses sim_node; returns the sim time the
+    run started at."""
     if not watcher.wait(lambda s: True, wall_seconds):
         raise AssertionError("planner_node published no /planner/status in %.0f s" % wall_seconds)
     rospy.wait_for_service("/sim/pause", wall_seconds)
+    start = paused_clock(wall_seconds)
     rospy.ServiceProxy("/sim/pause", SetBool)(False)
-    return rospy.get_time()
+    return start

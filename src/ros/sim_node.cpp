@@ -9,14 +9,13 @@
 // for a parameter on every message: at 50 Hz and 12 times real time that was a quarter of a core),
 // obstacle_rate (10 Hz), paused (false), lockstep (false), lockstep_period (0.05 s),
 // lockstep_timeout (1.0 s of wall time).
-// Lockstep: at every lockstep_period of sim time the simulation waits until a /cmd_vel has come
-// since the last wait (for at most lockstep_timeout): a controller at that rate then never falls
-// behind, however fast the simulation runs, and its thinking takes no sim time (as in
-// `experiment episode --latency zero`). Gazebo and PX4 call this lockstep too.
+// Commands: cmd_vel (geometry_msgs/Twist), or in lockstep lockstep/cmd_vel
+// (geometry_msgs/TwistStamped, the handshake of lockstep_server.h at every lockstep_period).
+// ROS time is sim time plus kClockStart: /clock is never 0 (a zero time means "no time yet" to
+// ROS), and the first period, at sim time 0, is stamped like every other.
 // Services: ~reset (std_srvs/Empty), ~pause (std_srvs/SetBool), ~step (std_srvs/Trigger: one
 // laser period while paused).
 #include <geometry_msgs/Twist.h>
-#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
@@ -28,6 +27,7 @@
 #include <memory>
 #include <thread>
 
+#include "lockstep_server.h"
 #include "node_params.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -38,10 +38,12 @@ namespace {
 using rrt_replanner::param;
 using rrt_replanner::Simulation;
 
-// Publishing schedule in sim time: each stream at its own period.
+constexpr double kClockStart = 1.0;  // s: ROS time at sim time 0
+
+// Publishing schedule in ROS time: each stream at its own period.
 struct Schedule {
   double period;
-  double next{0.0};
+  double next{kClockStart};
   bool due(const double now) {
     if (now + 1e-9 < next) return false;
     next = std::max(next + period, now);
@@ -94,17 +96,21 @@ int main(int argc, char** argv) {
   }
   rrt_replanner::SimPublisher publisher(nh, *sim);
 
-  long commands = 0;  // /cmd_vel messages received, for lockstep
-  const ros::Subscriber cmd_vel = nh.subscribe<geometry_msgs::Twist>(
-      "/cmd_vel", 10, [&sim, &commands](const geometry_msgs::Twist::ConstPtr& msg) {
-        ++commands;
-        if (!sim->command(msg->linear.x, msg->angular.z)) {
-          ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
-        }
-      });
+  std::unique_ptr<rrt_replanner::LockstepServer> lock;
+  ros::Subscriber cmd_vel;
+  if (lockstep) {
+    lock = std::make_unique<rrt_replanner::LockstepServer>(nh, *sim, lockstep_timeout);
+  } else {
+    cmd_vel = nh.subscribe<geometry_msgs::Twist>(
+        "/cmd_vel", 10, [&sim](const geometry_msgs::Twist::ConstPtr& msg) {
+          if (!sim->command(msg->linear.x, msg->angular.z)) {
+            ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
+          }
+        });
+  }
   long step_request = 0;
   // ROS time never runs backwards: a reset restarts the simulation at 0, the clock goes on.
-  double offset = 0.0;
+  double offset = kClockStart;
   const ros::ServiceServer reset =
       pnh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
           "reset", [&sim, &offset](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -131,10 +137,8 @@ int main(int argc, char** argv) {
   Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
       scan{1.0 / params.laser.rate}, obstacles{1.0 / obstacle_rate}, callbacks{0.005},
       step_lock{lockstep_period};
-  long commands_at_lock = 0, locks = 0;
-  double lock_wait = 0.0;  // wall seconds spent waiting in lockstep
+  ros::Time last_scan;  // zero: none yet
   bool warned_unhealthy = false;
-  sim->step();  // /clock is never 0: a zero time means "no time yet" to ROS
   auto wall_start = std::chrono::steady_clock::now();
   double paced_from = sim->time();
   while (ros::ok()) {
@@ -153,31 +157,21 @@ int main(int argc, char** argv) {
     // In lockstep the state goes out at every wait too: the command then answers the pose of
     // this very moment, as in `experiment episode` (with odometry at 50 Hz it was up to 40 ms old).
     const bool lock_due = lockstep && step_lock.due(now);
+    if (lock_due && lock->periods() == 0) {
+      // robot_state_publisher sends the static transforms (the laser's mount) on joint states.
+      lock->awaitController(publisher.publishers(), [&] { publisher.publishJoints(*sim, stamp); });
+    }
     if (state.due(now) || lock_due) publisher.publishState(*sim, stamp);
     if (joints.due(now)) publisher.publishJoints(*sim, stamp);
-    if (scan.due(now)) publisher.publishScan(sim->scan(), *sim, stamp);
+    if (scan.due(now)) {
+      publisher.publishScan(sim->scan(), *sim, stamp);
+      last_scan = stamp;
+    }
     if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
     publisher.publishCollisions(sim->takeCollisionEvents(), offset);
     if (callbacks.due(now)) ros::spinOnce();
-    if (lock_due) {
-      // Everything due now is out; the controller answers it with a command.
-      const auto wait_begin = std::chrono::steady_clock::now();
-      const auto waited = [&wait_begin] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_begin).count();
-      };
-      while (commands == commands_at_lock && ros::ok()) {
-        if (waited() > lockstep_timeout) {
-          ROS_WARN_THROTTLE(10.0, "sim_node: lockstep: no /cmd_vel for %.1f s: stepping on",
-                            lockstep_timeout);
-          break;
-        }
-        // Wakes as soon as the command arrives.
-        ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
-      }
-      commands_at_lock = commands;
-      lock_wait += waited();
-      ++locks;
-    }
+    // Everything due now is out; the controller answers it with a command.
+    if (lock_due) lock->awaitCommand(stamp, last_scan);
     if (!sim->healthy() && !warned_unhealthy) {
       ROS_ERROR("sim_node: the simulation produced a non-finite state; it is frozen");
       warned_unhealthy = true;
@@ -192,11 +186,12 @@ int main(int argc, char** argv) {
         std::this_thread::sleep_for(std::chrono::duration<double>(target - elapsed));
     }
   }
-  if (locks > 0) {
+  if (lock && lock->periods() > 0) {
     // After shutdown rosconsole may be gone: plain stderr.
     std::fprintf(stderr,
-                 "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods\n",
-                 lock_wait, locks);
+                 "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods (%ld "
+                 "timed out)\n",
+                 lock->waitedSeconds(), lock->periods(), lock->timeouts());
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <sensor_msgs/LaserScan.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
+#include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
 namespace rrt_replanner {
@@ -76,7 +77,12 @@ SimPublisher::SimPublisher(ros::NodeHandle& nh, const Simulation& /*sim*/)
       scan_(nh.advertise<sensor_msgs::LaserScan>("/scan", 10)),
       markers_(nh.advertise<visualization_msgs::MarkerArray>("/world/markers", 10, true)),
       obstacles_(nh.advertise<rrt_replanner::ObstacleStates>("/obstacles/ground_truth", 10)),
-      collisions_(nh.advertise<rrt_replanner::Collision>("/collisions", 100)) {}
+      collisions_(nh.advertise<rrt_replanner::Collision>("/collisions", 100)),
+      tf_(nh.advertise<tf2_msgs::TFMessage>("/tf", 100)) {}
+
+std::vector<const ros::Publisher*> SimPublisher::publishers() const {
+  return {&clock_, &odom_, &truth_, &joints_, &scan_, &markers_, &obstacles_, &collisions_, &tf_};
+}
 
 void SimPublisher::publishClock(const ros::Time& now) {
   rosgraph_msgs::Clock clock;
@@ -116,8 +122,10 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
   // map -> odom makes map -> odom -> base_link equal the ground truth.
   const tf2::Transform odom_to_base = planar(odometry.pose());
   const tf2::Transform map_to_base = planar(truth);
-  tf_.sendTransform({stamped(map_to_base * odom_to_base.inverse(), "map", "odom", now),
-                     stamped(odom_to_base, "odom", "base_link", now)});
+  tf2_msgs::TFMessage tf;
+  tf.transforms = {stamped(map_to_base * odom_to_base.inverse(), "map", "odom", now),
+                   stamped(odom_to_base, "odom", "base_link", now)};
+  tf_.publish(tf);
 }
 
 void SimPublisher::publishJoints(const Simulation& sim, const ros::Time& now) {

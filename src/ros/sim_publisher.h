@@ -5,10 +5,10 @@
 #pragma once
 
 #include <ros/ros.h>
-#include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <string>
+#include <vector>
 
 #include "rrt_replanner/sim/simulation.h"
 
@@ -28,9 +28,11 @@ class SimPublisher {
   void publishCollisions(const std::vector<CollisionEvent>& events, double offset);
   void publishStaticMarkers(const Simulation& sim);
 
+  // Every publisher, for a check that their subscribers are connected.
+  std::vector<const ros::Publisher*> publishers() const;
+
  private:
-  ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_;
-  tf2_ros::TransformBroadcaster tf_;
+  ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_, tf_;
   visualization_msgs::MarkerArray static_markers_;  // walls and blocks, sent with every update
                                                     // so the latched message is complete
 };

@@ -1,0 +1,56 @@
+// sim_node's half of the lockstep handshake. At every period the simulator announces the period
+// (lockstep/period: its stamp and the stamp of the latest scan) once everything of that moment is
+// published, and steps on only when the command that answers it has come (lockstep/cmd_vel, a
+// TwistStamped whose stamp names the period). A controller that thinks for a long time then costs
+// no sim time, however fast the simulation runs, and no message of a period can reach the
+// controller after the command that answers it: the loop is the same as `experiment episode
+// --latency zero`, message for message. Gazebo and PX4 call this lockstep too.
+// The first period waits for the controller to say it is ready (a lockstep/cmd_vel with a zero
+// stamp) and for every subscriber of the simulator's topics to be connected, so that no message
+// of the run is lost to a connection still being set up.
+#pragma once
+
+#include <geometry_msgs/TwistStamped.h>
+#include <ros/ros.h>
+
+#include <functional>
+#include <vector>
+
+#include "rrt_replanner/sim/simulation.h"
+
+namespace rrt_replanner {
+
+class LockstepServer {
+ public:
+  // `timeout`: wall seconds to wait for an answer before stepping on with the last command.
+  LockstepServer(ros::NodeHandle& nh, Simulation& sim, double timeout);
+
+  // Waits for the controller's "ready" (for ever: a lockstep run without its controller does not
+  // start), saying so every few seconds, and calling `idle` every 0.1 s of wall time meanwhile;
+  // then up to kConnectTimeout for the subscribers of `publishers` (and of lockstep/period) to be
+  // connected.
+  void awaitController(std::vector<const ros::Publisher*> publishers,
+                       const std::function<void()>& idle);
+  static constexpr double kConnectTimeout = 5.0;  // s of wall time
+  // Announces the period at `stamp` and waits until its command has come (or the timeout).
+  void awaitCommand(const ros::Time& stamp, const ros::Time& last_scan);
+
+  long periods() const { return periods_; }
+  double waitedSeconds() const { return waited_; }  // wall time spent in awaitCommand
+  long timeouts() const { return timeouts_; }
+
+ private:
+  void onCommand(const geometry_msgs::TwistStamped::ConstPtr& msg);
+
+  Simulation& sim_;
+  const double timeout_;
+  ros::Publisher period_;
+  ros::Subscriber command_;
+  ros::Time awaited_;   // the period waiting for its command
+  ros::Time answered_;  // the stamp of the last command taken
+  bool controller_ready_{false};
+  long periods_{0}, timeouts_{0};
+  double waited_{0.0};
+};
+
+}  // namespace rrt_replanner

@@ -1,0 +1,96 @@
+// The replanning core (planning/replanner.h) fed with ROS messages: what planner_node does with
+// what it receives, and what `experiment replay` does with a bag, in one place. No ROS
+// communication here: planner_node subscribes and publishes, the replay reads a bag, and both
+// hand every message to this class in the order it came.
+//
+// A control cycle runs
+// - without lockstep, on every multiple of the control period of the clock (onClock), or at once
+//   on a wall-clock timer (cycle): the latest pose and scans, whatever has arrived;
+// - in lockstep, once everything of a period announced on lockstep/period is in: the odometry
+//   stamped with the period, tf's map -> odom at that stamp, and the latest scan the simulator
+//   published. The cycle then sees exactly what `experiment episode --latency zero` sees, in
+//   whatever order the messages came.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rrt_replanner/LockstepPeriod.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2/buffer_core.h>
+#include <tf2_msgs/TFMessage.h>
+
+#include <deque>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "rrt_replanner/planning/replanner.h"
+
+namespace rrt_replanner {
+
+// What one control cycle came to.
+struct ControlCycle {
+  ros::Time stamp;          // the time the command is for
+  FollowerCommand command;  // zero without a fresh pose
+  bool has_pose{false};
+  double distance_to_goal;  // m; NaN without a goal or a pose
+};
+
+class RosReplanner {
+ public:
+  using CycleHandler = std::function<void(const ControlCycle&)>;
+  static constexpr double kStaleOdom = 0.5;      // s: older odometry stops the robot
+  static constexpr std::size_t kScanQueue = 10;  // scans waiting for tf, as tf2's MessageFilter
+
+  RosReplanner(const World& world, const ReplannerParams& params, unsigned long seed,
+               double control_period, bool lockstep);
+
+  void setHandler(CycleHandler handler) { handler_ = std::move(handler); }
+  void setWorldGoal();
+
+  void onTf(const tf2_msgs::TFMessage& msg, bool is_static);
+  void onOdom(const nav_msgs::Odometry& msg);
+  // Waits in a queue until tf has the laser's pose at the scan's stamp: the pose of the moment
+  // before or after would misplace walls, and walls misplaced become phantom obstacles.
+  void onScan(const sensor_msgs::LaserScan& msg);
+  // "" when the goal was taken, else why not (one line).
+  std::string onGoal(const geometry_msgs::PoseStamped& msg);
+  void onClock(const ros::Time& now);                       // without lockstep, under sim time
+  void onPeriod(const rrt_replanner::LockstepPeriod& msg);  // in lockstep
+  void cycle(const ros::Time& now);  // one control cycle now, on the latest pose
+
+  bool lockstep() const { return lockstep_; }
+  // The core's time for a stamp: seconds since the first stamp the core was given (a double
+  // holds an epoch's seconds to a quarter of a microsecond only; and a lockstep run's clock then
+  // reads as its episode's: 0 at the first period).
+  double coreTime(const ros::Time& stamp) const { return (stamp - origin_).toSec(); }
+  const Replanner& replanner() const { return replanner_; }
+  long scans() const { return scans_; }
+
+ private:
+  void processScans();
+  void tryPeriod();
+  void runCycle(const ros::Time& now, const std::optional<Pose2>& pose);
+  // The robot's pose in the map at `stamp` (zero: the latest) from odometry and tf.
+  std::optional<Pose2> robotPose(const ros::Time& stamp) const;
+  // Makes `stamp` the core's time 0 unless it has one.
+  void startClock(const ros::Time& stamp);
+
+  const double control_period_;
+  const bool lockstep_;
+  std::mt19937_64 rng_;  // the seed's; declared before the replanner that holds it
+  Replanner replanner_;
+  const Point2 world_goal_;
+  tf2::BufferCore tf_;
+  CycleHandler handler_;
+  std::deque<sensor_msgs::LaserScan> pending_scans_;
+  long scans_{0};
+  ros::Time last_scan_;  // stamp of the latest scan given to the tracker
+  std::optional<nav_msgs::Odometry> odom_;
+  std::optional<rrt_replanner::LockstepPeriod> period_;  // announced, its cycle not run yet
+  ros::Time next_tick_;
+  ros::Time origin_;  // zero until the first scan or cycle
+};
+
+}  // namespace rrt_replanner
