@@ -94,6 +94,38 @@ bool rectanglesOverlap(const PlacedRect& a, const PlacedRect& b) {
   return true;
 }
 
+namespace {
+
+std::vector<std::array<double, 2>> boundaryPoints(const PlacedRect& r, const double spacing) {
+  const auto c = corners(r);
+  std::vector<std::array<double, 2>> points;
+  for (int i = 0; i < 4; ++i) {
+    const auto& p = c[i];
+    const auto& q = c[(i + 1) % 4];
+    const double length = std::hypot(q[0] - p[0], q[1] - p[1]);
+    const int n = std::max(1, static_cast<int>(std::ceil(length / spacing)));
+    for (int k = 0; k < n; ++k) {
+      const double f = static_cast<double>(k) / n;
+      points.push_back({p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1])});
+    }
+  }
+  return points;
+}
+
+}  // namespace
+
+double rectanglesDistance(const PlacedRect& a, const PlacedRect& b, const double spacing) {
+  if (rectanglesOverlap(a, b)) return 0.0;
+  const auto pa = boundaryPoints(a, spacing), pb = boundaryPoints(b, spacing);
+  double best = 1e300;  // squared
+  for (const auto& p : pa) {
+    for (const auto& q : pb) {
+      best = std::min(best, (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]));
+    }
+  }
+  return std::sqrt(best);
+}
+
 std::vector<Obstacle> obstaclesOf(const World& world, bool with_moving) {
   std::vector<Obstacle> out;
   std::vector<OrientedBox> boxes = world.walls();

@@ -26,6 +26,11 @@ struct PlacedRect {
 
 bool rectanglesOverlap(const PlacedRect& a, const PlacedRect& b);
 
+// Distance between the two rectangles by brute force: 0 when they overlap, otherwise the least
+// distance between points sampled at most `spacing` apart along both boundaries (so at most
+// `spacing` above the true distance).
+double rectanglesDistance(const PlacedRect& a, const PlacedRect& b, double spacing);
+
 struct Obstacle {
   std::string name;
   Footprint footprint;                           // in the obstacle's frame

@@ -2,6 +2,7 @@
 // with the oracle's own rectangle test.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "oracle.h"
@@ -79,4 +80,61 @@ TEST(Convex2d, DistanceToRect) {
   EXPECT_DOUBLE_EQ(distanceToRect(Point2{0.5, 0.5}, r), 0.0);
   EXPECT_DOUBLE_EQ(distanceToRect(Point2{2, 0.5}, r), 1.0);
   EXPECT_DOUBLE_EQ(distanceToRect(Point2{4, 5}, r), 5.0);
+}
+
+TEST(Convex2d, RectanglesDistanceHandMadeCases) {
+  const AlignedRect unit = AlignedRect::centered(1.0, 1.0);
+  const Pose2 origin{};
+  // Edge to edge: apart, then touching, then overlapping, then one inside the other.
+  EXPECT_DOUBLE_EQ(rectanglesDistance(unit, origin, unit, Pose2{3.0, 0.0, 0.0}), 2.0);
+  EXPECT_DOUBLE_EQ(rectanglesDistance(unit, origin, unit, Pose2{1.0, 0.0, 0.0}), 0.0);
+  EXPECT_DOUBLE_EQ(rectanglesDistance(unit, origin, unit, Pose2{0.5, 0.3, 0.7}), 0.0);
+  EXPECT_DOUBLE_EQ(
+      rectanglesDistance(AlignedRect::centered(4.0, 4.0), origin, unit, Pose2{0.2, 0.1, 1.0}),
+      0.0);
+  // Corner to corner, along the diagonal.
+  EXPECT_NEAR(rectanglesDistance(unit, origin, unit, Pose2{2.0, 2.0, 0.0}), std::sqrt(2.0),
+              1e-12);
+  // A corner of a square turned 45 degrees facing an edge, 0.25 m away, then touching it.
+  const double half_diagonal = 0.5 * std::sqrt(2.0);
+  EXPECT_NEAR(rectanglesDistance(unit, origin, unit, Pose2{0.75 + half_diagonal, 0.0, M_PI / 4}),
+              0.25, 1e-12);
+  EXPECT_NEAR(rectanglesDistance(unit, origin, unit, Pose2{0.5 + half_diagonal, 0.0, M_PI / 4}),
+              0.0, 1e-12);
+  // An edge facing the other's corner: the same answer with the roles swapped.
+  EXPECT_NEAR(rectanglesDistance(unit, Pose2{0.75 + half_diagonal, 0.0, M_PI / 4}, unit, origin),
+              0.25, 1e-12);
+  // A footprint off its frame's origin (base_link behind the centre) turned half a turn.
+  const AlignedRect footprint{-0.2, 0.8, -0.3, 0.3};
+  EXPECT_NEAR(rectanglesDistance(footprint, Pose2{0.0, 0.0, M_PI}, unit, Pose2{-2.0, 0.0, 0.0}),
+              0.7, 1e-12);
+}
+
+TEST(Convex2d, RectanglesDistanceAgreesWithBruteForceOnRandomPoses) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> pos(-2.5, 2.5), angle(-M_PI, M_PI), size(0.1, 1.5),
+      offset(-0.3, 0.3);
+  const double spacing = 0.01;
+  int touching = 0;
+  for (int i = 0; i < 300; ++i) {
+    const auto random_rect = [&] {
+      const double cx = offset(rng), cy = offset(rng), sx = size(rng), sy = size(rng);
+      return AlignedRect{cx - 0.5 * sx, cx + 0.5 * sx, cy - 0.5 * sy, cy + 0.5 * sy};
+    };
+    const AlignedRect a = random_rect(), b = random_rect();
+    const Pose2 pa{pos(rng), pos(rng), angle(rng)}, pb{pos(rng), pos(rng), angle(rng)};
+    const double exact = rectanglesDistance(a, pa, b, pb);
+    const double brute =
+        oracle::rectanglesDistance(oracle::PlacedRect{pa, a.min_x, a.max_x, a.min_y, a.max_y},
+                                   oracle::PlacedRect{pb, b.min_x, b.max_x, b.min_y, b.max_y},
+                                   spacing);
+    EXPECT_GE(exact, 0.0) << i;
+    EXPECT_LE(exact, brute + 1e-9) << i;
+    EXPECT_LE(brute - exact, spacing + 1e-9) << i;
+    EXPECT_NEAR(exact, rectanglesDistance(b, pb, a, pa), 1e-12) << i;
+    touching += exact == 0.0;
+  }
+  // Both kinds of case are drawn.
+  EXPECT_GT(touching, 20);
+  EXPECT_LT(touching, 280);
 }

@@ -117,4 +117,16 @@ double distanceToRect(const Point2& p, const AlignedRect& rect) {
   return norm(dx, dy);
 }
 
+double rectanglesDistance(const AlignedRect& a, const Pose2& a_pose, const AlignedRect& b,
+                          const Pose2& b_pose) {
+  const auto b_in_a = placedCorners(b, inFrame(a_pose, b_pose));
+  if (polygonOverlapsRect(b_in_a.data(), 4, 0.0, a)) return 0.0;
+  const auto a_in_b = placedCorners(a, inFrame(b_pose, a_pose));
+  double distance = distanceToRect(b_in_a[0], a);
+  for (int i = 0; i < 4; ++i) {
+    distance = std::min({distance, distanceToRect(b_in_a[i], a), distanceToRect(a_in_b[i], b)});
+  }
+  return distance;
+}
+
 }  // namespace rrt_replanner

@@ -9,16 +9,6 @@
 namespace rrt_replanner {
 namespace {
 
-// `p` expressed in `frame`; the yaw is not wrapped, so that differences of yaws stay signed
-// rotations.
-Pose2 inFrame(const Pose2& frame, const Pose2& p) {
-  const double c = std::cos(frame.yaw);
-  const double s = std::sin(frame.yaw);
-  const double dx = p.x - frame.x;
-  const double dy = p.y - frame.y;
-  return Pose2{c * dx + s * dy, -s * dx + c * dy, p.yaw - frame.yaw};
-}
-
 Aabb2 boundsOf(const std::array<Point2, 4>& corners, Aabb2 box) {
   for (const Point2& p : corners) {
     box.min_x = std::min(box.min_x, p.x);

@@ -57,4 +57,10 @@ bool hullOverlapsRectOnAxes(const Point2* points, int n, const Point2* axes, int
 // Distance from p to the rectangle (0 inside).
 double distanceToRect(const Point2& p, const AlignedRect& rect);
 
+// Distance between rectangle `a` placed at `a_pose` and `b` placed at `b_pose` (0 when they touch
+// or overlap). Exact: two convex polygons that are apart are closest at a corner of one of them,
+// so it is the least distance of either's corners to the other, after a separating-axis test.
+double rectanglesDistance(const AlignedRect& a, const Pose2& a_pose, const AlignedRect& b,
+                          const Pose2& b_pose);
+
 }  // namespace rrt_replanner

@@ -26,6 +26,16 @@ double shortestRotation(double from, double to);
 // our coordinates are metres, far from either, and this sits in the checker's inner loops.
 inline double norm(const double x, const double y) { return std::sqrt(x * x + y * y); }
 
+// `p` expressed in `frame`; the yaw is not wrapped, so that differences of yaws stay signed
+// rotations.
+inline Pose2 inFrame(const Pose2& frame, const Pose2& p) {
+  const double c = std::cos(frame.yaw);
+  const double s = std::sin(frame.yaw);
+  const double dx = p.x - frame.x;
+  const double dy = p.y - frame.y;
+  return Pose2{c * dx + s * dy, -s * dx + c * dy, p.yaw - frame.yaw};
+}
+
 inline bool isFinite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
