@@ -92,6 +92,7 @@ target_link_libraries(rrt_replanner_planning rrt_replanner_collision rrt_replann
 # --- sim/: the ODE simulation core --------------------------------------------------------------
 pkg_check_modules(ODE REQUIRED ode)
 add_library(rrt_replanner_sim
+  src/sim/clearance_stats.cpp
   src/sim/ode_handles.cpp
   src/sim/simulation.cpp
   src/sim/skid_steer.cpp
@@ -100,7 +101,9 @@ add_library(rrt_replanner_sim
 )
 target_compile_options(rrt_replanner_sim PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(rrt_replanner_sim SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
-target_link_libraries(rrt_replanner_sim rrt_replanner_world ${ODE_LIBRARIES})
+# sim/ may use world/ and collision/ (the ground-truth clearance's geometry), never planning/.
+target_link_libraries(rrt_replanner_sim rrt_replanner_collision rrt_replanner_world
+  ${ODE_LIBRARIES})
 
 # --- nodes: thin translators between ROS and the cores ------------------------------------------
 add_executable(sim_node src/ros/sim_node.cpp src/ros/sim_publisher.cpp)

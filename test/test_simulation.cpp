@@ -1,5 +1,5 @@
 // The ODE simulation core: skid-steer drive, stale commands, laser ranges, kinematic obstacles,
-// collisions, determinism.
+// collisions, the ground-truth clearance and its statistics, determinism.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "rrt_replanner/sim/clearance_stats.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 
@@ -273,4 +274,81 @@ TEST(Simulation, ZeroMassUrdfIsRefused) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("mass"), std::string::npos) << e.what();
   }
+}
+
+TEST(Simulation, ClearanceIsToTheNearestWallBlockOrHusky) {
+  // The robot at (-8, -8) facing +x, 2 m from the west and south walls' insides, a block 4 m
+  // ahead; then a Husky standing still 2 m ahead, facing +y, its left side to the robot.
+  const std::string arena =
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "blocks: [{name: b, center: [-4.0, -8.0], size: [1.0, 1.0], height: 1.0}]\n";
+  const std::string husky =
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [[-6.0, -8.0], [-6.0, 6.0]], mode: patrol, "
+      "speed: 0.0001, drive: kinematic}\n";
+  for (const bool with_husky : {false, true}) {
+    const World world = parseWorld(arena + (with_husky ? husky : ""), "t.yaml");
+    Simulation sim(world, SimParams{});
+    sim.advance(0.2);  // settle on the wheels
+    const Pose2 robot = sim.robotPose();
+    ASSERT_NEAR(robot.yaw, 0.0, 1e-3);
+    const Footprint& f = world.robot.footprint;
+    const ObstacleClearance c = sim.clearance();
+    if (with_husky) {
+      const double side = sim.obstacles()[0].pose.x - world.moving_obstacles[0].footprint.max_y;
+      EXPECT_EQ(c.obstacle, "m");
+      EXPECT_NEAR(c.distance, side - (robot.x + f.max_x), 2e-3);
+    } else {
+      // The Husky is longer than it is wide: the west wall, behind it, is the nearest.
+      EXPECT_EQ(c.obstacle, "wall_west");
+      EXPECT_NEAR(c.distance, robot.x + f.min_x + 10.0, 2e-3);
+      EXPECT_LT(c.distance, robot.y + f.min_y + 10.0);
+      EXPECT_LT(c.distance, -4.5 - (robot.x + f.max_x)) << "the block is further";
+    }
+  }
+}
+
+TEST(Simulation, ClearanceIsZeroAgainstABlock) {
+  Simulation sim(loadWorld(kWorlds + "report_static.yaml"), SimParams{});
+  EXPECT_GT(sim.clearance().distance, 0.5);
+  drive(sim, 1.0, 0.0, 8.0);  // into block_1, as above
+  ASSERT_FALSE(sim.takeCollisionEvents().empty());
+  EXPECT_EQ(sim.clearance().distance, 0.0);
+  EXPECT_EQ(sim.clearance().obstacle, "block_1");
+}
+
+TEST(ClearanceStats, SamplesOnTheGridAndCountsTimeNear) {
+  ClearanceStats stats(ClearanceStatsParams{0.05, 0.3});
+  EXPECT_TRUE(std::isinf(stats.minDistance()));
+  // Physics steps of 1 ms; the distance closes from 1.02 m at 1 m/s, then opens again.
+  int samples = 0;
+  for (int step = 0; step <= 2000; ++step) {
+    const double t = step * 0.001;
+    if (!stats.due(t)) continue;
+    ++samples;
+    stats.add(t, ObstacleClearance{std::abs(1.02 - t), t < 1.02 ? "a" : "b"});
+    EXPECT_FALSE(stats.due(t)) << "one sample a time";
+  }
+  EXPECT_EQ(samples, 41);  // 0, 0.05, ..., 2.0
+  EXPECT_EQ(stats.samples(), 41);
+  EXPECT_NEAR(stats.minDistance(), 0.02, 1e-9) << "the sampled least distance";
+  EXPECT_NEAR(stats.minTime(), 1.0, 1e-9);
+  EXPECT_EQ(stats.minObstacle(), "a");
+  // Closer than 0.3 m from t = 0.72 to 1.32: the samples 0.75 ... 1.30, twelve of 0.05 s.
+  EXPECT_NEAR(stats.timeNear(), 0.6, 1e-9);
+}
+
+TEST(ClearanceStats, AGapDoesNotBurstAndBadParametersAreRefused) {
+  ClearanceStats stats;
+  stats.add(0.0, ObstacleClearance{1.0, "a"});
+  EXPECT_FALSE(stats.due(0.049));
+  EXPECT_TRUE(stats.due(0.05));
+  stats.add(0.337, ObstacleClearance{0.2, "b"});  // late: the next one is back on the grid
+  EXPECT_FALSE(stats.due(0.349));
+  EXPECT_TRUE(stats.due(0.35));
+  EXPECT_EQ(stats.minObstacle(), "b");
+  EXPECT_NEAR(stats.timeNear(), 0.05, 1e-12);
+  EXPECT_THROW(ClearanceStats(ClearanceStatsParams{0.0, 0.3}), std::invalid_argument);
+  EXPECT_THROW(ClearanceStats(ClearanceStatsParams{0.05, -1.0}), std::invalid_argument);
 }

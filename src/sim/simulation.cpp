@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rrt_replanner/collision/convex_2d.h"
 #include "rrt_replanner/world/urdf_robot.h"
 
 namespace rrt_replanner {
@@ -69,9 +70,9 @@ Simulation::Simulation(const World& world, const SimParams& params)
   // The static world: ground, walls, blocks.
   dGeomID ground = dCreatePlane(ground_space_.get(), 0, 0, 1, 0);
   dGeomSetData(ground, const_cast<GeomTag*>(tag("ground", -1, true, false)));
-  std::vector<OrientedBox> boxes = world.walls();
-  boxes.insert(boxes.end(), world.blocks.begin(), world.blocks.end());
-  for (const OrientedBox& box : boxes) {
+  static_boxes_ = world.walls();
+  static_boxes_.insert(static_boxes_.end(), world.blocks.begin(), world.blocks.end());
+  for (const OrientedBox& box : static_boxes_) {
     dGeomID geom = dCreateBox(static_space_.get(), box.size_x, box.size_y, box.height);
     dGeomSetPosition(geom, box.center.x, box.center.y, 0.5 * box.height);
     dMatrix3 r;
@@ -345,6 +346,24 @@ std::vector<ObstacleState> Simulation::obstacles() const {
                                 vehicles_[i + 1]->twist()});
   }
   return out;
+}
+
+ObstacleClearance Simulation::clearance() const {
+  const AlignedRect robot = AlignedRect::of(world_.robot.footprint);
+  const Pose2 pose = robotPose();
+  ObstacleClearance nearest;
+  const auto consider = [&](const std::string& name, const AlignedRect& rect, const Pose2& at) {
+    const double distance = rectanglesDistance(robot, pose, rect, at);
+    if (distance < nearest.distance) nearest = ObstacleClearance{distance, name};
+  };
+  for (const OrientedBox& box : static_boxes_) {
+    consider(box.name, AlignedRect::centered(box.size_x, box.size_y), box.center);
+  }
+  for (size_t i = 0; i < world_.moving_obstacles.size(); ++i) {
+    const MovingObstacle& obstacle = world_.moving_obstacles[i];
+    consider(obstacle.name, AlignedRect::of(obstacle.footprint), vehicles_[i + 1]->pose());
+  }
+  return nearest;
 }
 
 std::vector<CollisionEvent> Simulation::takeCollisionEvents() {

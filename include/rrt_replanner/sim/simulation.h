@@ -17,6 +17,7 @@
 #pragma once
 
 #include <deque>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -58,6 +59,14 @@ struct CollisionEvent {
   Point2 position;
 };
 
+// Ground truth: how far the robot's footprint is from the nearest obstacle's (walls, blocks and
+// moving obstacles, as planar rectangles: the footprints the world file's URDFs give, at the
+// poses the simulation has now).
+struct ObstacleClearance {
+  double distance{std::numeric_limits<double>::infinity()};  // m; 0 when touching or overlapping
+  std::string obstacle;                                      // its name in the world file
+};
+
 struct ObstacleState {
   std::string name;
   Pose2 pose;
@@ -95,6 +104,7 @@ class Simulation {
   Eigen::Isometry3d laserInBase() const;
 
   std::vector<ObstacleState> obstacles() const;
+  ObstacleClearance clearance() const;
   // Collision events since the last call: the robot starting to touch anything but the ground.
   std::vector<CollisionEvent> takeCollisionEvents();
   bool healthy() const { return healthy_; }  // false once a NaN was seen (state then frozen)
@@ -107,6 +117,7 @@ class Simulation {
   const GeomTag* tag(const std::string& name, int owner, bool ground, bool wheel);
 
   World world_;
+  std::vector<OrientedBox> static_boxes_;  // walls, then blocks
   SimParams params_;
   OdeLibrary library_;
   OdeWorld ode_world_;
