@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -287,6 +288,52 @@ TEST(ExperimentCli, GoingOnOutOfALaneInsteadOfStoppingInIt) {
       << run.out << run.err;
 }
 
+namespace {
+
+// The number after `"key": ` in a JSON line (NaN when the key is missing or null).
+double field(const std::string& out, const std::string& key) {
+  const std::string quoted = "\"" + key + "\": ";
+  const size_t at = out.find(quoted);
+  if (at == std::string::npos || out.compare(at + quoted.size(), 4, "null") == 0) return NAN;
+  return std::stod(out.substr(at + quoted.size()));
+}
+
+}  // namespace
+
+TEST(ExperimentCli, EpisodeReportsItsSafetyMargin) {
+  // A free run to the goal: the margins are there and sane.
+  const Invocation free_run =
+      experiment("episode --world " + kWorlds + "short_crossing.yaml --seed 1 --latency zero");
+  ASSERT_EQ(free_run.status, 0) << free_run.err;
+  const double sim_time = field(free_run.out, "sim_time_s");
+  EXPECT_GT(field(free_run.out, "min_clearance_m"), 0.0) << free_run.out;
+  EXPECT_LT(field(free_run.out, "min_clearance_m"), 10.0) << free_run.out;
+  EXPECT_GE(field(free_run.out, "min_clearance_time_s"), 0.0) << free_run.out;
+  EXPECT_LE(field(free_run.out, "min_clearance_time_s"), sim_time) << free_run.out;
+  EXPECT_GE(field(free_run.out, "time_within_0.3m_s"), 0.0) << free_run.out;
+  EXPECT_LE(field(free_run.out, "time_within_0.3m_s"), sim_time) << free_run.out;
+  EXPECT_EQ(free_run.out.find("\"min_clearance_obstacle\": \"\""), std::string::npos)
+      << "names an obstacle: " << free_run.out;
+
+  // A Husky at 3 m/s running over the robot's start: contacts, and a clearance of 0 to it.
+  const std::string world = ::testing::TempDir() + "run_over.yaml";
+  std::ofstream(world)
+      << "format: 1\nname: run_over\n"
+         "arena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+         "robot: {urdf: husky.urdf, start: [-8.0, 0.0, 0.0], goal: [8.0, 0.0, 0.0]}\n"
+         "moving_obstacles:\n"
+         "  - {name: m, urdf: husky.urdf, path: [[-8.0, 3.0], [-8.0, -9.0]], mode: patrol, "
+         "speed: 3.0, drive: kinematic}\n";
+  const Invocation crash =
+      experiment("episode --world " + world + " --max-sim-time 3 --latency zero");
+  ASSERT_EQ(crash.status, 0) << crash.err;
+  EXPECT_GT(field(crash.out, "collisions"), 0.0) << crash.out;
+  EXPECT_EQ(field(crash.out, "min_clearance_m"), 0.0) << crash.out;
+  EXPECT_NE(crash.out.find("\"min_clearance_obstacle\": \"m\""), std::string::npos) << crash.out;
+  EXPECT_GT(field(crash.out, "time_within_0.3m_s"), 0.0) << crash.out;
+  EXPECT_LE(field(crash.out, "time_within_0.3m_s"), field(crash.out, "sim_time_s")) << crash.out;
+}
+
 TEST(ExperimentCli, Table2RowsPerBudget) {
   const Invocation run =
       experiment("table2 --world " + kWorlds +
@@ -300,4 +347,6 @@ TEST(ExperimentCli, Table2RowsPerBudget) {
         << run.out;
   }
   EXPECT_NE(run.out.find("\"episodes_with_collisions\": "), std::string::npos);
+  EXPECT_NE(run.out.find("\"min_clearance_m\": {\"min\": "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"time_within_0.3m_s\": {\"median\": "), std::string::npos) << run.out;
 }

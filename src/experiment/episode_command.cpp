@@ -1,5 +1,7 @@
 // experiment episode and table2: closed-loop episodes (episode_runner.h) and the report's Table 2
-// (time to reach the goal at 1000, 2500 and 5000 iterations per plan) over seeds.
+// (time to reach the goal at 1000, 2500 and 5000 iterations per plan) over seeds, with the
+// safety margins' distribution over the episodes (each episode's least clearance and its time
+// within 0.3 m of an obstacle).
 #include <iostream>
 
 #include "arguments.h"
@@ -91,6 +93,10 @@ int runEpisode(const std::vector<std::string>& args) {
   std::cout << JsonObject()
                    .add("reached_goal", r.reached_goal)
                    .add("collisions", r.collisions)
+                   .add("min_clearance_m", r.clearance.minDistance())
+                   .add("min_clearance_obstacle", r.clearance.minObstacle())
+                   .add("min_clearance_time_s", r.clearance.minTime())
+                   .add("time_within_0.3m_s", r.clearance.timeNear())
                    .add("sim_time_s", r.sim_time)
                    .add("wall_time_s", r.wall_time)
                    .add("path_length", r.path_length)
@@ -135,7 +141,7 @@ int runTable2(const std::vector<std::string>& args) {
     setAlgorithm(settings, algorithm);
     for (const long budget : budgets) {
       settings.replanner.iterations = budget;
-      std::vector<double> times, replan_ms;
+      std::vector<double> times, replan_ms, clearances, times_near;
       std::vector<ReplanOutcome> outcomes;
       long reached = 0, collisions = 0, with_collisions = 0;
       for (long seed = 0; seed < seeds; ++seed) {
@@ -145,6 +151,8 @@ int runTable2(const std::vector<std::string>& args) {
         collisions += r.collisions;
         with_collisions += r.collisions > 0;
         if (r.reached_goal) times.push_back(r.sim_time);
+        clearances.push_back(r.clearance.minDistance());
+        times_near.push_back(r.clearance.timeNear());
         replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
         outcomes.insert(outcomes.end(), r.replan_outcomes.begin(), r.replan_outcomes.end());
         std::cerr << "table2: " << algorithm << " " << budget << " seed " << seed + 1 << "/"
@@ -161,6 +169,15 @@ int runTable2(const std::vector<std::string>& args) {
                        .add("reached", reached)
                        .add("collisions", collisions)
                        .add("episodes_with_collisions", with_collisions)
+                       .addRaw("min_clearance_m", JsonObject()
+                                                      .add("min", quantile(clearances, 0.0))
+                                                      .add("p10", quantile(clearances, 0.1))
+                                                      .add("median", quantile(clearances, 0.5))
+                                                      .str())
+                       .addRaw("time_within_0.3m_s", JsonObject()
+                                                         .add("median", quantile(times_near, 0.5))
+                                                         .add("max", quantile(times_near, 1.0))
+                                                         .str())
                        .add("time_to_goal_mean", time.mean)
                        .add("time_to_goal_sd", time.sd)
                        .add("time_to_goal_median", time.median)

@@ -1,5 +1,6 @@
 // One closed-loop episode (episode_runner.h): sensing at the laser rate, control at 20 Hz,
-// planning between steps with its measured wall-clock cost (the robot keeps its last command).
+// planning between steps with its measured wall-clock cost (the robot keeps its last command),
+// the ground-truth clearance sampled on its own grid of sim time (clearance_stats.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,6 +41,15 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   double next_scan = 0.0;
   EpisodeResult result;
   Pose2 last = sim.robotPose();
+  // Whole physics steps, with a clearance sample before each that is due (as sim_node publishes
+  // one before its step), so that planning latency does not move the samples.
+  const auto advance = [&sim, &result](const double seconds) {
+    const long steps = std::lround(seconds / sim.stepSize());
+    for (long i = 0; i < steps && sim.healthy(); ++i) {
+      result.clearance.sample(sim);
+      sim.step();
+    }
+  };
   const auto wall_begin = std::chrono::steady_clock::now();
   while (sim.time() < settings.max_sim_time && sim.healthy()) {
     if (sim.time() + 1e-9 >= next_scan) {
@@ -55,9 +65,9 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
       break;
     }
     // Planning took `cost` seconds of wall time: the world went on meanwhile.
-    if (settings.measured_latency && cost > 0.01) sim.advance(std::min(cost, 1.0));
+    if (settings.measured_latency && cost > 0.01) advance(std::min(cost, 1.0));
     sim.command(command.linear, command.angular);
-    sim.advance(control_period);
+    advance(control_period);
     for (const CollisionEvent& event : sim.takeCollisionEvents()) {
       ++result.collisions;
       if (settings.log_collisions) {
@@ -69,6 +79,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
     result.path_length += std::hypot(now.x - last.x, now.y - last.y);
     last = now;
   }
+  result.clearance.sample(sim);  // the last moment, when due
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_begin).count();
   result.sim_time = sim.time();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/sim/clearance_stats.h"
 #include "rrt_replanner/world/world.h"
 
 namespace rrt_replanner::experiment {
@@ -29,6 +30,7 @@ struct EpisodeResult {
   std::vector<double> replan_ms;
   std::vector<ReplanOutcome> replan_outcomes;  // of each replan, in the same order
   std::string last_reason;
+  ClearanceStats clearance;  // the safety margin over the episode
 };
 
 // The algorithms an episode knows; throws UsageError for others.
