@@ -13,7 +13,7 @@ set(RRT_REPLANNER_ROS_COMPONENTS
   tf2 tf2_ros tf2_geometry_msgs message_filters message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
-add_message_files(FILES Collision.msg ObstacleStates.msg PlanningStatus.msg)
+add_message_files(FILES Clearance.msg Collision.msg ObstacleStates.msg PlanningStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.

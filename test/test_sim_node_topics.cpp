@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <rrt_replanner/Clearance.h>
 #include <rrt_replanner/ObstacleStates.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
@@ -57,6 +58,13 @@ TEST(SimNode, FramesAndTopics) {
   ASSERT_TRUE(obstacles);
   ASSERT_EQ(obstacles->names.size(), 2u);
   EXPECT_EQ(obstacles->names[0], "husky_obs_1");
+  const auto clearance = waitFor<rrt_replanner::Clearance>("/ground_truth/clearance");
+  ASSERT_TRUE(clearance);
+  EXPECT_EQ(clearance->header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(clearance->period, 0.05) << "experiment episode's sample period";
+  // At the start, (-12, 12) facing +x: the Husky's rear 2.5 m from the west wall's inside.
+  EXPECT_EQ(clearance->obstacle, "wall_west");
+  EXPECT_NEAR(clearance->distance, 2.5, 0.05);
 }
 
 TEST(SimNode, DrivesUnderCmdVelAndTfMatchesGroundTruth) {

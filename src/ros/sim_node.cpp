@@ -29,6 +29,7 @@
 #include <thread>
 
 #include "node_params.h"
+#include "rrt_replanner/sim/clearance_stats.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "sim_publisher.h"
@@ -131,6 +132,7 @@ int main(int argc, char** argv) {
   Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
       scan{1.0 / params.laser.rate}, obstacles{1.0 / obstacle_rate}, callbacks{0.005},
       step_lock{lockstep_period};
+  Schedule clearance{rrt_replanner::ClearanceStatsParams{}.period};  // as an episode samples it
   long commands_at_lock = 0, locks = 0;
   double lock_wait = 0.0;  // wall seconds spent waiting in lockstep
   bool warned_unhealthy = false;
@@ -157,6 +159,7 @@ int main(int argc, char** argv) {
     if (joints.due(now)) publisher.publishJoints(*sim, stamp);
     if (scan.due(now)) publisher.publishScan(sim->scan(), *sim, stamp);
     if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
+    if (clearance.due(now)) publisher.publishClearance(*sim, stamp);
     publisher.publishCollisions(sim->takeCollisionEvents(), offset);
     if (callbacks.due(now)) ros::spinOnce();
     if (lock_due) {

@@ -3,6 +3,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
+#include <rrt_replanner/Clearance.h>
 #include <rrt_replanner/Collision.h>
 #include <rrt_replanner/ObstacleStates.h>
 #include <sensor_msgs/JointState.h>
@@ -10,6 +11,8 @@
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/LinearMath/Transform.h>
 #include <visualization_msgs/MarkerArray.h>
+
+#include "rrt_replanner/sim/clearance_stats.h"
 
 namespace rrt_replanner {
 namespace {
@@ -76,7 +79,8 @@ SimPublisher::SimPublisher(ros::NodeHandle& nh, const Simulation& /*sim*/)
       scan_(nh.advertise<sensor_msgs::LaserScan>("/scan", 10)),
       markers_(nh.advertise<visualization_msgs::MarkerArray>("/world/markers", 10, true)),
       obstacles_(nh.advertise<rrt_replanner::ObstacleStates>("/obstacles/ground_truth", 10)),
-      collisions_(nh.advertise<rrt_replanner::Collision>("/collisions", 100)) {}
+      collisions_(nh.advertise<rrt_replanner::Collision>("/collisions", 100)),
+      clearance_(nh.advertise<rrt_replanner::Clearance>("/ground_truth/clearance", 100)) {}
 
 void SimPublisher::publishClock(const ros::Time& now) {
   rosgraph_msgs::Clock clock;
@@ -182,6 +186,17 @@ void SimPublisher::publishObstacles(const Simulation& sim, const ros::Time& now)
   }
   obstacles_.publish(states);
   if (!states.names.empty()) markers_.publish(markers);
+}
+
+void SimPublisher::publishClearance(const Simulation& sim, const ros::Time& now) {
+  const ObstacleClearance clearance = sim.clearance();
+  rrt_replanner::Clearance msg;
+  msg.header.stamp = now;
+  msg.header.frame_id = "map";
+  msg.distance = clearance.distance;
+  msg.obstacle = clearance.obstacle;
+  msg.period = ClearanceStatsParams{}.period;
+  clearance_.publish(msg);
 }
 
 void SimPublisher::publishStaticMarkers(const Simulation& sim) {

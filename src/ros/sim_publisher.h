@@ -1,7 +1,8 @@
 // Translates the simulation core's state into standard ROS messages (DESIGN.md, "ROS
 // interface"): /clock, /odom and odom -> base_link from wheel odometry, map -> odom so that
 // map -> base_link is exact, /ground_truth/odom, /joint_states, /scan, /world/markers,
-// /obstacles/ground_truth, /collisions. No decisions here: the core makes them.
+// /obstacles/ground_truth, /ground_truth/clearance, /collisions. No decisions here: the core makes
+// them.
 #pragma once
 
 #include <ros/ros.h>
@@ -24,12 +25,15 @@ class SimPublisher {
   void publishJoints(const Simulation& sim, const ros::Time& now);  // the wheels
   void publishScan(const std::vector<float>& ranges, const Simulation& sim, const ros::Time& now);
   void publishObstacles(const Simulation& sim, const ros::Time& now);  // truth and markers
+  // One sample of the ground-truth clearance; the node calls it every ClearanceStatsParams period.
+  void publishClearance(const Simulation& sim, const ros::Time& now);
   // `offset`: sim time of the core's t = 0 (the node's clock goes on across resets).
   void publishCollisions(const std::vector<CollisionEvent>& events, double offset);
   void publishStaticMarkers(const Simulation& sim);
 
  private:
-  ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_;
+  ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_,
+      clearance_;
   tf2_ros::TransformBroadcaster tf_;
   visualization_msgs::MarkerArray static_markers_;  // walls and blocks, sent with every update
                                                     // so the latched message is complete
