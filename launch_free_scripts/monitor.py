@@ -20,7 +20,9 @@ import rosgraph
 from nav_msgs.msg import Odometry
 from std_srvs.srv import SetBool
 
-from rrt_replanner.msg import Collision, PlanningStatus
+from rrt_replanner.msg import Clearance, Collision, PlanningStatus
+
+NEAR = 0.3  # m: the time closer than this to an obstacle is time_within_0.3m_s (clearance_stats.h)
 
 
 def quantile(values, p):
@@ -45,6 +47,8 @@ class Monitor:
         rospy.Subscriber("/planner/status", PlanningStatus, self.on_status, queue_size=100)
         rospy.Subscriber("/collisions", Collision, self.on_collision, queue_size=100)
         rospy.Subscriber("/ground_truth/odom", Odometry, self.on_truth, queue_size=100)
+        self.clearances = []  # (stamp, distance, obstacle, period) samples
+        rospy.Subscriber("/ground_truth/clearance", Clearance, self.on_clearance, queue_size=1000)
 
     def on_status(self, msg):
         # Every replan's wall time, once: the status carries the latest, and its count.
@@ -62,6 +66,22 @@ class Monitor:
         if self.last_xy is not None:
             self.path_length += math.hypot(xy[0] - self.last_xy[0], xy[1] - self.last_xy[1])
         self.last_xy = xy
+
+    def on_clearance(self, msg):
+        self.clearances.append((msg.header.stamp.to_sec(), msg.distance, msg.obstacle, msg.period))
+
+
+def safety_margins(samples, start, end):
+    """The episode's clearance fields (ClearanceStats) from sim_node's samples in [start, end]."""
+    run = [s for s in samples if start - 1e-6 <= s[0] <= end + 1e-6]
+    nearest = min(run, key=lambda s: s[1], default=None)  # the first of equals, as in C++
+    return {
+        "min_clearance_m": finite(nearest[1]) if nearest else None,
+        "min_clearance_obstacle": nearest[2] if nearest else "",
+        "min_clearance_time_s": round(nearest[0] - start, 3) if nearest else None,
+        # A count of samples times the period, as ClearanceStats::timeNear computes it.
+        "time_within_0.3m_s": sum(s[1] < NEAR for s in run) * run[0][3] if run else 0.0,
+    }
 
 
 def finite(value):
@@ -136,6 +156,7 @@ def main():
     summary = {
         "reached_goal": reached,
         "collisions": len(monitor.collisions),
+        **safety_margins(monitor.clearances, start, start + sim_time),
         "sim_time_s": round(sim_time, 3),
         "wall_time_s": round(wall_time, 3),
         "real_time_factor": round(sim_time / wall_time, 2) if wall_time > 0 else None,

@@ -50,6 +50,11 @@ class DemoScript(unittest.TestCase):
         self.assertEqual(proc.returncode, 0 if success else 1, err[-2000:])
         self.assertEqual(summary["algorithm"], "drrt")
         self.assertGreater(summary["sim_time_s"], 5.0)
+        # The safety margins, from sim_node's ground-truth clearance, as an episode reports them.
+        self.assertGreaterEqual(summary["min_clearance_m"], 0.0)
+        self.assertNotEqual(summary["min_clearance_obstacle"], "")
+        self.assertGreaterEqual(summary["time_within_0.3m_s"], 0.0)
+        self.assertLessEqual(summary["time_within_0.3m_s"], summary["sim_time_s"])
         self.assertIn("[progress]", err)
         self.assert_nothing_left(proc)
 
