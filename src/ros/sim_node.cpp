@@ -29,6 +29,7 @@
 
 #include "lockstep_server.h"
 #include "node_params.h"
+#include "rrt_replanner/sim/clearance_stats.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "sim_publisher.h"
@@ -137,7 +138,8 @@ int main(int argc, char** argv) {
   Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
       scan{1.0 / params.laser.rate}, obstacles{1.0 / obstacle_rate}, callbacks{0.005},
       step_lock{lockstep_period};
-  ros::Time last_scan;  // zero: none yet
+  ros::Time last_scan;                                               // zero: none yet
+  Schedule clearance{rrt_replanner::ClearanceStatsParams{}.period};  // as an episode samples it
   bool warned_unhealthy = false;
   auto wall_start = std::chrono::steady_clock::now();
   double paced_from = sim->time();
@@ -168,6 +170,7 @@ int main(int argc, char** argv) {
       last_scan = stamp;
     }
     if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
+    if (clearance.due(now)) publisher.publishClearance(*sim, stamp);
     publisher.publishCollisions(sim->takeCollisionEvents(), offset);
     if (callbacks.due(now)) ros::spinOnce();
     // Everything due now is out; the controller answers it with a command.
