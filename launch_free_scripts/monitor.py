@@ -51,6 +51,16 @@ class Monitor:
         self.clearances = []  # (stamp, distance, obstacle, period) samples
         rospy.Subscriber("/ground_truth/clearance", Clearance, self.on_clearance, queue_size=1000)
 
+    @staticmethod
+    def paused_clock(wall_seconds):
+        """The paused simulation's clock, where the run starts."""
+        deadline = time.monotonic() + wall_seconds
+        while rospy.get_time() == 0.0:
+            if rospy.is_shutdown() or time.monotonic() > deadline:
+                raise rospy.ROSException("no /clock from sim_node in %.0f s" % wall_seconds)
+            time.sleep(0.005)
+        return rospy.get_time()
+
     def on_status(self, msg):
         # Every replan's wall time, once: the status carries the latest, and its count.
         if msg.replans > self.replans_seen:
@@ -130,10 +140,7 @@ def main():
         time.sleep(0.1)
     try:
         rospy.wait_for_service("/sim/pause", timeout=60.0)
-        # The paused simulation's clock is where the run starts: read before it moves on.
-        while rospy.get_time() == 0.0 and not rospy.is_shutdown():
-            time.sleep(0.01)
-        start = rospy.get_time()
+        start = monitor.paused_clock(60.0)
         rospy.ServiceProxy("/sim/pause", SetBool)(False)
     except (rospy.ROSException, rospy.ServiceException) as error:
         print("monitor: cannot unpause sim_node: %s" % error, file=sys.stderr)

@@ -29,10 +29,12 @@ class StatusWatcher:
 
 
 def paused_clock(wall_seconds):
-    """The paused simulation's clock: the sim time the run starts at."""
+    """The paused simulation's clock, where the run starts."""
     deadline = time.monotonic() + wall_seconds
     while rospy.get_time() == 0.0 and time.monotonic() < deadline and not rospy.is_shutdown():
-        time.sleep(0.01)
+        time.sleep(0.005)
+    if rospy.get_time() == 0.0:
+        raise AssertionError("no /clock from sim_node in %.0f s" % wall_seconds)
     return rospy.get_time()
 
 

@@ -110,13 +110,21 @@ class PlannerNode {
  private:
   // Lockstep's start: once every input has a connected publisher and the static transforms (the
   // laser's mount) are in, a zero-stamped command tells the simulator it may publish its first
-  // period, until one comes.
-  void sayReady(const ros::WallTimerEvent&) {
+  // period, until one comes. Without static transforms kStaticWait after the clock started it goes
+  // ahead anyway: a robot_state_publisher started after the clock stood still waits for it to move.
+  void sayReady(const ros::WallTimerEvent& event) {
     if (periods_seen_) {
       ready_.stop();
       return;
     }
-    const bool connected = tf_.getNumPublishers() > 0 && static_transforms_seen_ &&
+    if (ros::Time::now().isZero()) return;  // the simulation's clock has not started yet
+    if (ready_since_.isZero()) ready_since_ = event.current_real;
+    const bool waited = (event.current_real - ready_since_).toSec() > kStaticWait;
+    if (waited && !static_transforms_seen_) {
+      ROS_WARN_ONCE("planner_node: no /tf_static after %.0f s: scans wait for the laser's pose",
+                    kStaticWait);
+    }
+    const bool connected = tf_.getNumPublishers() > 0 && (static_transforms_seen_ || waited) &&
                            odom_.getNumPublishers() > 0 && scan_.getNumPublishers() > 0 &&
                            period_.getNumPublishers() > 0 &&
                            cmd_vel_stamped_.getNumSubscribers() > 0;
@@ -200,6 +208,7 @@ class PlannerNode {
   }
 
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  static constexpr double kStaticWait = 3.0;  // s of wall time
 
   ReplannerParams params_;
   RosReplanner core_;
@@ -207,6 +216,7 @@ class PlannerNode {
   ros::Subscriber tf_, tf_static_, odom_, scan_, goal_, period_, clock_;
   ros::Timer control_;
   ros::WallTimer ready_;
+  ros::WallTime ready_since_;
   bool periods_seen_{false}, static_transforms_seen_{false};
   long scans_shown_{0};
   std::vector<Pose2> shown_path_;
