@@ -1,55 +1,60 @@
 #!/usr/bin/env bash
-# Benchmark: the ROS closed loop (demo.sh: sim_node in lockstep with planner_node, headless, as
-# fast as it goes) against `experiment episode --latency zero` on the same seeds, one after the
-# other. One JSON line per (algorithm, seed) with both summaries, then one summary line per
-# algorithm: reached and collision counts, medians of the sim time to goal, their ratio, and the
-# ROS loop's real-time factor (median, min, max).
-#   launch_free_scripts/ros_vs_episode.sh [--world FILE] [--seeds K] [--algorithms a,b]
+# Benchmark and trust check: the ROS closed loop (demo.sh: sim_node in lockstep with planner_node,
+# headless, as fast as it goes) against `experiment episode --latency zero` on the same worlds,
+# algorithms and seeds. In lockstep the two are the same run: the script counts the seeds whose
+# times to the goal agree within 0.05 s and names the others. One JSON line per run with both
+# summaries, then one summary line per world and algorithm: reached and contact counts of both
+# loops, agreeing seeds, medians of the sim time to goal, the ROS loop's real-time factor.
+#   launch_free_scripts/ros_vs_episode.sh [--worlds a.yaml,b.yaml] [--seeds FIRST-LAST]
+#       [--algorithms a,b] [--beside] [--out FILE]
+# --beside: a second demo runs beside the measurement all the time (traffic.yaml, seeds from
+# 1000 on), so that the ROS loop is measured on a busy machine.
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
-WORLD="$REPO/worlds/report.yaml"
-SEEDS=10
+WORLDS="$REPO/worlds/report.yaml,$REPO/worlds/traffic.yaml"
+SEEDS=0-49
 ALGORITHMS=drrt,modified_rrt_star
+BESIDE=0
+OUT=""
 while [ $# -gt 0 ]; do
   case "$1" in
-    --world) WORLD="$(realpath "$2")"; shift 2 ;;
+    --worlds) WORLDS="$2"; shift 2 ;;
     --seeds) SEEDS="$2"; shift 2 ;;
     --algorithms) ALGORITHMS="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --beside) BESIDE=1; shift ;;
+    --out) OUT="$(realpath -m "$2")"; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "ros_vs_episode.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
+[[ "$SEEDS" =~ ^[0-9]+-[0-9]+$ ]] || { echo "ros_vs_episode.sh: --seeds wants FIRST-LAST, not '$SEEDS'" >&2; exit 2; }
 # shellcheck source=env.sh
 source "$REPO/launch_free_scripts/env.sh"
-RUNS="$(mktemp)"
-trap 'rm -f "$RUNS"' EXIT
-for algorithm in ${ALGORITHMS//,/ }; do
-  for seed in $(seq 0 $((SEEDS - 1))); do
-    echo "[ros_vs_episode] $algorithm seed $seed" >&2
-    ros=$(bash "$REPO/launch_free_scripts/demo.sh" --world "$WORLD" --algorithm "$algorithm" \
-      --seed "$seed" 2>/dev/null | tail -n 1) || true
-    episode=$(rosrun rrt_replanner experiment episode --world "$WORLD" --algorithm "$algorithm" \
-      --seed "$seed" --latency zero 2>/dev/null)
-    echo "{\"algorithm\": \"$algorithm\", \"seed\": $seed, \"ros\": ${ros:-null}, \"episode\": $episode}" |
-      tee -a "$RUNS"
+RUNS="${OUT:-$(mktemp)}"
+: >"$RUNS"
+BESIDE_PID=""
+stop_beside() { [ -z "$BESIDE_PID" ] || { kill -TERM "$BESIDE_PID" 2>/dev/null; wait "$BESIDE_PID" 2>/dev/null; }; }
+trap 'stop_beside; [ -n "$OUT" ] || rm -f "$RUNS"' EXIT
+if [ "$BESIDE" -eq 1 ]; then
+  # In its own process group, so that stopping it stops its demo too.
+  setsid bash -c 'seed=1000; while :; do bash "$0" --world "$1" --seed $seed >/dev/null 2>&1; seed=$((seed + 1)); done' \
+    "$REPO/launch_free_scripts/demo.sh" "$REPO/worlds/traffic.yaml" &
+  BESIDE_PID=$!
+  stop_beside() { kill -TERM -- "-$BESIDE_PID" 2>/dev/null; wait "$BESIDE_PID" 2>/dev/null || true; }
+fi
+for world in ${WORLDS//,/ }; do
+  world="$(realpath "$world")"
+  for algorithm in ${ALGORITHMS//,/ }; do
+    for seed in $(seq "${SEEDS%-*}" "${SEEDS#*-}"); do
+      echo "[ros_vs_episode] $(basename "$world") $algorithm seed $seed" >&2
+      ros=$(bash "$REPO/launch_free_scripts/demo.sh" --world "$world" --algorithm "$algorithm" \
+        --seed "$seed" 2>/dev/null | tail -n 1) || true
+      episode=$(rosrun rrt_replanner experiment episode --world "$world" --algorithm "$algorithm" \
+        --seed "$seed" --latency zero 2>/dev/null) || true
+      echo "{\"world\": \"$(basename "$world" .yaml)\", \"algorithm\": \"$algorithm\", \"seed\": $seed, \"ros\": ${ros:-null}, \"episode\": ${episode:-null}}" |
+        tee -a "$RUNS"
+    done
   done
 done
-/usr/bin/python3 - "$RUNS" <<'PY'
-import json, statistics, sys
-rows = [json.loads(line) for line in open(sys.argv[1])]
-for algorithm in dict.fromkeys(r["algorithm"] for r in rows):
-    mine = [r for r in rows if r["algorithm"] == algorithm and r["ros"]]
-    ros = [r["ros"]["sim_time_s"] for r in mine if r["ros"]["reached_goal"]]
-    episode = [r["episode"]["sim_time_s"] for r in mine if r["episode"]["reached_goal"]]
-    rtf = [r["ros"]["real_time_factor"] for r in mine]
-    med = lambda v: statistics.median(v) if v else None
-    print(json.dumps({
-        "algorithm": algorithm, "runs": len(mine),
-        "ros_reached": len(ros), "ros_collision_episodes": sum(r["ros"]["collisions"] > 0 for r in mine),
-        "episode_reached": len(episode),
-        "episode_collision_episodes": sum(r["episode"]["collisions"] > 0 for r in mine),
-        "ros_time_median": med(ros), "episode_time_median": med(episode),
-        "ratio_of_medians": med(ros) / med(episode) if ros and episode else None,
-        "ros_real_time_factor": {"median": med(rtf), "min": min(rtf, default=None),
-                                 "max": max(rtf, default=None)}}))
-PY
+stop_beside
+/usr/bin/python3 "$REPO/launch_free_scripts/ros_vs_episode_summary.py" "$RUNS"
