@@ -1,39 +1,45 @@
 #!/usr/bin/env bash
 # Sets up rrt_replanner on a fresh machine, and is safe to run again (it only does what is
 # missing, then rebuilds incrementally):
-#   1. installs the Debian 12 packages it needs (as root, or through sudo);
+#   1. installs the Debian 12 packages that requirements.list names (as root, or through sudo);
 #   2. makes a catkin workspace in build/ws (ignored by git) whose src/rrt_replanner links to this
 #      repository's files, and a CATKIN_IGNORE/COLCON_IGNORE in build/ so that neither tool
 #      crawls the workspace from the repository;
 #   3. builds it, Release, with the system python (a pyenv python3 lacks catkin_pkg).
 # On Ubuntu 20.04 with ROS Noetic it sources /opt/ros/noetic/setup.bash and installs nothing
 # (the README lists the packages to install there).
+#   launch_free_scripts/setup.sh [--check]
+# --check: changes nothing; prints each requirement of requirements.list that is missing, with
+# its Debian package, and exits 1, or prints "all N requirements present" and exits 0.
 set -euo pipefail
 
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
 
-DEBIAN_PACKAGES=(
-  ros-base-dev catkin libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev libmessage-filters-dev python3-rostest
-  librostest-dev python3-roslaunch ros-core rosbash libnav-msgs-dev libgeometry-msgs-dev
-  libsensor-msgs-dev libvisualization-msgs-dev librosbag-dev python3-rosbag
-  ros-message-generation ros-robot-state-publisher libstd-srvs-dev libros-rosgraph-msgs-dev
-  libtf2-dev libstd-msgs-dev
-  libode-dev libfcl-dev liburdfdom-dev liburdf-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
-  libompl-dev libcairo2-dev pkg-config
-  colcon python3-colcon-ros python3-colcon-cmake
-  rviz xvfb imagemagick python3-matplotlib python3-rospy python3-yaml
-  cmake g++ make
-)
+# shellcheck source=requirements.sh
+source "$REPO/launch_free_scripts/requirements.sh"
+
+case "${1:-}" in
+  "") CHECK=0 ;;
+  --check) CHECK=1 ;;
+  -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+  *) echo "setup.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
+esac
 
 log() { echo "[setup] $*" >&2; }
 
+# Installs the packages of requirements.list that dpkg does not list as installed, without their
+# Recommends: the table names every package used, so the set is the same on every machine.
 install_packages() {
-  local missing=()
-  for package in "${DEBIAN_PACKAGES[@]}"; do
-    if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
-      missing+=("$package")
-    fi
+  local packages missing=()
+  mapfile -t packages < <(rrt_requirement_packages)
+  local -A installed=()
+  local name status
+  while read -r name status; do
+    [ "$status" = ii ] && installed[${name%%:*}]=1
+  done < <(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${packages[@]}" 2>/dev/null)
+  for name in "${packages[@]}"; do
+    [ -n "${installed[$name]:-}" ] || missing+=("$name")
   done
   if [ ${#missing[@]} -eq 0 ]; then
     return
@@ -48,13 +54,22 @@ install_packages() {
     sudo=(sudo)
   fi
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >&2
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >&2
 }
 
+NOETIC=0
 if [ -f /opt/ros/noetic/setup.bash ]; then
+  NOETIC=1
   # shellcheck disable=SC1091
   set +u; source /opt/ros/noetic/setup.bash; set -u
-elif command -v dpkg-query >/dev/null; then
+fi
+if [ "$CHECK" -eq 1 ]; then
+  status=0
+  rrt_check_requirements || status=$?
+  exit "$status"
+fi
+if [ "$NOETIC" -eq 0 ] && command -v dpkg-query >/dev/null; then
   install_packages
 fi
 
