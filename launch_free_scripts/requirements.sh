@@ -11,17 +11,31 @@ rrt_requirement_lines() {
 
 # Every Debian package the table names, once each.
 rrt_requirement_packages() {
-  rrt_requirement_lines | awk '{ print $3 }' | sort -u
+  local kind name package
+  rrt_requirement_lines | while read -r kind name package; do echo "$package"; done | sort -u
+}
+
+# The requirements of one KIND.
+rrt_requirements_of_kind() {
+  local kind name package
+  rrt_requirement_lines | while read -r kind name package; do
+    [ "$kind" = "$1" ] && echo "$name"
+  done
+  return 0
 }
 
 # Where find_package, the compiler and rosrun look: /usr, /usr/local and CMAKE_PREFIX_PATH
 # (/opt/ros/noetic once its setup.bash is sourced).
 rrt_requirement_prefixes() {
-  local prefixes=(/usr /usr/local)
+  local prefixes=(/usr /usr/local) prefix
+  local -A seen=()
   local IFS=:
   # shellcheck disable=SC2206
   prefixes+=(${CMAKE_PREFIX_PATH:-})
-  printf '%s\n' "${prefixes[@]}" | awk 'NF && !seen[$0]++'
+  for prefix in "${prefixes[@]}"; do
+    [ -n "$prefix" ] && [ -z "${seen[$prefix]:-}" ] && echo "$prefix"
+    seen[$prefix]=1
+  done
 }
 
 # True when one of PATH... exists (the caller expands globs with nullglob set; a word without a
@@ -116,7 +130,8 @@ rrt_check_requirements() {
   local module
   while read -r module; do
     [ -n "$module" ] && unimportable[$module]=1
-  done < <(rrt_unimportable_modules $(rrt_requirement_lines | awk '$1 == "python" { print $2 }'))
+  done < <(mapfile -t modules < <(rrt_requirements_of_kind python)
+    rrt_unimportable_modules "${modules[@]}")
 
   local kind name package found label total=0 missing=0
   while read -r kind name package; do
