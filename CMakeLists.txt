@@ -216,6 +216,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_perception rrt_replanner_planning rrt_replanner_sim
     rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
+  # Python unit test, no master: requirements.list names a package for every import, include,
+  # program and node of the sources.
+  set(requirements_test ${PROJECT_SOURCE_DIR}/test/requirements_table.py)
+  set(requirements_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-requirements_table.xml)
+  catkin_run_tests_target(pyunit requirements_table pyunit-requirements_table.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${requirements_test} --gtest_output=xml:${requirements_xml}")
+
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
