@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
-# Runs every test of rrt_replanner: sets up if needed, builds, runs all gtests and rostests
-# (catkin_make run_tests), sums them with catkin_test_results, checks that the package also
-# builds with colcon, and ends with one line "N passed, N failed" (test cases). Exits non-zero on
-# any failure.
+# Runs every test of rrt_replanner: sets up if needed, checks that every requirement is there
+# (setup.sh --check), builds, runs all gtests and rostests (catkin_make run_tests), sums them
+# with catkin_test_results, checks that the package also builds with colcon, and ends with one
+# line "N passed, N failed" (test cases). Exits non-zero on any failure.
 set -uo pipefail
 
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
 
 bash "$REPO/launch_free_scripts/setup.sh" || { echo "0 passed, 1 failed"; exit 1; }
+# Everything the tests use must be there before they run: a missing package is named here, not
+# guessed from a test's ImportError minutes later.
+if ! bash "$REPO/launch_free_scripts/setup.sh" --check >&2; then
+  echo "[test] stopped before the tests: install the packages named above, then run again" >&2
+  echo "0 passed, 1 failed"
+  exit 1
+fi
 export PATH="/usr/bin:$PATH"
 [ -f /opt/ros/noetic/setup.bash ] && { set +u; source /opt/ros/noetic/setup.bash; set -u; }
 set +u; source "$WS/devel/setup.bash"; set -u
