@@ -3,8 +3,8 @@
 # roscore on a free port, sim_node (the ODE Husky simulator) with robot_state_publisher, and
 # planner_node, and drives the Husky from the world's start to its goal among the moving Huskies.
 # Progress goes to stderr; at the end one JSON line (like `experiment episode`'s) goes to stdout,
-# every process started here is stopped, and the exit status is 0 when the goal was reached with
-# no collision. Ctrl-C stops everything too, and leaves a readable bag.
+# every process started here is stopped, and the exit status is 0 at the goal with no collision
+# (2 at once when a node exits, its reason on stderr). Ctrl-C stops all and leaves a readable bag.
 #   launch_free_scripts/demo.sh [--world FILE] [--algorithm drrt|modified_rrt_star|rrt_star|rrt]
 #       [--iterations N] [--seed S] [--time-limit SIM_S] [--speed FACTOR] [--no-lockstep]
 #       [--rviz] [--bag FILE]
@@ -67,8 +67,9 @@ fi
 MONITOR=$!
 RRT_STARTED_PIDS+=($MONITOR)
 status=0
-wait "$MONITOR" || status=$?
-if [ "$status" -eq 2 ]; then
+# A node that exits ends the demo at once, with its reason (status 2).
+rrt_wait "$MONITOR" || status=$?
+if [ "$status" -eq 2 ] && [ -z "$RRT_EXITED" ]; then
   rrt_say "the nodes did not come up; their logs:"
   tail -n 5 "$RRT_LOG_DIR"/*.log >&2 || true
 fi

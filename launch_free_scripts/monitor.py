@@ -100,7 +100,9 @@ def main():
     wall_begin = time.monotonic()
     while not (published("/planner/status") and published("/tf_static") and
                (not args.bag or recording("/planner/status"))):
-        if rospy.is_shutdown() or time.monotonic() - wall_begin > 60.0:
+        if rospy.is_shutdown():
+            return 2  # stopped (Ctrl-C, or the script saw a node exit and said why)
+        if time.monotonic() - wall_begin > 60.0:
             print("monitor: planner_node or robot_state_publisher (or rosbag) did not come up in 60 s",
                   file=sys.stderr)
             return 2

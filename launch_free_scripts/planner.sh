@@ -28,4 +28,4 @@ rrt_script planner
 rrt_require_master
 rrt_start_planner "$WORLD" "${ARGS[@]}"
 rrt_say "planner_node on $WORLD (log: $RRT_LOG_DIR/planner_node.log); Ctrl-C stops it"
-rrt_wait_any
+rrt_wait  # until Ctrl-C, or until a node exits: then its reason, and status 2

@@ -15,4 +15,4 @@ rrt_script record
 rrt_require_master
 rrt_start_bag "$BAG"
 rrt_say "recording to $BAG; Ctrl-C closes it"
-rrt_wait_any
+rrt_wait  # until Ctrl-C, or until a node exits: then its reason, and status 2

@@ -1,6 +1,7 @@
 # Shared by the launch-free scripts (source me from bash): a master on a free port, the nodes of
 # the closed loop, rosbag, and a cleanup that stops every process the script started, and only
-# those, in the order that leaves a readable bag. Each start_* function records its PID.
+# those, in the order that leaves a readable bag. Each start_* function records its PID, and
+# its log: a node that exits ends the script at once (rrt_wait) with the reason from its log.
 #   source "$REPO/launch_free_scripts/ros_lib.sh"; rrt_script NAME
 # It sources env.sh (set-up, ROS's and the workspace's environment) first.
 
@@ -8,11 +9,54 @@
 source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/env.sh"
 
 RRT_STARTED_PIDS=()        # started by this script, in start order
+declare -A RRT_WATCHED=()  # PID -> log file, of those whose end ends the script
+RRT_EXITED=""              # the log of the watched process that ended, once rrt_wait saw it
 RRT_BAG_PID=""
 RRT_LOG_DIR="${RRT_LOG_DIR:-$(mktemp -d /tmp/rrt_replanner.XXXXXX)}"
 export ROS_LOG_DIR="$RRT_LOG_DIR/ros"
 
 rrt_say() { echo "[${RRT_SCRIPT:-rrt_replanner}] $*" >&2; }
+
+# Records PID, just started in the background, for the cleanup; with LOG, also as a process
+# whose end ends the script (rrt_wait), LOG being where its reason is.
+rrt_started() {
+  RRT_STARTED_PIDS+=("$1")
+  [ -z "${2:-}" ] || RRT_WATCHED[$1]="$2"
+}
+
+# The one-line reason in LOG: its first FATAL line (the nodes say why they stop with ROS_FATAL),
+# else its first ERROR line (rosbag's), else its last line; without colours and ROS's
+# "[FATAL] [time]: " prefix.
+rrt_reason() {
+  local line
+  line="$({ grep -m 1 -F "[FATAL]" "$1" || grep -m 1 -F "[ERROR]" "$1" ||
+    grep -v "^[[:space:]]*$" "$1" | tail -n 1; } 2>/dev/null)"
+  line="$(printf '%s' "$line" |
+    sed -E 's/\x1b\[[0-9;]*m//g; s/^\[ *(FATAL|ERROR)\] \[[0-9., ]+\]: //')"
+  echo "${line:-no message in $1}"
+}
+
+# Waits until process PID ends (without PID: forever), or a watched process ends first. Returns
+# PID's exit status; when a watched process ended, says which, with its reason, and returns 2.
+# It looks five times a second, so a node that fails at start-up ends the script at once, not
+# after the monitor's time-out. (Not `wait -n`: it misses a child that ended before it was called.)
+rrt_wait() {
+  local main="${1:-}" pid
+  while :; do
+    for pid in "${!RRT_WATCHED[@]}"; do
+      kill -0 "$pid" 2>/dev/null && continue
+      RRT_EXITED="${RRT_WATCHED[$pid]}"
+      local name="${RRT_EXITED##*/}"
+      rrt_say "${name%.*} exited: $(rrt_reason "$RRT_EXITED")"
+      return 2
+    done
+    if [ -n "$main" ] && ! kill -0 "$main" 2>/dev/null; then
+      wait "$main"  # its exit status
+      return
+    fi
+    sleep 0.2
+  done
+}
 
 # The start of every script: its name in messages, and traps that stop what it starts on any
 # exit, Ctrl-C, SIGTERM or SIGHUP.
@@ -56,7 +100,7 @@ rrt_use_or_start_master() {
   local port="${ROS_MASTER_URI##*:}"
   port="${port%%/*}"
   roscore -p "$port" >"$RRT_LOG_DIR/roscore.log" 2>&1 &
-  RRT_STARTED_PIDS+=($!)
+  rrt_started $! "$RRT_LOG_DIR/roscore.log"
   local i
   for i in $(seq 1 100); do
     rrt_master_up && { rrt_say "roscore at $ROS_MASTER_URI (logs: $RRT_LOG_DIR)"; return 0; }
@@ -65,11 +109,6 @@ rrt_use_or_start_master() {
   done
   rrt_say "roscore did not start at $ROS_MASTER_URI (log: $RRT_LOG_DIR/roscore.log)"
   return 1
-}
-
-# Waits until a started process ends (Ctrl-C ends the script; cleanup stops the rest).
-rrt_wait_any() {
-  wait -n "${RRT_STARTED_PIDS[@]}" 2>/dev/null || true
 }
 
 # The world's robot URDF file (robot.urdf, relative to the package's urdf/ folder).
@@ -93,9 +132,9 @@ rrt_start_sim() {
   rosparam set --textfile "$urdf" /robot_description
   rosrun rrt_replanner sim_node __name:=sim _world:="$world" "$@" \
     >"$RRT_LOG_DIR/sim_node.log" 2>&1 &
-  RRT_STARTED_PIDS+=($!)
+  rrt_started $! "$RRT_LOG_DIR/sim_node.log"
   rosrun robot_state_publisher robot_state_publisher >"$RRT_LOG_DIR/robot_state_publisher.log" 2>&1 &
-  RRT_STARTED_PIDS+=($!)
+  rrt_started $! "$RRT_LOG_DIR/robot_state_publisher.log"
 }
 
 # planner_node for WORLD; extra arguments are its private parameters (_algorithm:=drrt ...).
@@ -105,7 +144,7 @@ rrt_start_planner() {
   rosparam set /use_sim_time true
   rosrun rrt_replanner planner_node __name:=planner _world:="$world" "$@" \
     >"$RRT_LOG_DIR/planner_node.log" 2>&1 &
-  RRT_STARTED_PIDS+=($!)
+  rrt_started $! "$RRT_LOG_DIR/planner_node.log"
 }
 
 # The topics of issue 6's recording list, into FILE.
@@ -115,7 +154,7 @@ rrt_start_bag() {
   # rosrun execs the recorder itself (the rosbag wrapper would not pass a SIGINT on to it).
   rosrun rosbag record -O "$1" "${RRT_BAG_TOPICS[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
   RRT_BAG_PID=$!
-  RRT_STARTED_PIDS+=($!)
+  rrt_started $! "$RRT_LOG_DIR/rosbag.log"
 }
 
 # Waits up to $2 s for process $1 to end; true if it did.
@@ -152,5 +191,6 @@ rrt_cleanup() {
     rrt_stop "${RRT_STARTED_PIDS[$i]}"
   done
   RRT_STARTED_PIDS=()
+  RRT_WATCHED=()
   wait 2>/dev/null
 }

@@ -22,12 +22,19 @@ done
 # shellcheck source=env.sh
 source "$REPO/launch_free_scripts/env.sh"
 RUNS="$(mktemp)"
-trap 'rm -f "$RUNS"' EXIT
+DEMO_ERR="$(mktemp)"
+trap 'rm -f "$RUNS" "$DEMO_ERR"' EXIT
 for algorithm in ${ALGORITHMS//,/ }; do
   for seed in $(seq 0 $((SEEDS - 1))); do
     echo "[ros_vs_episode] $algorithm seed $seed" >&2
+    status=0
     ros=$(bash "$REPO/launch_free_scripts/demo.sh" --world "$WORLD" --algorithm "$algorithm" \
-      --seed "$seed" 2>/dev/null | tail -n 1) || true
+      --seed "$seed" 2>"$DEMO_ERR" | tail -n 1) || status=$?
+    # 2: the demo could not run (a node exited at start-up, a bad option): so would the rest.
+    if [ "$status" -eq 2 ]; then
+      echo "[ros_vs_episode] $(tail -n 1 "$DEMO_ERR")" >&2
+      exit 2
+    fi
     episode=$(rosrun rrt_replanner experiment episode --world "$WORLD" --algorithm "$algorithm" \
       --seed "$seed" --latency zero 2>/dev/null)
     echo "{\"algorithm\": \"$algorithm\", \"seed\": $seed, \"ros\": ${ros:-null}, \"episode\": $episode}" |

@@ -32,7 +32,7 @@ while [ -e "/tmp/.X11-unix/X$DISPLAY_NUMBER" ] || [ -e "/tmp/.X$DISPLAY_NUMBER-l
   DISPLAY_NUMBER=$((DISPLAY_NUMBER + 1))
 done
 Xvfb ":$DISPLAY_NUMBER" -screen 0 1200x900x24 -nolisten tcp >"$RRT_LOG_DIR/xvfb.log" 2>&1 &
-RRT_STARTED_PIDS+=($!)
+rrt_started $! "$RRT_LOG_DIR/xvfb.log"
 export DISPLAY=":$DISPLAY_NUMBER" LIBGL_ALWAYS_SOFTWARE=1
 for _ in $(seq 1 50); do [ -e "/tmp/.X11-unix/X$DISPLAY_NUMBER" ] && break; sleep 0.1; done
 
@@ -41,9 +41,11 @@ DEMO_LOGS="$RRT_LOG_DIR/demo"
 mkdir -p "$DEMO_LOGS"
 RRT_LOG_DIR="$DEMO_LOGS" bash "$REPO/launch_free_scripts/demo.sh" --world "$WORLD" \
   --algorithm "$ALGORITHM" --rviz --time-limit 600 >"$DEMO_LOGS/demo.out" 2>"$DEMO_LOGS/demo.err" &
-DEMO=$!
-RRT_STARTED_PIDS+=($DEMO)
-sleep "$WAIT"
+rrt_started $! "$DEMO_LOGS/demo.err"
+# A demo or Xvfb that ends before the screenshot ends this script at once, with its reason.
+sleep "$WAIT" &
+rrt_started $!
+rrt_wait $!
 import -window root "$OUT"
 rrt_say "screenshot: $OUT"
 

@@ -27,4 +27,4 @@ rrt_script sim
 rrt_use_or_start_master
 rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:="$PAUSED"
 rrt_say "sim_node on $WORLD at ${SPEED}x (logs: $RRT_LOG_DIR); Ctrl-C stops it"
-rrt_wait_any
+rrt_wait  # until Ctrl-C, or until a node exits: then its reason, and status 2

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: the README's main command, launch_free_scripts/demo.sh, on a short world, headless.
-It prints one JSON summary, exits 0 at the goal, and leaves no process behind; a Ctrl-C (SIGINT
-to its process group, as a terminal sends it) mid-run leaves no process and a readable bag."""
+It prints one JSON summary, exits 0 at the goal, and leaves no process behind; a node that fails
+at start-up ends it at once with status 2 and the node's reason; a Ctrl-C (SIGINT to its process
+group, as a terminal sends it) mid-run leaves no process and a readable bag."""
 import json
 import os
 import signal
@@ -51,6 +52,17 @@ class DemoScript(unittest.TestCase):
         self.assertEqual(summary["algorithm"], "drrt")
         self.assertGreater(summary["sim_time_s"], 5.0)
         self.assertIn("[progress]", err)
+        self.assert_nothing_left(proc)
+
+    def test_a_node_failing_at_start_up_ends_the_demo_at_once(self):
+        begin = time.monotonic()
+        proc = self.run_demo(["--algorithm", "foo"])
+        _, err = proc.communicate(timeout=60)
+        elapsed = time.monotonic() - begin
+        self.assertEqual(proc.returncode, 2, err[-2000:])
+        self.assertIn("planner_node exited: planner_node: unknown replanning algorithm 'foo'", err)
+        # roscore's start-up and the cleanup take a few seconds; the monitor's time-out is 60 s.
+        self.assertLess(elapsed, 20.0, err[-2000:])
         self.assert_nothing_left(proc)
 
     def test_ctrl_c_leaves_no_process_and_a_readable_bag(self):
