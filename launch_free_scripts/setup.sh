@@ -8,9 +8,11 @@
 #   3. builds it, Release, with the system python (a pyenv python3 lacks catkin_pkg).
 # On Ubuntu 20.04 with ROS Noetic it sources /opt/ros/noetic/setup.bash and installs nothing
 # (the README lists the packages to install there).
-#   launch_free_scripts/setup.sh [--check]
+#   launch_free_scripts/setup.sh [--check | -DNAME=VALUE ...]
 # --check: changes nothing; prints each requirement of requirements.list that is missing, with
 # its Debian package, and exits 1, or prints "all N requirements present" and exits 0.
+# -DNAME=VALUE: CMake settings after the defaults (test.sh --sanitize builds its own workspace,
+# RRT_REPLANNER_WS, with the sanitizers' flags).
 set -euo pipefail
 
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
@@ -19,12 +21,16 @@ WS="${RRT_REPLANNER_WS:-$REPO/build/ws}"
 # shellcheck source=requirements.sh
 source "$REPO/launch_free_scripts/requirements.sh"
 
-case "${1:-}" in
-  "") CHECK=0 ;;
-  --check) CHECK=1 ;;
-  -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
-  *) echo "setup.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
-esac
+CHECK=0
+CMAKE_ARGS=()
+for arg in "$@"; do
+  case "$arg" in
+    --check) CHECK=1 ;;
+    -D*=*) CMAKE_ARGS+=("$arg") ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
+  esac
+done
 
 log() { echo "[setup] $*" >&2; }
 
@@ -91,9 +97,9 @@ for entry in "$REPO"/* "$REPO"/.clang-format; do
   ln -s "$entry" "$PKG/$name"
 done
 
-log "building $WS (Release)"
+log "building $WS (Release${CMAKE_ARGS[*]:+; ${CMAKE_ARGS[*]}})"
 cd "$WS"
-catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 "${CMAKE_ARGS[@]}" \
   -j"$(nproc)" >"$WS/build.log" 2>&1 || {
   tail -n 60 "$WS/build.log" >&2
   echo "setup.sh: catkin_make failed (full log: $WS/build.log)" >&2
