@@ -103,7 +103,8 @@ def python_files():
 @functools.lru_cache(maxsize=None)
 def shell_tree(path):
     with open(path) as f:
-        out = subprocess.run(["shfmt", "--to-json"], stdin=f, capture_output=True, text=True)
+        # -tojson: the spelling older shfmt releases know too (newer ones also take --to-json).
+        out = subprocess.run(["shfmt", "-tojson"], stdin=f, capture_output=True, text=True)
     if out.returncode != 0:
         raise AssertionError("shfmt cannot parse %s: %s" % (relative(path), out.stderr.strip()))
     return json.loads(out.stdout)
