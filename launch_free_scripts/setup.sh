@@ -97,7 +97,7 @@ for entry in "$REPO"/* "$REPO"/.clang-format; do
   ln -s "$entry" "$PKG/$name"
 done
 
-log "building $WS (Release${CMAKE_ARGS[*]:+; ${CMAKE_ARGS[*]}})"
+log "building $WS (${CMAKE_ARGS[*]:-Release})"
 cd "$WS"
 catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 "${CMAKE_ARGS[@]}" \
   -j"$(nproc)" >"$WS/build.log" 2>&1 || {

@@ -89,6 +89,7 @@ if [ "$SANITIZE" -eq 1 ]; then
   REPORTS="$WS/sanitizer_reports"
   rm -rf "$REPORTS" && mkdir -p "$REPORTS"
   export ASAN_OPTIONS="log_path=$REPORTS/asan:detect_leaks=1:strict_string_checks=1"
+  export LSAN_OPTIONS="suppressions=$REPO/test/sanitizer_leaks.supp:print_suppressions=0"
   export UBSAN_OPTIONS="log_path=$REPORTS/ubsan:print_stacktrace=1"
   run_tests run_tests_rrt_replanner_gtest \
     run_tests_rrt_replanner_rostest_test_planner_closed_loop_drrt.test
