@@ -31,10 +31,11 @@ done
 # shellcheck source=env.sh
 source "$REPO/launch_free_scripts/env.sh"
 RUNS="${OUT:-$(mktemp)}"
+DEMO_ERR="$(mktemp)"
 : >"$RUNS"
 BESIDE_PID=""
 stop_beside() { [ -z "$BESIDE_PID" ] || { kill -TERM "$BESIDE_PID" 2>/dev/null; wait "$BESIDE_PID" 2>/dev/null; }; }
-trap 'stop_beside; [ -n "$OUT" ] || rm -f "$RUNS"' EXIT
+trap 'stop_beside; rm -f "$DEMO_ERR"; [ -n "$OUT" ] || rm -f "$RUNS"' EXIT
 if [ "$BESIDE" -eq 1 ]; then
   # In its own process group, so that stopping it stops its demo too.
   setsid bash -c 'seed=1000; while :; do bash "$0" --world "$1" --seed $seed >/dev/null 2>&1; seed=$((seed + 1)); done' \
@@ -47,8 +48,14 @@ for world in ${WORLDS//,/ }; do
   for algorithm in ${ALGORITHMS//,/ }; do
     for seed in $(seq "${SEEDS%-*}" "${SEEDS#*-}"); do
       echo "[ros_vs_episode] $(basename "$world") $algorithm seed $seed" >&2
+      status=0
       ros=$(bash "$REPO/launch_free_scripts/demo.sh" --world "$world" --algorithm "$algorithm" \
-        --seed "$seed" 2>/dev/null | tail -n 1) || true
+        --seed "$seed" 2>"$DEMO_ERR" | tail -n 1) || status=$?
+      # 2: the demo could not run (a node exited at start-up, a bad option): so would the rest.
+      if [ "$status" -eq 2 ]; then
+        echo "[ros_vs_episode] $(tail -n 1 "$DEMO_ERR")" >&2
+        exit 2
+      fi
       episode=$(rosrun rrt_replanner experiment episode --world "$world" --algorithm "$algorithm" \
         --seed "$seed" --latency zero 2>/dev/null) || true
       echo "{\"world\": \"$(basename "$world" .yaml)\", \"algorithm\": \"$algorithm\", \"seed\": $seed, \"ros\": ${ros:-null}, \"episode\": ${episode:-null}}" |
