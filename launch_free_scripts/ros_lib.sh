@@ -130,11 +130,34 @@ rrt_start_sim() {
   urdf="$(rrt_robot_urdf "$world")" || { rrt_say "cannot read the robot of $world"; return 1; }
   rosparam set /use_sim_time true
   rosparam set --textfile "$urdf" /robot_description
+  # robot_state_publisher first, and up before the simulation's clock starts: it sends the robot's
+  # fixed transforms on a one-shot timer of ROS time, which fires at the first clock only if it
+  # was set before there was one (else it waits for the clock to move, and a lockstep run's first
+  # period to time out).
+  rosrun robot_state_publisher robot_state_publisher >"$RRT_LOG_DIR/robot_state_publisher.log" 2>&1 &
+  rrt_started $! "$RRT_LOG_DIR/robot_state_publisher.log"
+  rrt_wait_for_subscriber /joint_states 30 || { rrt_say "robot_state_publisher did not come up"; return 1; }
   rosrun rrt_replanner sim_node __name:=sim _world:="$world" "$@" \
     >"$RRT_LOG_DIR/sim_node.log" 2>&1 &
   rrt_started $! "$RRT_LOG_DIR/sim_node.log"
-  rosrun robot_state_publisher robot_state_publisher >"$RRT_LOG_DIR/robot_state_publisher.log" 2>&1 &
-  rrt_started $! "$RRT_LOG_DIR/robot_state_publisher.log"
+}
+
+# Waits up to $2 s until some node subscribes to topic $1; true if one did.
+rrt_wait_for_subscriber() {
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import sys, time
+import rosgraph
+topic, deadline = sys.argv[1], time.monotonic() + float(sys.argv[2])
+while time.monotonic() < deadline:
+    try:
+        _, subscribers, _ = rosgraph.Master("/rrt_wait").getSystemState()
+        if any(name == topic and nodes for name, nodes in subscribers):
+            sys.exit(0)
+    except Exception:  # the master is not answering yet
+        pass
+    time.sleep(0.05)
+sys.exit(1)
+PY
 }
 
 # planner_node for WORLD; extra arguments are its private parameters (_algorithm:=drrt ...).

@@ -160,8 +160,12 @@ int main(int argc, char** argv) {
     // this very moment, as in `experiment episode` (with odometry at 50 Hz it was up to 40 ms old).
     const bool lock_due = lockstep && step_lock.due(now);
     if (lock_due && lock->periods() == 0) {
-      // robot_state_publisher sends the static transforms (the laser's mount) on joint states.
-      lock->awaitController(publisher.publishers(), [&] { publisher.publishJoints(*sim, stamp); });
+      // The controller waits for a clock, robot_state_publisher for joint states: both again and
+      // again, for nodes whose subscriptions were not connected yet the first time.
+      lock->awaitController(publisher.publishers(), [&] {
+        publisher.publishClock(stamp);
+        publisher.publishJoints(*sim, stamp);
+      });
     }
     if (state.due(now) || lock_due) publisher.publishState(*sim, stamp);
     if (joints.due(now)) publisher.publishJoints(*sim, stamp);
