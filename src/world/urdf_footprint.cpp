@@ -8,7 +8,10 @@
 namespace rrt_replanner {
 
 Footprint footprintFromUrdf(const std::string& urdf_file) {
-  const UrdfRobot robot = loadUrdfRobot(urdf_file);
+  return footprintOf(loadUrdfRobot(urdf_file));
+}
+
+Footprint footprintOf(const UrdfRobot& robot) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Eigen::Vector3d lower = Eigen::Vector3d::Constant(kInf);
   Eigen::Vector3d upper = Eigen::Vector3d::Constant(-kInf);
@@ -26,7 +29,7 @@ Footprint footprintFromUrdf(const std::string& urdf_file) {
     }
   }
   if (!(lower.x() < upper.x())) {
-    throw std::runtime_error("URDF '" + urdf_file + "' has no collision geometry");
+    throw std::runtime_error("URDF '" + robot.file + "' has no collision geometry");
   }
   return Footprint{lower.x(), upper.x(), lower.y(), upper.y(), lower.z(), upper.z()};
 }

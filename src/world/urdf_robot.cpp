@@ -81,7 +81,11 @@ UrdfRobot loadUrdfRobot(const std::string& file) {
   if (!stream) throw std::runtime_error("cannot open URDF '" + file + "'");
   std::stringstream text;
   text << stream.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  return parseUrdfRobot(text.str(), file);
+}
+
+UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml_text);
   if (!model) throw std::runtime_error("cannot parse URDF '" + file + "'");
 
   // Poses in the root frame at zero joint positions: a joint's origin is the child link's frame

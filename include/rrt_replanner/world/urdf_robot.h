@@ -44,4 +44,7 @@ struct UrdfRobot {
 // base_link, or mesh collision geometry (its bounds would be a guess).
 UrdfRobot loadUrdfRobot(const std::string& file);
 
+// The same from URDF text; `file` only names the source in errors and in UrdfRobot::file.
+UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file);
+
 }  // namespace rrt_replanner
