@@ -155,6 +155,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
     test/test_angles.cpp
     test/test_footprint.cpp
+    test/test_loader_regressions.cpp
     test/test_trajectory.cpp
     test/test_world_loader.cpp
   )

@@ -1,6 +1,9 @@
 #include "rrt_replanner/world/urdf_robot.h"
 
 #include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -48,6 +51,49 @@ UrdfShape shapeOf(const urdf::Geometry& geometry, const std::string& link_name) 
   }
 }
 
+// TinyXML, under urdfdom, parses nested elements by recursion with no depth limit: a file
+// nesting some ten thousand elements overflows the stack. URDFs nest about five deep.
+constexpr int kMaxXmlDepth = 100;
+
+// The deepest element nesting in `xml`, as a recursive parser would meet it: comments, CDATA,
+// declarations and quoted attribute values are skipped; a scan that stops early (text the
+// parser rejects anyway) returns the depth so far.
+int xmlNestingDepth(const std::string& xml) {
+  const auto skipPast = [&xml](const size_t from, const char* end) {
+    const size_t at = xml.find(end, from);
+    return at == std::string::npos ? std::string::npos : at + std::strlen(end);
+  };
+  int depth = 0;
+  int deepest = 0;
+  size_t i = xml.find('<');
+  while (i != std::string::npos && i < xml.size()) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "<?") == 0) {
+      i = skipPast(i + 2, ">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      depth = std::max(0, depth - 1);
+      i = skipPast(i + 2, ">");
+    } else {
+      deepest = std::max(deepest, ++depth);
+      // The start tag's '>', past quoted attribute values.
+      size_t j = i + 1;
+      while (j < xml.size() && xml[j] != '>') {
+        j = (xml[j] == '"' || xml[j] == '\'') ? xml.find(xml[j], j + 1) : j;
+        if (j == std::string::npos) return deepest;
+        ++j;
+      }
+      if (j >= xml.size()) return deepest;
+      if (xml[j - 1] == '/') --depth;
+      i = j + 1;
+    }
+    if (i != std::string::npos) i = xml.find('<', i);
+  }
+  return deepest;
+}
+
 }  // namespace
 
 Eigen::Vector3d UrdfShape::halfExtents() const {
@@ -85,6 +131,10 @@ UrdfRobot loadUrdfRobot(const std::string& file) {
 }
 
 UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
+  if (xmlNestingDepth(xml_text) > kMaxXmlDepth) {
+    throw std::runtime_error("URDF '" + file + "' nests elements more than " +
+                             std::to_string(kMaxXmlDepth) + " deep");
+  }
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml_text);
   if (!model) throw std::runtime_error("cannot parse URDF '" + file + "'");
 

@@ -1,0 +1,57 @@
+// Inputs the loader fuzz test (test_loader_fuzz.cpp) found mishandled, each kept as a case.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "rrt_replanner/world/urdf_footprint.h"
+#include "rrt_replanner/world/urdf_robot.h"
+#include "rrt_replanner/world/world_loader.h"
+
+using namespace rrt_replanner;
+
+namespace {
+
+const std::string kSourceDir = RRT_REPLANNER_SOURCE_DIR;
+
+std::string readFile(const std::string& path) {
+  std::ifstream stream(path);
+  std::stringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
+
+std::string repeated(const std::string& piece, const size_t count) {
+  std::string text;
+  for (size_t i = 0; i < count; ++i) text += piece;
+  return text;
+}
+
+// The Husky's URDF with `markup` inserted before its first link.
+std::string huskyWith(const std::string& markup) {
+  std::string text = readFile(kSourceDir + "/urdf/husky.urdf");
+  text.insert(text.find("<link"), markup);
+  return text;
+}
+
+}  // namespace
+
+// TinyXML recursed once per level and overflowed the stack.
+TEST(LoaderRegressions, UrdfNestedTooDeepIsRejected) {
+  const std::string text = huskyWith(repeated("<a>", 100000));
+  try {
+    parseUrdfRobot(text, "deep.urdf");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "URDF 'deep.urdf' nests elements more than 100 deep");
+  }
+}
+
+TEST(LoaderRegressions, UrdfNestingWithinTheLimitLoads) {
+  // 60 levels of an element urdfdom ignores, plus comments, CDATA and quoted '>' that must not
+  // count as levels.
+  const std::string markup = repeated("<a x=\"/>\">", 60) + "<!-- <b><b> --><![CDATA[<c>]]>" +
+                             repeated("</a>", 60);
+  EXPECT_NO_THROW(footprintOf(parseUrdfRobot(huskyWith(markup), "ok.urdf")));
+}
