@@ -55,3 +55,24 @@ TEST(LoaderRegressions, UrdfNestingWithinTheLimitLoads) {
                              repeated("</a>", 60);
   EXPECT_NO_THROW(footprintOf(parseUrdfRobot(huskyWith(markup), "ok.urdf")));
 }
+
+// Keys, values and YAML parser messages quoted in an error put their line breaks in it.
+TEST(LoaderRegressions, WorldErrorsEscapeLineBreaks) {
+  const std::string world = readFile(kSourceDir + "/worlds/empty_arena.yaml");
+  const auto message = [](const std::string& text) -> std::string {
+    try {
+      parseWorld(text, "bad.yaml");
+    } catch (const WorldFileError& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  std::string key = world;
+  key.insert(key.find("name:"), "\"na\\nme\": 1\n");
+  EXPECT_EQ(message(key), "bad.yaml:4: na\\nme: unknown key");
+  std::string format = world;
+  format.replace(format.find("format: 1"), 9, "format: \"two\\nlines\"");
+  EXPECT_EQ(message(format), "bad.yaml:3: format: expected 1, got 'two\\nlines'");
+  EXPECT_EQ(message("format: 1\nname: \"a\\\rb\"\n"),
+            "bad.yaml:2: (yaml): unknown escape character: \\r");
+}

@@ -10,7 +10,7 @@
 
 namespace rrt_replanner {
 
-// One line: "<file>:<line>: <field>: <what is wrong>".
+// One line: "<file>:<line>: <field>: <what is wrong>", with control characters escaped (\n).
 class WorldFileError : public std::runtime_error {
  public:
   WorldFileError(const std::string& file, int line, const std::string& field,
