@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "rrt_replanner/world/path_trajectory.h"
 #include "rrt_replanner/world/urdf_footprint.h"
 #include "rrt_replanner/world/urdf_robot.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -75,4 +76,27 @@ TEST(LoaderRegressions, WorldErrorsEscapeLineBreaks) {
   EXPECT_EQ(message(format), "bad.yaml:3: format: expected 1, got 'two\\nlines'");
   EXPECT_EQ(message("format: 1\nname: \"a\\\rb\"\n"),
             "bad.yaml:2: (yaml): unknown escape character: \\r");
+}
+
+// A positive but tiny speed gave an obstacle an infinite period, whose pose(t) is meaningless.
+TEST(LoaderRegressions, ObstacleSpeedTooSmallForItsPath) {
+  std::string world = readFile(kSourceDir + "/worlds/short_crossing.yaml");
+  world.replace(world.find("speed: 0.6"), 10, "speed: 1e-320");
+  try {
+    parseWorld(world, "slow.yaml");
+    FAIL() << "no error";
+  } catch (const WorldFileError& error) {
+    EXPECT_EQ(error.field(), "moving_obstacles[0].path");
+    EXPECT_NE(std::string(error.what()).find("takes an infinite time at this speed"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(LoaderRegressions, TrajectorySegmentsMustTakeFiniteNonZeroTime) {
+  EXPECT_THROW(PathTrajectory({{0.0, 0.0}, {1e-300, 0.0}}, PathMode::kPatrol, 1e308),
+               std::invalid_argument);
+  EXPECT_THROW(PathTrajectory({{-1e308, 0.0}, {1e308, 0.0}}, PathMode::kPatrol, 1.0),
+               std::invalid_argument);
+  EXPECT_NO_THROW(PathTrajectory({{0.0, 0.0}, {1e-300, 0.0}}, PathMode::kPatrol, 1e-10));
 }

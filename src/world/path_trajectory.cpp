@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rrt_replanner {
 namespace {
@@ -45,9 +46,16 @@ PathTrajectory::PathTrajectory(std::vector<Point2> path, const PathMode mode, co
     const auto& heading_leg = i < forward_legs ? legs[i] : legs[2 * forward_legs - 1 - i];
     const double yaw = std::atan2(heading_leg.second.y - heading_leg.first.y,
                                   heading_leg.second.x - heading_leg.first.x);
-    segments_.push_back(Segment{from, to, yaw, time, length / speed});
-    time += length / speed;
+    // A long path at a tiny speed overflows; a tiny segment at a huge speed rounds to no time.
+    const double duration = length / speed;
+    if (!(std::isfinite(duration) && duration > 0.0)) {
+      throw std::invalid_argument("path segment " + std::to_string(i) + " takes " +
+                                  (duration > 0.0 ? "an infinite" : "no") + " time at this speed");
+    }
+    segments_.push_back(Segment{from, to, yaw, time, duration});
+    time += duration;
   }
+  if (!std::isfinite(time)) throw std::invalid_argument("path takes an infinite time at this speed");
   period_ = time;
 }
 

@@ -19,7 +19,8 @@ enum class PathMode { kLoop, kPatrol };
 class PathTrajectory : public Trajectory {
  public:
   // Throws std::invalid_argument (message names the problem) for fewer than two points, a
-  // zero-length segment, a non-finite point, or a speed that is not positive and finite.
+  // zero-length segment, a non-finite point, a speed that is not positive and finite, or a
+  // segment whose time at that speed is not (it overflows or rounds to zero).
   PathTrajectory(std::vector<Point2> path, PathMode mode, double speed);
 
   Pose2 pose(double t) const override;
