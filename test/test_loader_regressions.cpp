@@ -100,3 +100,31 @@ TEST(LoaderRegressions, TrajectorySegmentsMustTakeFiniteNonZeroTime) {
                std::invalid_argument);
   EXPECT_NO_THROW(PathTrajectory({{0.0, 0.0}, {1e-300, 0.0}}, PathMode::kPatrol, 1e-10));
 }
+
+// Finite numbers whose sums overflow: two joint origins of 1e308 put a link at infinity, and the
+// footprint's bounds silently ignored the NaN corners that followed.
+TEST(LoaderRegressions, UrdfGeometryThatOverflowsIsRejected) {
+  const std::string chained = R"(<robot name="r">
+  <link name="base_link"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <link name="a"/>
+  <link name="b"><collision><geometry><box size="1 1 1"/></geometry></collision></link>
+  <joint name="ja" type="fixed"><parent link="base_link"/><child link="a"/>
+    <origin xyz="1e308 0 0"/></joint>
+  <joint name="jb" type="fixed"><parent link="a"/><child link="b"/>
+    <origin xyz="1e308 0 0"/></joint>
+</robot>)";
+  try {
+    parseUrdfRobot(chained, "far.urdf");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(),
+                 "URDF 'far.urdf': link 'b' has a non-finite pose (from its joint origins)");
+  }
+  const std::string huge = R"(<robot name="r"><link name="base_link">
+  <collision><origin xyz="1.7e308 0 0"/><geometry><box size="1e308 1 1"/></geometry></collision>
+  </link></robot>)";
+  EXPECT_THROW(footprintOf(parseUrdfRobot(huge, "huge.urdf")), std::runtime_error);
+  const std::string flat = R"(<robot name="r"><link name="base_link">
+  <collision><geometry><box size="0 0 1"/></geometry></collision></link></robot>)";
+  EXPECT_THROW(footprintOf(parseUrdfRobot(flat, "flat.urdf")), std::runtime_error);
+}

@@ -15,8 +15,10 @@ Footprint footprintOf(const UrdfRobot& robot) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Eigen::Vector3d lower = Eigen::Vector3d::Constant(kInf);
   Eigen::Vector3d upper = Eigen::Vector3d::Constant(-kInf);
+  size_t shapes = 0;
   for (const UrdfLink& link : robot.links) {
     for (const UrdfShape& shape : link.shapes) {
+      ++shapes;
       const Eigen::Vector3d half = shape.halfExtents();
       for (int corner = 0; corner < 8; ++corner) {
         const Eigen::Vector3d local((corner & 1) ? half.x() : -half.x(),
@@ -28,8 +30,13 @@ Footprint footprintOf(const UrdfRobot& robot) {
       }
     }
   }
-  if (!(lower.x() < upper.x())) {
-    throw std::runtime_error("URDF '" + robot.file + "' has no collision geometry");
+  const std::string urdf = "URDF '" + robot.file + "' ";
+  if (shapes == 0) throw std::runtime_error(urdf + "has no collision geometry");
+  if (!(lower.allFinite() && upper.allFinite())) {
+    throw std::runtime_error(urdf + "has collision geometry too large to bound");
+  }
+  if (!(lower.x() < upper.x() && lower.y() < upper.y())) {
+    throw std::runtime_error(urdf + "has collision geometry with no extent on the ground");
   }
   return Footprint{lower.x(), upper.x(), lower.y(), upper.y(), lower.z(), upper.z()};
 }

@@ -3,6 +3,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -92,6 +93,25 @@ int xmlNestingDepth(const std::string& xml) {
     if (i != std::string::npos) i = xml.find('<', i);
   }
   return deepest;
+}
+
+// urdfdom refuses "nan" and "inf" but not finite numbers whose sums overflow (joint origins of
+// 1e308). The footprint's bounds would skip NaN corners silently, and ODE asserts on them.
+void checkFinite(const UrdfLink& link, const std::string& file) {
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error("URDF '" + file + "': link '" + link.name + "' has a non-finite " +
+                             what);
+  };
+  if (!link.pose.matrix().allFinite()) fail("pose (from its joint origins)");
+  if (!(std::isfinite(link.mass) && link.com.allFinite() && link.inertia.allFinite())) {
+    fail("inertial");
+  }
+  if (!link.axis.allFinite()) fail("joint axis");
+  for (const UrdfShape& shape : link.shapes) {
+    if (!(shape.size.allFinite() && shape.pose.matrix().allFinite())) {
+      fail("collision size or origin");
+    }
+  }
 }
 
 }  // namespace
@@ -200,6 +220,7 @@ UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
       }
       out.axis = out.pose.linear() * Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
     }
+    checkFinite(out, file);
     robot.links.push_back(std::move(out));
   }
   return robot;

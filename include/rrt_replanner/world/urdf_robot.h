@@ -40,8 +40,9 @@ struct UrdfRobot {
   const UrdfLink* linkOfJoint(const std::string& joint) const;
 };
 
-// Throws std::runtime_error with a one-line reason for a missing or unparsable file, a missing
-// base_link, or mesh collision geometry (its bounds would be a guess).
+// Throws std::runtime_error with a one-line reason for a missing or unparsable file, elements
+// nested more than 100 deep, a missing base_link, mesh collision geometry (its bounds would be a
+// guess), or a non-finite number (NaN, inf) in a link's pose, inertial, axis or collision.
 UrdfRobot loadUrdfRobot(const std::string& file);
 
 // The same from URDF text; `file` only names the source in errors and in UrdfRobot::file.
