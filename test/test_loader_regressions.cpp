@@ -128,3 +128,28 @@ TEST(LoaderRegressions, UrdfGeometryThatOverflowsIsRejected) {
   <collision><geometry><box size="0 0 1"/></geometry></collision></link></robot>)";
   EXPECT_THROW(footprintOf(parseUrdfRobot(flat, "flat.urdf")), std::runtime_error);
 }
+
+// urdfdom skipped an element it could not read, and the rest of its link, and loaded the robot: a
+// Husky without its front left wheel's collision, or without its chassis's mass and collision.
+TEST(LoaderRegressions, UrdfElementsUrdfdomSkipsAreErrors) {
+  const std::string husky = readFile(kSourceDir + "/urdf/husky.urdf");
+  const auto message = [](const std::string& text) -> std::string {
+    try {
+      parseUrdfRobot(text, "skip.urdf");
+    } catch (const std::runtime_error& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  const std::string wheel =
+      "<cylinder radius=\"0.1651\" length=\"0.1143\"/></geometry>\n    </collision>";
+  std::string no_radius = husky;
+  no_radius.replace(no_radius.find(wheel), 26, "<cylinder ");
+  const std::string why =
+      "' has an element urdfdom cannot read (a missing or non-numeric attribute, or an unknown "
+      "shape, in its inertial, visual or collision)";
+  EXPECT_EQ(message(no_radius), "URDF 'skip.urdf': link 'front_left_wheel_link" + why);
+  std::string no_mass = husky;
+  no_mass.replace(no_mass.find("<mass value=\"46.034\"/>"), 22, "<mass value=\"nan\"/>");
+  EXPECT_EQ(message(no_mass), "URDF 'skip.urdf': link 'base_link" + why);
+}

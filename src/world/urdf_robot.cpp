@@ -1,5 +1,6 @@
 #include "rrt_replanner/world/urdf_robot.h"
 
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
@@ -114,6 +115,41 @@ void checkFinite(const UrdfLink& link, const std::string& file) {
   }
 }
 
+size_t countChildren(const TiXmlElement& parent, const char* tag) {
+  size_t count = 0;
+  for (const TiXmlElement* child = parent.FirstChildElement(tag); child != nullptr;
+       child = child->NextSiblingElement(tag)) {
+    ++count;
+  }
+  return count;
+}
+
+// urdfdom 3 logs an <inertial>, <visual> or <collision> it cannot read (a missing or misspelt
+// attribute, "nan", an unknown shape), skips the rest of that link, and loads the robot anyway: a
+// Husky would lose a wheel from its footprint without a word. What urdfdom kept of each link is
+// counted against the document, which it has just parsed, so it is well-formed. (An unreadable
+// <inertial> on a link with no <visual> or <collision> leaves no trace to count.)
+void checkNothingSkipped(const std::string& xml, const urdf::ModelInterface& model,
+                         const std::string& file) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  const TiXmlElement* robot = document.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const char* name = link->Attribute("name");
+    const urdf::LinkConstSharedPtr parsed = name == nullptr ? nullptr : model.getLink(name);
+    if (!parsed) continue;
+    if (countChildren(*link, "visual") != parsed->visual_array.size() ||
+        countChildren(*link, "collision") != parsed->collision_array.size()) {
+      throw std::runtime_error("URDF '" + file + "': link '" + name +
+                               "' has an element urdfdom cannot read (a missing or non-numeric "
+                               "attribute, or an unknown shape, in its inertial, visual or "
+                               "collision)");
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::Vector3d UrdfShape::halfExtents() const {
@@ -157,6 +193,7 @@ UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
   }
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml_text);
   if (!model) throw std::runtime_error("cannot parse URDF '" + file + "'");
+  checkNothingSkipped(xml_text, *model, file);
 
   // Poses in the root frame at zero joint positions: a joint's origin is the child link's frame
   // in the parent's frame when the joint is at zero.

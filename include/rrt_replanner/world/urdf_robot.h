@@ -41,8 +41,9 @@ struct UrdfRobot {
 };
 
 // Throws std::runtime_error with a one-line reason for a missing or unparsable file, elements
-// nested more than 100 deep, a missing base_link, mesh collision geometry (its bounds would be a
-// guess), or a non-finite number (NaN, inf) in a link's pose, inertial, axis or collision.
+// nested more than 100 deep, an inertial, visual or collision urdfdom cannot read (it would skip
+// it), a missing base_link, mesh collision geometry (its bounds would be a guess), or a link's
+// pose, inertial, axis or collision that is not finite.
 UrdfRobot loadUrdfRobot(const std::string& file);
 
 // The same from URDF text; `file` only names the source in errors and in UrdfRobot::file.
