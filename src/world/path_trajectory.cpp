@@ -55,7 +55,9 @@ PathTrajectory::PathTrajectory(std::vector<Point2> path, const PathMode mode, co
     segments_.push_back(Segment{from, to, yaw, time, duration});
     time += duration;
   }
-  if (!std::isfinite(time)) throw std::invalid_argument("path takes an infinite time at this speed");
+  if (!std::isfinite(time)) {
+    throw std::invalid_argument("path takes an infinite time at this speed");
+  }
   period_ = time;
 }
 
