@@ -20,6 +20,11 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)          # FCL >= 0.6 (0.7.0 on Debian 12)
 find_package(urdfdom REQUIRED)
+# TinyXML, which urdfdom parses with: the URDF reader checks urdfdom's result against the document.
+find_library(TINYXML_LIBRARY tinyxml)
+if(NOT TINYXML_LIBRARY)
+  message(FATAL_ERROR "TinyXML not found (Debian: libtinyxml-dev)")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(ompl REQUIRED)         # the peer experiment measures against (OMPL 1.5)
 find_package(PkgConfig REQUIRED)
@@ -52,7 +57,7 @@ target_compile_options(rrt_replanner_world PRIVATE ${RRT_REPLANNER_WARNINGS})
 # variable, RRT_REPLANNER_URDF_DIR, overrides it for installed or relocated copies).
 target_compile_definitions(rrt_replanner_world PRIVATE
   RRT_REPLANNER_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
-target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} yaml-cpp)
+target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
 
 # --- collision/: the motion checker (FCL broadphase, exact swept narrowphase) ------------------
 add_library(rrt_replanner_collision

@@ -16,6 +16,7 @@
   <depend>fcl</depend>
   <depend>urdfdom</depend>
   <depend>urdfdom_headers</depend>
+  <depend>tinyxml</depend>
   <depend>yaml-cpp</depend>
   <depend>ompl</depend>
   <depend>cairo</depend>
