@@ -19,7 +19,7 @@ DEBIAN_PACKAGES=(
   libsensor-msgs-dev libvisualization-msgs-dev librosbag-dev python3-rosbag
   ros-message-generation ros-robot-state-publisher libstd-srvs-dev libros-rosgraph-msgs-dev
   libtf2-dev libstd-msgs-dev
-  libode-dev libfcl-dev liburdfdom-dev liburdf-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
+  libode-dev libfcl-dev liburdfdom-dev liburdf-dev libtinyxml-dev libeigen3-dev libyaml-cpp-dev libgtest-dev
   libompl-dev libcairo2-dev pkg-config
   colcon python3-colcon-ros python3-colcon-cmake
   rviz xvfb imagemagick python3-matplotlib python3-rospy python3-yaml
