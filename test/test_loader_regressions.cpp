@@ -153,3 +153,13 @@ TEST(LoaderRegressions, UrdfElementsUrdfdomSkipsAreErrors) {
   no_mass.replace(no_mass.find("<mass value=\"46.034\"/>"), 22, "<mass value=\"nan\"/>");
   EXPECT_EQ(message(no_mass), "URDF 'skip.urdf': link 'base_link" + why);
 }
+
+// yaml-cpp stops deep nesting, with "bad file" for a message.
+TEST(LoaderRegressions, WorldNestedTooDeepSaysSo) {
+  try {
+    parseWorld("format: 1\nname: " + repeated("[", 5000) + "\n", "deep.yaml");
+    FAIL() << "no error";
+  } catch (const WorldFileError& error) {
+    EXPECT_STREQ(error.what(), "deep.yaml:3: (yaml): nested deeper than the YAML parser takes (500 levels)");
+  }
+}

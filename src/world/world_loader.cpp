@@ -1,5 +1,6 @@
 #include "rrt_replanner/world/world_loader.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -256,6 +257,11 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp's own message for this is "bad file".
+    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
+                         "nested deeper than the YAML parser takes (" +
+                             std::to_string(error.depth()) + " levels)");
   } catch (const YAML::Exception& error) {
     throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)", error.msg);
   }
