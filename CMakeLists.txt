@@ -158,13 +158,20 @@ install(DIRECTORY urdf worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # --- tests -------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
+    test/fuzz/generic_edits.cpp
+    test/fuzz/input_watchdog.cpp
+    test/fuzz/text_mutator.cpp
+    test/fuzz/xml_edits.cpp
+    test/fuzz/yaml_edits.cpp
     test/test_angles.cpp
     test/test_footprint.cpp
+    test/test_loader_fuzz.cpp
     test/test_loader_regressions.cpp
     test/test_trajectory.cpp
     test/test_world_loader.cpp
   )
   target_compile_options(test_world PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_include_directories(test_world PRIVATE test)
   target_compile_definitions(test_world PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_world rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
