@@ -228,3 +228,18 @@ TEST(LoaderFuzz, UrdfLoaderLoadsOrRejectsOnOneLine) {
   EXPECT_GT(tally.loaded, tally.inputs / 20);
   EXPECT_GT(tally.rejected - tally.rejected_by_parser, tally.inputs / 50);
 }
+
+// A failure report names a seed and an input index: the same seed must make the same inputs.
+TEST(LoaderFuzz, MutatorIsReproducibleFromItsSeed) {
+  const TextMutator mutator(Syntax::kYaml, corpus(kSourceDir + "/worlds", ".yaml"));
+  std::mt19937_64 first(7), second(7), other(8);
+  size_t differ_from_other = 0;
+  for (int i = 0; i < 200; ++i) {
+    const MutatedInput a = mutator.next(first);
+    const MutatedInput b = mutator.next(second);
+    ASSERT_EQ(a.text, b.text) << i;
+    ASSERT_EQ(a.recipe, b.recipe) << i;
+    differ_from_other += mutator.next(other).text != a.text;
+  }
+  EXPECT_GT(differ_from_other, 150u);
+}
