@@ -18,6 +18,8 @@
 #include <sstream>
 #include <typeinfo>
 
+#include <time.h>
+
 #include "fuzz/input_watchdog.h"
 #include "fuzz/text_mutator.h"
 #include "rrt_replanner/world/urdf_footprint.h"
@@ -35,10 +37,18 @@ namespace {
 const std::string kSourceDir = RRT_REPLANNER_SOURCE_DIR;
 constexpr size_t kDefaultInputs = 10000;  // per loader; the full run is 50000 each
 constexpr uint64_t kDefaultSeed = 20261216;
-// An input slower than this fails the test; one slower than kHangLimit aborts it.
-constexpr std::chrono::milliseconds kSlowInput{5000};
+// An input taking more CPU time than this fails the test (CPU time, so that a busy machine does
+// not fail it); one still running after kHangLimit of wall time aborts it.
+constexpr double kSlowInputSeconds = 5.0;
 constexpr std::chrono::milliseconds kHangLimit{60000};
 constexpr size_t kMaxReportedFailures = 10;
+
+// CPU time of the calling thread, in seconds.
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 uint64_t environmentNumber(const char* name, const uint64_t fallback) {
   const char* text = std::getenv(name);
@@ -90,7 +100,7 @@ struct FuzzTally {
   size_t rejected_by_parser{0};  // YAML or XML syntax, before the loader's own checks
   std::chrono::duration<double> total{0};     // in the loader
   std::chrono::duration<double> mutating{0};  // making the inputs
-  std::chrono::duration<double> slowest{0};
+  double slowest_cpu_seconds{0.0};
   std::string slowest_recipe;
   std::string slowest_text;  // written to the temporary folder, for timing it alone
   size_t failures{0};
@@ -107,23 +117,24 @@ void runFuzz(const std::string& label, const TextMutator& mutator, const size_t 
     const MutatedInput input = mutator.next(rng);
     const auto start = std::chrono::steady_clock::now();
     tally.mutating += start - mutate_start;
+    const double cpu_start = threadCpuSeconds();
     watchdog.arm(input.text, input.recipe);
     const std::string problem = check(input.text, tally);
     watchdog.disarm();
-    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    const double cpu = threadCpuSeconds() - cpu_start;
     ++tally.inputs;
-    tally.total += took;
-    if (took > tally.slowest) {
-      tally.slowest = took;
+    tally.total += std::chrono::steady_clock::now() - start;
+    if (cpu > tally.slowest_cpu_seconds) {
+      tally.slowest_cpu_seconds = cpu;
       tally.slowest_recipe = input.recipe;
       tally.slowest_text = input.text;
     }
-    if (problem.empty() && took < kSlowInput) continue;
+    if (problem.empty() && cpu < kSlowInputSeconds) continue;
     if (++tally.failures > kMaxReportedFailures) continue;
     const std::string dump = dump_prefix + "_" + std::to_string(i) + ".txt";
     std::ofstream(dump, std::ios::binary) << input.text;
     ADD_FAILURE() << label << " input " << i << " (" << input.recipe << "), written to " << dump
-                  << ": " << (problem.empty() ? "took " + std::to_string(took.count()) + " s"
+                  << ": " << (problem.empty() ? "took " + std::to_string(cpu) + " s of CPU"
                                               : problem);
   }
   std::ofstream(dump_prefix + "_slowest.txt", std::ios::binary) << tally.slowest_text;
@@ -131,7 +142,7 @@ void runFuzz(const std::string& label, const TextMutator& mutator, const size_t 
             << " s (and " << tally.mutating.count() << " s to make them), "
             << tally.loaded << " loaded, " << tally.rejected << " rejected ("
             << tally.rejected_by_parser << " by the parser), slowest "
-            << 1e3 * tally.slowest.count() << " ms ("
+            << 1e3 * tally.slowest_cpu_seconds << " ms of CPU ("
             << tally.slowest_recipe << ")" << std::endl;
 }
 
