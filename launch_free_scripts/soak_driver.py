@@ -33,6 +33,7 @@ from rrt_replanner.msg import Collision, PlanningStatus
 WALL_POLL = 0.005  # s between two looks at the clock
 SIM_WARMUP = 600.0  # sim s of the sim phase before memory is expected to level off
 PLANNER_WARMUP_GOALS = 5  # goals of the planner phase before memory is expected to level off
+SERIES_POINTS = 20  # (sim s, MB) samples in the summary, evenly spaced
 
 
 def say(text):
@@ -131,11 +132,14 @@ class MemorySampler:
             return {"samples": 0}
         after = [s for s in samples if s[0] >= warmup_end]
         slope = slope_per_hour(after)
+        step = max(1, len(samples) // SERIES_POINTS)
+        series = [[round(t, 1), round(m, 2)] for t, m in samples[::step]]
         return {"start": round(samples[0][1], 2),
                 "after_warmup": round(after[0][1], 2) if after else None,
                 "end": round(samples[-1][1], 2), "max": round(max(m for _, m in samples), 2),
                 "slope_mb_per_sim_hour": None if slope is None else round(slope, 3),
-                "samples": len(samples), "warmup_end_sim_s": round(warmup_end, 1)}
+                "samples": len(samples), "warmup_end_sim_s": round(warmup_end, 1),
+                "series": series}
 
 
 def random_command(rng):
@@ -244,12 +248,12 @@ class Arena:
 
 
 class StatusWatch:
-    """The latest /planner/status, and /collisions counted."""
+    """The latest /planner/status, and every message on /collisions as [sim s, obstacle]."""
 
     def __init__(self):
         self.lock = threading.Lock()
         self.status = None
-        self.collisions = 0
+        self.collisions = []
         rospy.Subscriber("/planner/status", PlanningStatus, self.on_status, queue_size=100)
         rospy.Subscriber("/collisions", Collision, self.on_collision, queue_size=100)
 
@@ -257,13 +261,18 @@ class StatusWatch:
         with self.lock:
             self.status = msg
 
-    def on_collision(self, _msg):
+    def on_collision(self, msg):
         with self.lock:
-            self.collisions += 1
+            self.collisions.append([round(msg.header.stamp.to_sec(), 2), msg.obstacle])
 
     def latest(self):
+        """The latest status and the number of collisions so far."""
         with self.lock:
-            return self.status, self.collisions
+            return self.status, len(self.collisions)
+
+    def collisions_since(self, count):
+        with self.lock:
+            return list(self.collisions[count:])
 
 
 def send_goal(publisher, x, y):
@@ -332,7 +341,7 @@ def run_planner(args, pids):
                    "state": last.state if last else "never acknowledged",
                    "reason": last.reason if last else "", "sim_s": round(took, 1),
                    "replans": last.replans if last else 0,
-                   "collisions": watch.latest()[1] - collisions_before}
+                   "collisions": watch.collisions_since(collisions_before)}
         if not ended:
             outcome["stuck"] = True
         outcomes.append(outcome)
@@ -350,7 +359,8 @@ def run_planner(args, pids):
               "failed": [dict(o, i=i) for i, o in enumerate(outcomes)
                          if o["state"] == "failed" and "stuck" not in o],
               "stuck": [dict(o, i=i) for i, o in enumerate(outcomes) if "stuck" in o],
-              "collisions": sum(o["collisions"] for o in outcomes),
+              "collisions": [dict(goal=o["goal"], i=i, state=o["state"], contacts=o["collisions"])
+                             for i, o in enumerate(outcomes) if o["collisions"]],
               "goal_sim_s": [o["sim_s"] for o in outcomes]}
     result.update(clock.summary())
     for name in pids:
