@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "rrt_replanner/world/path_trajectory.h"
 #include "rrt_replanner/world/urdf_footprint.h"
@@ -160,6 +161,47 @@ TEST(LoaderRegressions, WorldNestedTooDeepSaysSo) {
     parseWorld("format: 1\nname: " + repeated("[", 5000) + "\n", "deep.yaml");
     FAIL() << "no error";
   } catch (const WorldFileError& error) {
-    EXPECT_STREQ(error.what(), "deep.yaml:3: (yaml): nested deeper than the YAML parser takes (500 levels)");
+    EXPECT_STREQ(error.what(),
+                 "deep.yaml:3: (yaml): nested deeper than the YAML parser takes (500 levels)");
   }
+}
+
+// urdfdom accepts joints that make a loop. The walk from the root then looped forever (a link
+// that is its own parent, or the child of two joints) or gave a link that it never reached an
+// uninitialised pose (husky.urdf with base_footprint_joint's parent set to base_footprint).
+TEST(LoaderRegressions, UrdfJointsMustMakeATree) {
+  const auto message = [](const std::string& text) -> std::string {
+    try {
+      parseUrdfRobot(text, "loop.urdf");
+    } catch (const std::runtime_error& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  // base_link, a and b; a joint per "parent>child" pair.
+  const auto robot = [](const std::vector<std::string>& joints) {
+    std::string text =
+        R"(<robot name="r"><link name="base_link"/><link name="a"/><link name="b"/>)";
+    for (size_t i = 0; i < joints.size(); ++i) {
+      const size_t gt = joints[i].find('>');
+      text += "<joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"" +
+              joints[i].substr(0, gt) + "\"/><child link=\"" + joints[i].substr(gt + 1) +
+              "\"/></joint>";
+    }
+    return text + "</robot>";
+  };
+  const std::string twice =
+      "URDF 'loop.urdf': link 'a' is the child of more than one joint, or of itself";
+  EXPECT_EQ(message(robot({"base_link>a", "base_link>b", "a>a"})), twice);
+  EXPECT_EQ(message(robot({"base_link>a", "a>b", "b>a"})), twice);
+  EXPECT_EQ(message(robot({"base_link>a", "base_link>a", "base_link>b"})), twice);
+  EXPECT_EQ(message(robot({"base_link>a", "b>b"})),
+            "URDF 'loop.urdf': link 'b' is not connected to the root link 'base_link' (its joints "
+            "make a loop)");
+  std::string husky = readFile(kSourceDir + "/urdf/husky.urdf");
+  const std::string parent = "<parent link=\"base_link\"/>\n    <child link=\"base_footprint\"/>";
+  husky.replace(husky.find(parent), 26, "<parent link=\"base_footprint\"/>");
+  EXPECT_EQ(message(husky),
+            "URDF 'loop.urdf': link 'base_footprint' is not connected to the root link 'base_link' "
+            "(its joints make a loop)");
 }

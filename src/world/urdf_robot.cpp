@@ -196,18 +196,33 @@ UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
   checkNothingSkipped(xml_text, *model, file);
 
   // Poses in the root frame at zero joint positions: a joint's origin is the child link's frame
-  // in the parent's frame when the joint is at zero.
+  // in the parent's frame when the joint is at zero. urdfdom 3 accepts a link that is the child of
+  // two joints or its own parent: each link must be reached once, or this walk would loop forever
+  // or leave a link without a pose.
   std::map<std::string, Eigen::Isometry3d> in_root;
   std::vector<urdf::LinkConstSharedPtr> pending{model->getRoot()};
-  in_root[model->getRoot()->name] = Eigen::Isometry3d::Identity();
+  in_root.emplace(model->getRoot()->name, Eigen::Isometry3d::Identity());
   while (!pending.empty()) {
     const urdf::LinkConstSharedPtr link = pending.back();
     pending.pop_back();
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
-      in_root[joint->child_link_name] =
-          in_root[link->name] * toEigen(joint->parent_to_joint_origin_transform);
+      const Eigen::Isometry3d pose =
+          in_root.at(link->name) * toEigen(joint->parent_to_joint_origin_transform);
+      if (!in_root.emplace(joint->child_link_name, pose).second) {
+        throw std::runtime_error("URDF '" + file + "': link '" + joint->child_link_name +
+                                 "' is the child of more than one joint, or of itself");
+      }
     }
     for (const urdf::LinkSharedPtr& child : link->child_links) pending.push_back(child);
+  }
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  for (const urdf::LinkSharedPtr& link : links) {
+    if (in_root.count(link->name) == 0) {
+      throw std::runtime_error("URDF '" + file + "': link '" + link->name +
+                               "' is not connected to the root link '" +
+                               model->getRoot()->name + "' (its joints make a loop)");
+    }
   }
   const auto base = in_root.find("base_link");
   if (base == in_root.end()) {
@@ -217,12 +232,10 @@ UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
 
   UrdfRobot robot;
   robot.file = file;
-  std::vector<urdf::LinkSharedPtr> links;
-  model->getLinks(links);
   for (const urdf::LinkSharedPtr& link : links) {
     UrdfLink out;
     out.name = link->name;
-    out.pose = root_in_base * in_root[link->name];
+    out.pose = root_in_base * in_root.at(link->name);
     if (link->inertial) {
       out.mass = link->inertial->mass;
       const Eigen::Isometry3d inertial = out.pose * toEigen(link->inertial->origin);
