@@ -147,6 +147,38 @@ std::string xmlEdit(std::string& text, Rng& rng) {
         return std::string("duplicate an attribute");
       },
       [&] {
+        // A joint's parent or child pointed at another link: loops, links with two parents.
+        std::vector<Attribute> links;
+        for (const Attribute& attr : attrs) {
+          if (text.compare(attr.name.begin, attr.name.size(), "link") == 0) links.push_back(attr);
+        }
+        if (links.size() < 2) return std::string();
+        const Attribute& from = pickOne(rng, links);
+        const Attribute& to = pickOne(rng, links);
+        text.replace(to.value.begin, to.value.size(),
+                     text.substr(from.value.begin, from.value.size()));
+        return std::string("rewire a joint");
+      },
+      [&] {
+        // A joint between two links of the file, drawn independently: loops, links that are their
+        // own parent or the child of two joints.
+        std::vector<std::string> names;
+        for (const Element& elem : elems) {
+          if (elem.tag != "link") continue;
+          const size_t at = text.find("name=\"", elem.start_tag.begin);
+          if (at >= elem.start_tag.end) continue;
+          const size_t end = text.find('"', at + 6);
+          names.push_back(text.substr(at + 6, end - at - 6));
+        }
+        const size_t at = text.rfind("</robot>");
+        if (names.empty() || at == std::string::npos) return std::string();
+        const std::string& parent = pickOne(rng, names);
+        const std::string& child = pickOne(rng, names);
+        text.insert(at, "<joint name=\"fuzz\" type=\"fixed\"><parent link=\"" + parent +
+                            "\"/><child link=\"" + child + "\"/></joint>\n");
+        return std::string("add a joint");
+      },
+      [&] {
         if (elems.empty()) return std::string();
         const Element& elem = pickOne(rng, elems);
         text.insert(elem.whole.end, text.substr(elem.whole.begin, elem.whole.size()));
