@@ -46,6 +46,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${urdfdo
 add_library(rrt_replanner_world
   src/world/angles.cpp
   src/world/footprint.cpp
+  src/world/one_line.cpp
   src/world/path_trajectory.cpp
   src/world/urdf_footprint.cpp
   src/world/urdf_robot.cpp

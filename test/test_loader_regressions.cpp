@@ -37,6 +37,16 @@ std::string huskyWith(const std::string& markup) {
   return text;
 }
 
+// The message footprintFromUrdf throws for `file`, or "no error".
+std::string footprintOrError(const std::string& file) {
+  try {
+    footprintFromUrdf(file);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
 }  // namespace
 
 // TinyXML recursed once per level and overflowed the stack.
@@ -204,4 +214,22 @@ TEST(LoaderRegressions, UrdfJointsMustMakeATree) {
   EXPECT_EQ(message(husky),
             "URDF 'loop.urdf': link 'base_footprint' is not connected to the root link 'base_link' "
             "(its joints make a loop)");
+}
+
+// Link names quoted in URDF errors put their line breaks in them (a root link named
+// "front_left\nwheel_link").
+TEST(LoaderRegressions, UrdfErrorsEscapeLineBreaks) {
+  const std::string text = R"(<robot name="r"><link name="base
+link"/><link name="a"/><joint name="j" type="fixed"><parent link="a"/><child link="a"/></joint>
+</robot>)";
+  try {
+    parseUrdfRobot(text, "two\nlines.urdf");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(),
+                 "URDF 'two\\nlines.urdf': link 'a' is not connected to the root link 'base\\nlink' "
+                 "(its joints make a loop)");
+  }
+  EXPECT_STREQ(footprintOrError("/nonexistent/two\nlines.urdf").c_str(),
+               "cannot open URDF '/nonexistent/two\\nlines.urdf'");
 }

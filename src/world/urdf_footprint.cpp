@@ -3,6 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rrt_replanner/world/one_line.h"
 #include "rrt_replanner/world/urdf_robot.h"
 
 namespace rrt_replanner {
@@ -30,7 +31,7 @@ Footprint footprintOf(const UrdfRobot& robot) {
       }
     }
   }
-  const std::string urdf = "URDF '" + robot.file + "' ";
+  const std::string urdf = oneLine("URDF '" + robot.file + "' ");
   if (shapes == 0) throw std::runtime_error(urdf + "has no collision geometry");
   if (!(lower.allFinite() && upper.allFinite())) {
     throw std::runtime_error(urdf + "has collision geometry too large to bound");

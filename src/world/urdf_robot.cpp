@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rrt_replanner/world/one_line.h"
+
 namespace rrt_replanner {
 namespace {
 
@@ -180,13 +182,15 @@ const UrdfLink* UrdfRobot::linkOfJoint(const std::string& joint) const {
 
 UrdfRobot loadUrdfRobot(const std::string& file) {
   std::ifstream stream(file);
-  if (!stream) throw std::runtime_error("cannot open URDF '" + file + "'");
+  if (!stream) throw std::runtime_error(oneLine("cannot open URDF '" + file + "'"));
   std::stringstream text;
   text << stream.rdbuf();
   return parseUrdfRobot(text.str(), file);
 }
 
-UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
+namespace {
+
+UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
   if (xmlNestingDepth(xml_text) > kMaxXmlDepth) {
     throw std::runtime_error("URDF '" + file + "' nests elements more than " +
                              std::to_string(kMaxXmlDepth) + " deep");
@@ -274,6 +278,17 @@ UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
     robot.links.push_back(std::move(out));
   }
   return robot;
+}
+
+}  // namespace
+
+UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
+  // Link names quoted in an error may hold line breaks; the error must stay one line.
+  try {
+    return readUrdfRobot(xml_text, file);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(oneLine(error.what()));
+  }
 }
 
 }  // namespace rrt_replanner

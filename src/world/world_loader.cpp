@@ -9,38 +9,16 @@
 #include <set>
 #include <sstream>
 
+#include "rrt_replanner/world/one_line.h"
 #include "rrt_replanner/world/urdf_footprint.h"
 
 namespace rrt_replanner {
 namespace {
 
-// `text` with its control characters written as escapes (a line break as \n, byte 1 as \x01):
-// keys and values quoted in an error may hold line breaks, and the error must stay on one line.
-std::string escapeControls(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      escaped += "\\n";
-    } else if (c == '\r') {
-      escaped += "\\r";
-    } else if (c == '\t') {
-      escaped += "\\t";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      static const char kHex[] = "0123456789abcdef";
-      escaped += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 0xf];
-    } else {
-      escaped += c;
-    }
-  }
-  return escaped;
-}
-
 std::string lineText(const std::string& file, const int line, const std::string& field,
                      const std::string& what) {
   std::ostringstream text;
-  text << escapeControls(file) << ":" << line << ": " << escapeControls(field) << ": "
-       << escapeControls(what);
+  text << oneLine(file) << ":" << line << ": " << oneLine(field) << ": " << oneLine(what);
   return text.str();
 }
 
