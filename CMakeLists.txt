@@ -21,6 +21,11 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(fcl REQUIRED)          # FCL >= 0.6 (0.7.0 on Debian 12)
 find_package(urdfdom REQUIRED)
+# TinyXML, which urdfdom parses with: the URDF reader checks urdfdom's result against the document.
+find_library(TINYXML_LIBRARY tinyxml)
+if(NOT TINYXML_LIBRARY)
+  message(FATAL_ERROR "TinyXML not found (Debian: libtinyxml-dev)")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(ompl REQUIRED)         # the peer experiment measures against (OMPL 1.5)
 find_package(PkgConfig REQUIRED)
@@ -43,6 +48,7 @@ add_library(rrt_replanner_world
   src/world/angles.cpp
   src/world/footprint.cpp
   src/world/input_resolution.cpp
+  src/world/one_line.cpp
   src/world/path_trajectory.cpp
   src/world/urdf_footprint.cpp
   src/world/urdf_robot.cpp
@@ -54,7 +60,7 @@ target_compile_options(rrt_replanner_world PRIVATE ${RRT_REPLANNER_WARNINGS})
 # variable, RRT_REPLANNER_URDF_DIR, overrides it for installed or relocated copies).
 target_compile_definitions(rrt_replanner_world PRIVATE
   RRT_REPLANNER_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
-target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} yaml-cpp)
+target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
 
 # --- collision/: the motion checker (FCL broadphase, exact swept narrowphase) ------------------
 add_library(rrt_replanner_collision
@@ -164,13 +170,21 @@ install(DIRECTORY urdf worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # --- tests -------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_world
+    test/fuzz/generic_edits.cpp
+    test/fuzz/input_watchdog.cpp
+    test/fuzz/text_mutator.cpp
+    test/fuzz/xml_edits.cpp
+    test/fuzz/yaml_edits.cpp
     test/test_angles.cpp
     test/test_footprint.cpp
     test/test_input_resolution.cpp
+    test/test_loader_fuzz.cpp
+    test/test_loader_regressions.cpp
     test/test_trajectory.cpp
     test/test_world_loader.cpp
   )
   target_compile_options(test_world PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_include_directories(test_world PRIVATE test)
   target_compile_definitions(test_world PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_world rrt_replanner_world ${GTEST_MAIN_LIBRARIES})

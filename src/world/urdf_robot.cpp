@@ -1,10 +1,17 @@
 #include "rrt_replanner/world/urdf_robot.h"
 
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "rrt_replanner/world/one_line.h"
 
 namespace rrt_replanner {
 namespace {
@@ -48,6 +55,103 @@ UrdfShape shapeOf(const urdf::Geometry& geometry, const std::string& link_name) 
   }
 }
 
+// TinyXML, under urdfdom, parses nested elements by recursion with no depth limit: a file
+// nesting some ten thousand elements overflows the stack. URDFs nest about five deep.
+constexpr int kMaxXmlDepth = 100;
+
+// The deepest element nesting in `xml`, as a recursive parser would meet it: comments, CDATA,
+// declarations and quoted attribute values are skipped; a scan that stops early (text the
+// parser rejects anyway) returns the depth so far.
+int xmlNestingDepth(const std::string& xml) {
+  const auto skipPast = [&xml](const size_t from, const char* end) {
+    const size_t at = xml.find(end, from);
+    return at == std::string::npos ? std::string::npos : at + std::strlen(end);
+  };
+  int depth = 0;
+  int deepest = 0;
+  size_t i = xml.find('<');
+  while (i != std::string::npos && i < xml.size()) {
+    if (xml.compare(i, 4, "<!--") == 0) {
+      i = skipPast(i + 4, "-->");
+    } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+      i = skipPast(i + 9, "]]>");
+    } else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "<?") == 0) {
+      i = skipPast(i + 2, ">");
+    } else if (xml.compare(i, 2, "</") == 0) {
+      depth = std::max(0, depth - 1);
+      i = skipPast(i + 2, ">");
+    } else {
+      deepest = std::max(deepest, ++depth);
+      // The start tag's '>', past quoted attribute values.
+      size_t j = i + 1;
+      while (j < xml.size() && xml[j] != '>') {
+        j = (xml[j] == '"' || xml[j] == '\'') ? xml.find(xml[j], j + 1) : j;
+        if (j == std::string::npos) return deepest;
+        ++j;
+      }
+      if (j >= xml.size()) return deepest;
+      if (xml[j - 1] == '/') --depth;
+      i = j + 1;
+    }
+    if (i != std::string::npos) i = xml.find('<', i);
+  }
+  return deepest;
+}
+
+// urdfdom refuses "nan" and "inf" but not finite numbers whose sums overflow (joint origins of
+// 1e308). The footprint's bounds would skip NaN corners silently, and ODE asserts on them.
+void checkFinite(const UrdfLink& link, const std::string& file) {
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error("URDF '" + file + "': link '" + link.name + "' has a non-finite " +
+                             what);
+  };
+  if (!link.pose.matrix().allFinite()) fail("pose (from its joint origins)");
+  if (!(std::isfinite(link.mass) && link.com.allFinite() && link.inertia.allFinite())) {
+    fail("inertial");
+  }
+  if (!link.axis.allFinite()) fail("joint axis");
+  for (const UrdfShape& shape : link.shapes) {
+    if (!(shape.size.allFinite() && shape.pose.matrix().allFinite())) {
+      fail("collision size or origin");
+    }
+  }
+}
+
+size_t countChildren(const TiXmlElement& parent, const char* tag) {
+  size_t count = 0;
+  for (const TiXmlElement* child = parent.FirstChildElement(tag); child != nullptr;
+       child = child->NextSiblingElement(tag)) {
+    ++count;
+  }
+  return count;
+}
+
+// urdfdom 3 logs an <inertial>, <visual> or <collision> it cannot read (a missing or misspelt
+// attribute, "nan", an unknown shape), skips the rest of that link, and loads the robot anyway: a
+// Husky would lose a wheel from its footprint without a word. What urdfdom kept of each link is
+// counted against the document, which it has just parsed, so it is well-formed. (An unreadable
+// <inertial> on a link with no <visual> or <collision> leaves no trace to count.)
+void checkNothingSkipped(const std::string& xml, const urdf::ModelInterface& model,
+                         const std::string& file) {
+  TiXmlDocument document;
+  document.Parse(xml.c_str());
+  const TiXmlElement* robot = document.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;
+       link = link->NextSiblingElement("link")) {
+    const char* name = link->Attribute("name");
+    const urdf::LinkConstSharedPtr parsed = name == nullptr ? nullptr : model.getLink(name);
+    if (!parsed) continue;
+    if (countChildren(*link, "visual") != parsed->visual_array.size() ||
+        countChildren(*link, "collision") != parsed->collision_array.size()) {
+      throw std::runtime_error("URDF '" + file + "': link '" + name +
+                               "' has an element urdfdom cannot read (a missing or non-numeric "
+                               "attribute, or an unknown shape, in its inertial, visual or "
+                               "collision)");
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::Vector3d UrdfShape::halfExtents() const {
@@ -78,25 +182,51 @@ const UrdfLink* UrdfRobot::linkOfJoint(const std::string& joint) const {
 
 UrdfRobot loadUrdfRobot(const std::string& file) {
   std::ifstream stream(file);
-  if (!stream) throw std::runtime_error("cannot open URDF '" + file + "'");
+  if (!stream) throw std::runtime_error(oneLine("cannot open URDF '" + file + "'"));
   std::stringstream text;
   text << stream.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  return parseUrdfRobot(text.str(), file);
+}
+
+namespace {
+
+UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
+  if (xmlNestingDepth(xml_text) > kMaxXmlDepth) {
+    throw std::runtime_error("URDF '" + file + "' nests elements more than " +
+                             std::to_string(kMaxXmlDepth) + " deep");
+  }
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml_text);
   if (!model) throw std::runtime_error("cannot parse URDF '" + file + "'");
+  checkNothingSkipped(xml_text, *model, file);
 
   // Poses in the root frame at zero joint positions: a joint's origin is the child link's frame
-  // in the parent's frame when the joint is at zero.
+  // in the parent's frame when the joint is at zero. urdfdom 3 accepts a link that is the child of
+  // two joints or its own parent: each link must be reached once, or this walk would loop forever
+  // or leave a link without a pose.
   std::map<std::string, Eigen::Isometry3d> in_root;
   std::vector<urdf::LinkConstSharedPtr> pending{model->getRoot()};
-  in_root[model->getRoot()->name] = Eigen::Isometry3d::Identity();
+  in_root.emplace(model->getRoot()->name, Eigen::Isometry3d::Identity());
   while (!pending.empty()) {
     const urdf::LinkConstSharedPtr link = pending.back();
     pending.pop_back();
     for (const urdf::JointSharedPtr& joint : link->child_joints) {
-      in_root[joint->child_link_name] =
-          in_root[link->name] * toEigen(joint->parent_to_joint_origin_transform);
+      const Eigen::Isometry3d pose =
+          in_root.at(link->name) * toEigen(joint->parent_to_joint_origin_transform);
+      if (!in_root.emplace(joint->child_link_name, pose).second) {
+        throw std::runtime_error("URDF '" + file + "': link '" + joint->child_link_name +
+                                 "' is the child of more than one joint, or of itself");
+      }
     }
     for (const urdf::LinkSharedPtr& child : link->child_links) pending.push_back(child);
+  }
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  for (const urdf::LinkSharedPtr& link : links) {
+    if (in_root.count(link->name) == 0) {
+      throw std::runtime_error("URDF '" + file + "': link '" + link->name +
+                               "' is not connected to the root link '" +
+                               model->getRoot()->name + "' (its joints make a loop)");
+    }
   }
   const auto base = in_root.find("base_link");
   if (base == in_root.end()) {
@@ -106,12 +236,10 @@ UrdfRobot loadUrdfRobot(const std::string& file) {
 
   UrdfRobot robot;
   robot.file = file;
-  std::vector<urdf::LinkSharedPtr> links;
-  model->getLinks(links);
   for (const urdf::LinkSharedPtr& link : links) {
     UrdfLink out;
     out.name = link->name;
-    out.pose = root_in_base * in_root[link->name];
+    out.pose = root_in_base * in_root.at(link->name);
     if (link->inertial) {
       out.mass = link->inertial->mass;
       const Eigen::Isometry3d inertial = out.pose * toEigen(link->inertial->origin);
@@ -146,9 +274,21 @@ UrdfRobot loadUrdfRobot(const std::string& file) {
       }
       out.axis = out.pose.linear() * Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
     }
+    checkFinite(out, file);
     robot.links.push_back(std::move(out));
   }
   return robot;
+}
+
+}  // namespace
+
+UrdfRobot parseUrdfRobot(const std::string& xml_text, const std::string& file) {
+  // Link names quoted in an error may hold line breaks; the error must stay one line.
+  try {
+    return readUrdfRobot(xml_text, file);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(oneLine(error.what()));
+  }
 }
 
 }  // namespace rrt_replanner
