@@ -121,7 +121,8 @@ add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
 
 # The replanner fed with ROS messages: planner_node's and `experiment replay`'s translator.
-add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/ros_replanner.cpp)
+add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
+  src/ros/ros_replanner.cpp)
 target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision

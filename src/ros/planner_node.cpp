@@ -1,9 +1,9 @@
 // planner_node: the replanning core (planning/replanner.h, the code `experiment episode` runs) as a
-// ROS node. A thin translator: parameters into ReplannerParams; /scan (with the laser's pose from
-// tf) into the tracker; /odom and map -> odom into the robot's pose; /move_base_simple/goal into
-// a goal; the core's command, path, tree, tracked obstacles and state out as /cmd_vel, /plan,
-// /planner/tree, /planner/obstacles and /planner/status. It follows /clock when /use_sim_time is
-// set (every time below is ROS time).
+// ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h); /scan
+// (with the laser's pose from tf) into the tracker; /odom and map -> odom into the robot's pose;
+// /move_base_simple/goal into a goal; the core's command, path, tree, tracked obstacles and state
+// out as /cmd_vel, /plan, /planner/tree, /planner/obstacles and /planner/status. It follows /clock
+// when /use_sim_time is set (every time below is ROS time).
 //
 // Private parameters (defaults are the core's): world (file with the static map, required),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
@@ -18,12 +18,11 @@
 #include <rrt_replanner/PlanningStatus.h>
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <memory>
 
-#include "node_params.h"
 #include "planner_messages.h"
+#include "planner_settings.h"
 #include "ros_replanner.h"
 #include "rrt_replanner/planning/replanner.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -32,47 +31,18 @@ namespace {
 
 using namespace rrt_replanner;
 
-// ReplannerParams from the private parameters; throws std::invalid_argument naming a bad one.
-ReplannerParams readParams(const ros::NodeHandle& pnh) {
-  ReplannerParams p;
-  p.algorithm = param(pnh, "algorithm", p.algorithm);
-  p.iterations = param(pnh, "iterations", static_cast<int>(p.iterations));
-  p.planning.step_length = param(pnh, "step_length", p.planning.step_length);
-  p.planning.search_radius = param(pnh, "search_radius", p.planning.search_radius);
-  p.goal_tolerance = param(pnh, "goal_tolerance", p.goal_tolerance);
-  p.checker.margin = param(pnh, "margin", p.checker.margin);
-  p.horizon = param(pnh, "horizon", p.horizon);
-  p.follower.max_linear = param(pnh, "max_linear", p.follower.max_linear);
-  p.follower.max_angular = param(pnh, "max_angular", p.follower.max_angular);
-  const auto positive = [](const double value, const char* name) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
-      throw std::invalid_argument(std::string("~") + name + " must be a positive number");
-    }
-  };
-  if (p.iterations < 1) throw std::invalid_argument("~iterations must be positive");
-  positive(p.horizon, "horizon");
-  positive(p.follower.max_linear, "max_linear");
-  positive(p.follower.max_angular, "max_angular");
-  if (!(p.checker.margin >= 0.0) || !std::isfinite(p.checker.margin)) {
-    throw std::invalid_argument("~margin must be a non-negative number");
-  }
-  return p;  // the rest is validated by the core (PlannerParams::validate, Replanner)
-}
-
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& nh, const ros::NodeHandle& pnh, const World& world,
-              const ReplannerParams& params, unsigned long seed, double control_rate, bool lockstep)
-      : params_(params), core_(world, params, seed, 1.0 / control_rate, lockstep) {
+  PlannerNode(ros::NodeHandle& nh, const World& world, const PlannerSettings& settings)
+      : params_(settings.replanner), core_(world, settings) {
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("/cmd_vel", 10);
-    if (lockstep)
+    if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);
     plan_ = nh.advertise<nav_msgs::Path>("/plan", 1, true);
     tree_ = nh.advertise<visualization_msgs::Marker>("/planner/tree", 1, true);
     obstacles_ = nh.advertise<visualization_msgs::MarkerArray>("/planner/obstacles", 1);
     status_ = nh.advertise<rrt_replanner::PlanningStatus>("/planner/status", 10, true);
     core_.setHandler([this](const ControlCycle& cycle) { publish(cycle); });
-    if (param(pnh, "use_world_goal", false)) core_.setWorldGoal();
     // tf comes in through the core's own buffer, so that a period's cycle runs the moment its
     // last transform arrives (a TransformListener fills its buffer behind the core's back).
     tf_ = nh.subscribe<tf2_msgs::TFMessage>(
@@ -87,7 +57,7 @@ class PlannerNode {
     scan_ = nh.subscribe<sensor_msgs::LaserScan>(
         "/scan", 5, [this](const sensor_msgs::LaserScan::ConstPtr& msg) { core_.onScan(*msg); });
     goal_ = nh.subscribe("/move_base_simple/goal", 5, &PlannerNode::onGoal, this);
-    if (lockstep) {
+    if (settings.lockstep) {
       period_ = nh.subscribe<rrt_replanner::LockstepPeriod>(
           "lockstep/period", 10, [this](const rrt_replanner::LockstepPeriod::ConstPtr& msg) {
             periods_seen_ = true;
@@ -101,7 +71,7 @@ class PlannerNode {
           "/clock", 10,
           [this](const rosgraph_msgs::Clock::ConstPtr& msg) { core_.onClock(msg->clock); });
     } else {
-      control_ = nh.createTimer(ros::Duration(1.0 / control_rate),
+      control_ = nh.createTimer(ros::Duration(settings.controlPeriod()),
                                 [this](const ros::TimerEvent&) { core_.cycle(ros::Time::now()); });
     }
     publishStatus(ros::Time::now());  // up (and, in lockstep, waiting for the first period)
@@ -142,10 +112,7 @@ class PlannerNode {
   }
 
   void publish(const ControlCycle& cycle) {
-    geometry_msgs::TwistStamped twist;  // stop unless the core says otherwise
-    twist.header.stamp = cycle.stamp;
-    twist.twist.linear.x = cycle.command.linear;
-    twist.twist.angular.z = cycle.command.angular;
+    const geometry_msgs::TwistStamped twist = toTwistMsg(cycle);
     cmd_vel_.publish(twist.twist);
     if (core_.lockstep()) cmd_vel_stamped_.publish(twist);
     distance_to_goal_ = cycle.distance_to_goal;
@@ -234,22 +201,10 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
 
-  std::string world_file;
-  if (!rrt_replanner::worldParam(pnh, "planner_node", ", for the static map", world_file)) {
-    return 2;
-  }
   std::unique_ptr<PlannerNode> node;
   try {
-    const ReplannerParams params = readParams(pnh);
-    const int seed = param(pnh, "seed", 0);
-    const double control_rate = param(pnh, "control_rate", 20.0);
-    if (seed < 0) throw std::invalid_argument("~seed must be non-negative");
-    if (!(control_rate > 0.0) || !std::isfinite(control_rate)) {
-      throw std::invalid_argument("~control_rate must be a positive number");
-    }
-    node = std::make_unique<PlannerNode>(nh, pnh, loadWorld(world_file), params,
-                                         static_cast<unsigned long>(seed), control_rate,
-                                         param(pnh, "lockstep", false));
+    const PlannerSettings settings = readPlannerSettings(pnh);
+    node = std::make_unique<PlannerNode>(nh, loadWorld(settings.world), settings);
   } catch (const std::exception& error) {
     ROS_FATAL("planner_node: %s", error.what());
     return 2;

@@ -17,16 +17,21 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-RosReplanner::RosReplanner(const World& world, const ReplannerParams& params,
-                           const unsigned long seed, const double control_period,
-                           const bool lockstep)
-    : control_period_(control_period),
-      lockstep_(lockstep),
-      rng_(seed),
-      replanner_(world, world.robot.footprint, params, rng_),
-      world_goal_{world.robot.goal.x, world.robot.goal.y} {}
+geometry_msgs::TwistStamped toTwistMsg(const ControlCycle& cycle) {
+  geometry_msgs::TwistStamped twist;
+  twist.header.stamp = cycle.stamp;
+  twist.twist.linear.x = cycle.command.linear;
+  twist.twist.angular.z = cycle.command.angular;
+  return twist;
+}
 
-void RosReplanner::setWorldGoal() { replanner_.setGoal(world_goal_); }
+RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings)
+    : control_period_(settings.controlPeriod()),
+      lockstep_(settings.lockstep),
+      rng_(settings.seed),
+      replanner_(world, world.robot.footprint, settings.replanner, rng_) {
+  if (settings.use_world_goal) replanner_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+}
 
 void RosReplanner::onTf(const tf2_msgs::TFMessage& msg, const bool is_static) {
   for (const geometry_msgs::TransformStamped& transform : msg.transforms) {

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TwistStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rrt_replanner/LockstepPeriod.h>
 #include <sensor_msgs/LaserScan.h>
@@ -25,6 +26,7 @@
 #include <random>
 #include <string>
 
+#include "planner_settings.h"
 #include "rrt_replanner/planning/replanner.h"
 
 namespace rrt_replanner {
@@ -37,17 +39,20 @@ struct ControlCycle {
   double distance_to_goal;  // m; NaN without a goal or a pose
 };
 
+// The command a cycle sends (/cmd_vel is its twist; lockstep/cmd_vel all of it): stamped with
+// the cycle, linear x and angular z, zero elsewhere.
+geometry_msgs::TwistStamped toTwistMsg(const ControlCycle& cycle);
+
 class RosReplanner {
  public:
   using CycleHandler = std::function<void(const ControlCycle&)>;
   static constexpr double kStaleOdom = 0.5;      // s: older odometry stops the robot
   static constexpr std::size_t kScanQueue = 10;  // scans waiting for tf, as tf2's MessageFilter
 
-  RosReplanner(const World& world, const ReplannerParams& params, unsigned long seed,
-               double control_period, bool lockstep);
+  // With the world's goal when settings.use_world_goal (else the first goal message's).
+  RosReplanner(const World& world, const PlannerSettings& settings);
 
   void setHandler(CycleHandler handler) { handler_ = std::move(handler); }
-  void setWorldGoal();
 
   void onTf(const tf2_msgs::TFMessage& msg, bool is_static);
   void onOdom(const nav_msgs::Odometry& msg);
@@ -81,7 +86,6 @@ class RosReplanner {
   const bool lockstep_;
   std::mt19937_64 rng_;  // the seed's; declared before the replanner that holds it
   Replanner replanner_;
-  const Point2 world_goal_;
   tf2::BufferCore tf_;
   CycleHandler handler_;
   std::deque<sensor_msgs::LaserScan> pending_scans_;

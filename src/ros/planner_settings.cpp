@@ -1,0 +1,56 @@
+#include "planner_settings.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "node_params.h"
+
+namespace rrt_replanner {
+namespace {
+
+void requirePositive(const double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("~") + name + " must be a positive number");
+  }
+}
+
+}  // namespace
+
+void PlannerSettings::validate() const {
+  const ReplannerParams& p = replanner;
+  if (p.iterations < 1) throw std::invalid_argument("~iterations must be positive");
+  requirePositive(p.horizon, "horizon");
+  requirePositive(p.follower.max_linear, "max_linear");
+  requirePositive(p.follower.max_angular, "max_angular");
+  if (!(p.checker.margin >= 0.0) || !std::isfinite(p.checker.margin)) {
+    throw std::invalid_argument("~margin must be a non-negative number");
+  }
+  requirePositive(control_rate, "control_rate");
+}
+
+PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
+  PlannerSettings s;
+  if (!pnh.getParam("world", s.world)) {
+    throw std::invalid_argument("parameter ~world (a world file, for the static map) is required");
+  }
+  ReplannerParams& p = s.replanner;
+  p.algorithm = param(pnh, "algorithm", p.algorithm);
+  p.iterations = param(pnh, "iterations", static_cast<int>(p.iterations));
+  p.planning.step_length = param(pnh, "step_length", p.planning.step_length);
+  p.planning.search_radius = param(pnh, "search_radius", p.planning.search_radius);
+  p.goal_tolerance = param(pnh, "goal_tolerance", p.goal_tolerance);
+  p.checker.margin = param(pnh, "margin", p.checker.margin);
+  p.horizon = param(pnh, "horizon", p.horizon);
+  p.follower.max_linear = param(pnh, "max_linear", p.follower.max_linear);
+  p.follower.max_angular = param(pnh, "max_angular", p.follower.max_angular);
+  const int seed = param(pnh, "seed", 0);
+  if (seed < 0) throw std::invalid_argument("~seed must be non-negative");
+  s.seed = static_cast<unsigned long>(seed);
+  s.control_rate = param(pnh, "control_rate", s.control_rate);
+  s.use_world_goal = param(pnh, "use_world_goal", s.use_world_goal);
+  s.lockstep = param(pnh, "lockstep", s.lockstep);
+  s.validate();
+  return s;
+}
+
+}  // namespace rrt_replanner

@@ -1,0 +1,31 @@
+// What planner_node runs with, in one place: read from its private parameters, validated, and
+// turned into its RosReplanner (ros_replanner.h).
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <string>
+
+#include "rrt_replanner/planning/replanner.h"
+
+namespace rrt_replanner {
+
+struct PlannerSettings {
+  std::string world;          // the world file (~world), as given
+  ReplannerParams replanner;  // the parameters planner_node reads; the core's defaults for the rest
+  unsigned long seed{0};
+  double control_rate{20.0};  // Hz
+  bool use_world_goal{false};
+  bool lockstep{false};
+
+  // Throws std::invalid_argument naming the first bad parameter (as ~name). The rest is
+  // validated by the core (PlannerParams::validate, Replanner).
+  void validate() const;
+  double controlPeriod() const { return 1.0 / control_rate; }
+};
+
+// From the private parameters, defaults filled in; throws std::invalid_argument for a missing
+// ~world or a bad value.
+PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh);
+
+}  // namespace rrt_replanner
