@@ -14,7 +14,7 @@ set(RRT_REPLANNER_ROS_COMPONENTS
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Clearance.msg Collision.msg LockstepPeriod.msg ObstacleStates.msg
-  PlanningStatus.msg)
+  PlannerConfig.msg PlanningStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.

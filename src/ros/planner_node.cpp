@@ -2,8 +2,9 @@
 // ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h); /scan
 // (with the laser's pose from tf) into the tracker; /odom and map -> odom into the robot's pose;
 // /move_base_simple/goal into a goal; the core's command, path, tree, tracked obstacles and state
-// out as /cmd_vel, /plan, /planner/tree, /planner/obstacles and /planner/status. It follows /clock
-// when /use_sim_time is set (every time below is ROS time).
+// out as /cmd_vel, /plan, /planner/tree, /planner/obstacles and /planner/status, and its settings
+// once on /planner/config (latched). It follows /clock when /use_sim_time is set (every time below
+// is ROS time).
 //
 // Private parameters (defaults are the core's): world (file with the static map, required),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
@@ -42,6 +43,9 @@ class PlannerNode {
     tree_ = nh.advertise<visualization_msgs::Marker>("/planner/tree", 1, true);
     obstacles_ = nh.advertise<visualization_msgs::MarkerArray>("/planner/obstacles", 1);
     status_ = nh.advertise<rrt_replanner::PlanningStatus>("/planner/status", 10, true);
+    // Once, latched: a recording of the run then says how to replay it (`experiment replay`).
+    config_ = nh.advertise<rrt_replanner::PlannerConfig>("/planner/config", 1, true);
+    config_.publish(toConfigMsg(settings));
     core_.setHandler([this](const ControlCycle& cycle) { publish(cycle); });
     // tf comes in through the core's own buffer, so that a period's cycle runs the moment its
     // last transform arrives (a TransformListener fills its buffer behind the core's back).
@@ -179,7 +183,7 @@ class PlannerNode {
 
   ReplannerParams params_;
   RosReplanner core_;
-  ros::Publisher cmd_vel_, cmd_vel_stamped_, plan_, tree_, obstacles_, status_;
+  ros::Publisher cmd_vel_, cmd_vel_stamped_, plan_, tree_, obstacles_, status_, config_;
   ros::Subscriber tf_, tf_static_, odom_, scan_, goal_, period_, clock_;
   ros::Timer control_;
   ros::WallTimer ready_;

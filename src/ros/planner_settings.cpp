@@ -1,6 +1,7 @@
 #include "planner_settings.h"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "node_params.h"
@@ -33,6 +34,8 @@ PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
   if (!pnh.getParam("world", s.world)) {
     throw std::invalid_argument("parameter ~world (a world file, for the static map) is required");
   }
+  // The file the node loads, wherever its reader runs (a replay, in another folder).
+  if (!s.world.empty()) s.world = std::filesystem::absolute(s.world).lexically_normal().string();
   ReplannerParams& p = s.replanner;
   p.algorithm = param(pnh, "algorithm", p.algorithm);
   p.iterations = param(pnh, "iterations", static_cast<int>(p.iterations));
@@ -49,6 +52,47 @@ PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
   s.control_rate = param(pnh, "control_rate", s.control_rate);
   s.use_world_goal = param(pnh, "use_world_goal", s.use_world_goal);
   s.lockstep = param(pnh, "lockstep", s.lockstep);
+  s.validate();
+  return s;
+}
+
+rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& s) {
+  rrt_replanner::PlannerConfig msg;
+  const ReplannerParams& p = s.replanner;
+  msg.world = s.world;
+  msg.algorithm = p.algorithm;
+  msg.iterations = p.iterations;
+  msg.step_length = p.planning.step_length;
+  msg.search_radius = p.planning.search_radius;
+  msg.goal_tolerance = p.goal_tolerance;
+  msg.margin = p.checker.margin;
+  msg.horizon = p.horizon;
+  msg.max_linear = p.follower.max_linear;
+  msg.max_angular = p.follower.max_angular;
+  msg.seed = s.seed;
+  msg.control_rate = s.control_rate;
+  msg.use_world_goal = s.use_world_goal;
+  msg.lockstep = s.lockstep;
+  return msg;
+}
+
+PlannerSettings fromConfigMsg(const rrt_replanner::PlannerConfig& msg) {
+  PlannerSettings s;
+  ReplannerParams& p = s.replanner;
+  s.world = msg.world;
+  p.algorithm = msg.algorithm;
+  p.iterations = msg.iterations;
+  p.planning.step_length = msg.step_length;
+  p.planning.search_radius = msg.search_radius;
+  p.goal_tolerance = msg.goal_tolerance;
+  p.checker.margin = msg.margin;
+  p.horizon = msg.horizon;
+  p.follower.max_linear = msg.max_linear;
+  p.follower.max_angular = msg.max_angular;
+  s.seed = msg.seed;
+  s.control_rate = msg.control_rate;
+  s.use_world_goal = msg.use_world_goal;
+  s.lockstep = msg.lockstep;
   s.validate();
   return s;
 }

@@ -1,8 +1,10 @@
-// What planner_node runs with, in one place: read from its private parameters, validated, and
-// turned into its RosReplanner (ros_replanner.h).
+// What planner_node runs with, in one place: read from its private parameters, published once
+// (latched) on /planner/config so that a recording of the run says how it was configured, and
+// read back from that message by `experiment replay`, which builds the same RosReplanner.
 #pragma once
 
 #include <ros/node_handle.h>
+#include <rrt_replanner/PlannerConfig.h>
 
 #include <string>
 
@@ -11,7 +13,7 @@
 namespace rrt_replanner {
 
 struct PlannerSettings {
-  std::string world;          // the world file (~world), as given
+  std::string world;          // the world file (~world), absolute
   ReplannerParams replanner;  // the parameters planner_node reads; the core's defaults for the rest
   unsigned long seed{0};
   double control_rate{20.0};  // Hz
@@ -27,5 +29,9 @@ struct PlannerSettings {
 // From the private parameters, defaults filled in; throws std::invalid_argument for a missing
 // ~world or a bad value.
 PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh);
+
+rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& settings);
+// Throws std::invalid_argument for a bad value.
+PlannerSettings fromConfigMsg(const rrt_replanner::PlannerConfig& msg);
 
 }  // namespace rrt_replanner
