@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Recording: rosbag record of the closed loop's topics (/clock /tf /tf_static /odom
 # /ground_truth/odom /scan /cmd_vel /plan /planner/status /planner/obstacles /world/markers
-# /collisions) from the master at ROS_MASTER_URI into FILE, until Ctrl-C closes the bag.
+# /collisions /planner/config /move_base_simple/goal /lockstep/period /lockstep/cmd_vel) from the
+# master at ROS_MASTER_URI into FILE, until Ctrl-C closes the bag. `experiment replay FILE` runs
+# the planner again on it; a lockstep run replays from its start when the recording started
+# before the simulation was unpaused (demo.sh --bag waits for it).
 #   launch_free_scripts/record.sh FILE.bag
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 case "${1:-}" in
-  ""|-h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+  ""|-h|--help) sed -n '2,8p' "$0"; exit 0 ;;
 esac
 BAG="$(realpath -m "$1")"
 # shellcheck source=ros_lib.sh

@@ -170,9 +170,12 @@ rrt_start_planner() {
   rrt_started $! "$RRT_LOG_DIR/planner_node.log"
 }
 
-# The topics of issue 6's recording list, into FILE.
+# The closed loop's topics, into FILE: what plot_bag.py draws, and everything planner_node takes
+# in (its settings, goals and lockstep periods too), with the commands it answered them with, so
+# that `experiment replay FILE` can run the planner again on the recording.
 RRT_BAG_TOPICS=(/clock /tf /tf_static /odom /ground_truth/odom /scan /cmd_vel /plan
-  /planner/status /planner/obstacles /world/markers /collisions)
+  /planner/status /planner/obstacles /world/markers /collisions /planner/config
+  /move_base_simple/goal /lockstep/period /lockstep/cmd_vel)
 rrt_start_bag() {
   # rosrun execs the recorder itself (the rosbag wrapper would not pass a SIGINT on to it).
   rosrun rosbag record -O "$1" "${RRT_BAG_TOPICS[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
