@@ -128,7 +128,7 @@ add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
   rrt_replanner_world ${catkin_LIBRARIES})
 
-add_executable(planner_node src/ros/planner_node.cpp)
+add_executable(planner_node src/ros/connections.cpp src/ros/planner_node.cpp)
 target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(planner_node rrt_replanner_ros ${catkin_LIBRARIES})
 

@@ -35,6 +35,9 @@ void LockstepServer::onCommand(const geometry_msgs::TwistStamped::ConstPtr& msg)
 
 void LockstepServer::awaitController(std::vector<const ros::Publisher*> publishers,
                                      const std::function<void()>& idle) {
+  // Only a "ready" sent from now on counts: one from before (while paused) says nothing of the
+  // nodes that subscribed since, a recorder of the controller's commands among them.
+  controller_ready_ = false;
   ros::WallTime next_idle;
   while (!controller_ready_ && ros::ok()) {
     ROS_INFO_THROTTLE(5.0, "sim_node: lockstep: waiting for a controller on %s",

@@ -6,8 +6,10 @@
 // controller after the command that answers it: the loop is the same as `experiment episode
 // --latency zero`, message for message. Gazebo and PX4 call this lockstep too.
 // The first period waits for the controller to say it is ready (a lockstep/cmd_vel with a zero
-// stamp) and for every subscriber of the simulator's topics to be connected, so that no message
-// of the run is lost to a connection still being set up.
+// stamp, sent once its own subscribers are connected, and sent again until the first period: only
+// one that comes once the period is due counts) and for every subscriber of the simulator's topics
+// to be connected, so that no message of the run, its commands included, is lost to a connection
+// still being set up.
 #pragma once
 
 #include <geometry_msgs/TwistStamped.h>
@@ -25,10 +27,10 @@ class LockstepServer {
   // `timeout`: wall seconds to wait for an answer before stepping on with the last command.
   LockstepServer(ros::NodeHandle& nh, Simulation& sim, double timeout);
 
-  // Waits for the controller's "ready" (for ever: a lockstep run without its controller does not
-  // start), saying so every few seconds, and calling `idle` every 0.1 s of wall time meanwhile;
-  // then up to kConnectTimeout for the subscribers of `publishers` (and of lockstep/period) to be
-  // connected.
+  // Waits for the controller's "ready", sent from now on (for ever: a lockstep run without its
+  // controller does not start), saying so every few seconds, and calling `idle` every 0.1 s of wall
+  // time meanwhile; then up to kConnectTimeout for the subscribers of `publishers` (and of
+  // lockstep/period) to be connected.
   void awaitController(std::vector<const ros::Publisher*> publishers,
                        const std::function<void()>& idle);
   static constexpr double kConnectTimeout = 5.0;  // s of wall time

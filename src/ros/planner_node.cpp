@@ -22,6 +22,7 @@
 #include <limits>
 #include <memory>
 
+#include "connections.h"
 #include "planner_messages.h"
 #include "planner_settings.h"
 #include "ros_replanner.h"
@@ -82,10 +83,12 @@ class PlannerNode {
   }
 
  private:
-  // Lockstep's start: once every input has a connected publisher and the static transforms (the
-  // laser's mount) are in, a zero-stamped command tells the simulator it may publish its first
-  // period, until one comes. Without static transforms kStaticWait after the clock started it goes
-  // ahead anyway: a robot_state_publisher started after the clock stood still waits for it to move.
+  // Lockstep's start: once every input has a connected publisher, the static transforms (the
+  // laser's mount) are in and every subscriber of the commands is connected (a recorder: the run's
+  // first commands must reach it too), a zero-stamped command tells the simulator it may publish
+  // its first period, until one comes. Without static transforms kStaticWait after the clock
+  // started it goes ahead anyway: a robot_state_publisher started after the clock stood still waits
+  // for it to move; a subscriber of the commands still not connected after kConnectWait, too.
   void sayReady(const ros::WallTimerEvent& event) {
     if (periods_seen_) {
       ready_.stop();
@@ -101,8 +104,23 @@ class PlannerNode {
     const bool connected = tf_.getNumPublishers() > 0 && (static_transforms_seen_ || waited) &&
                            odom_.getNumPublishers() > 0 && scan_.getNumPublishers() > 0 &&
                            period_.getNumPublishers() > 0 &&
-                           cmd_vel_stamped_.getNumSubscribers() > 0;
+                           cmd_vel_stamped_.getNumSubscribers() > 0 &&
+                           commandsConnected(event.current_real);
     if (connected) cmd_vel_stamped_.publish(geometry_msgs::TwistStamped());
+  }
+
+  // Whether everyone the master lists as a subscriber of /cmd_vel and lockstep/cmd_vel is linked,
+  // or some have not been for kConnectWait (a subscriber that died without unregistering).
+  bool commandsConnected(const ros::WallTime& now) {
+    if (subscribersConnected({&cmd_vel_, &cmd_vel_stamped_})) {
+      unconnected_since_ = ros::WallTime();
+      return true;
+    }
+    if (unconnected_since_.isZero()) unconnected_since_ = now;
+    if ((now - unconnected_since_).toSec() <= kConnectWait) return false;
+    ROS_WARN_ONCE("planner_node: a subscriber of the commands is not connected after %.0f s: ready",
+                  kConnectWait);
+    return true;
   }
 
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -179,7 +197,8 @@ class PlannerNode {
   }
 
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  static constexpr double kStaticWait = 3.0;  // s of wall time
+  static constexpr double kStaticWait = 3.0;   // s of wall time
+  static constexpr double kConnectWait = 5.0;  // s of wall time
 
   ReplannerParams params_;
   RosReplanner core_;
@@ -187,7 +206,7 @@ class PlannerNode {
   ros::Subscriber tf_, tf_static_, odom_, scan_, goal_, period_, clock_;
   ros::Timer control_;
   ros::WallTimer ready_;
-  ros::WallTime ready_since_;
+  ros::WallTime ready_since_, unconnected_since_;
   bool periods_seen_{false}, static_transforms_seen_{false};
   long scans_shown_{0};
   std::vector<Pose2> shown_path_;
