@@ -9,8 +9,8 @@ endif()
 
 # ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
-  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
+  roscpp rosbag_storage rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
+  visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Clearance.msg Collision.msg LockstepPeriod.msg ObstacleStates.msg
@@ -143,6 +143,7 @@ add_executable(experiment
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
   src/experiment/plan_command.cpp
+  src/experiment/replay_command.cpp
   src/experiment/static_planning.cpp
   src/experiment/statistics.cpp
   src/experiment/sim_bench_command.cpp
@@ -150,8 +151,10 @@ add_executable(experiment
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(experiment SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
-target_link_libraries(experiment rrt_replanner_planning rrt_replanner_collision rrt_replanner_sim
-  rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES})
+# replay: planner_node's translator on a bag (rosbag_storage reads it; no node, no master).
+add_dependencies(experiment ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(experiment rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
+  rrt_replanner_sim rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES} ${catkin_LIBRARIES})
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
@@ -160,7 +163,7 @@ target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${P
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
 install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-  rrt_replanner_sim sim_node planner_node experiment
+  rrt_replanner_sim rrt_replanner_ros sim_node planner_node experiment
   check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -13,5 +13,6 @@ int runTable1(const std::vector<std::string>& args);
 int runSimBench(const std::vector<std::string>& args);
 int runEpisode(const std::vector<std::string>& args);
 int runTable2(const std::vector<std::string>& args);
+int runReplay(const std::vector<std::string>& args);
 
 }  // namespace rrt_replanner::experiment

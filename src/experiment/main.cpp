@@ -10,6 +10,7 @@
 namespace {
 
 const char* const kUsage = R"(usage: experiment <verb> --world FILE [options]
+       experiment replay BAG [options]
 
 Runs rrt_replanner's cores in one process, without a ROS master. Prints one JSON object per
 result on stdout; logs go to stderr; bad input exits 2 with a one-line reason.
@@ -77,6 +78,22 @@ verbs:
             -> one line per (algorithm, iterations): reached, collisions, time to goal
                mean/sd/median, replan latency median/p99 and by outcome (as episode's)
 
+  replay   planner_node run again on a bag of it (demo.sh --bag, record.sh), no master: its
+           inputs in the order the simulator published them, each control cycle's command set
+           beside the lockstep/cmd_vel recorded for that period
+            BAG                      the recording
+            [--world FILE] [--algorithm A] [--iterations N] [--seed S] [--control-rate HZ]
+            [--world-goal]           instead of the bag's /planner/config (planner_node's
+                                     settings; without one, planner_node's defaults, --world
+                                     required)
+            [--compare]              exit 1 unless every recorded command was reproduced
+                                     (within 1e-9, relative) and at least one was compared
+            -> per cycle {"type": "cycle", "stamp", "t", "linear", "angular", "has_pose",
+               "state", "recorded_linear", "recorded_angular", "diff_linear", "diff_angular"};
+               {"type": "plan"|"replan", ..., "outcome", "reason"}; {"type": "goal", ...}; last
+               {"type": "summary", "cycles", "cycles_compared", "mismatches", "missing_cycles",
+                "max_abs_diff_linear", "max_abs_diff_angular", "replans", ...}
+
   --help  this text
 )";
 
@@ -103,6 +120,7 @@ int main(int argc, char** argv) {
     if (verb == "sim-bench") return rrt_replanner::experiment::runSimBench(args);
     if (verb == "episode") return rrt_replanner::experiment::runEpisode(args);
     if (verb == "table2") return rrt_replanner::experiment::runTable2(args);
+    if (verb == "replay") return rrt_replanner::experiment::runReplay(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {
