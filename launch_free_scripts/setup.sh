@@ -79,7 +79,10 @@ if [ "$NOETIC" -eq 0 ] && command -v dpkg-query >/dev/null; then
   install_packages
 fi
 
-# The system python, never a pyenv shim: catkin's CMake runs python scripts that import catkin_pkg.
+# The system python, never a pyenv shim: catkin's CMake runs python scripts that import catkin_pkg,
+# and rosbag_storage's (through pluginlib and ament_cmake_core) ones that import ament_package.
+# Both interpreters are named below, so that a cache made by a catkin_make run from another shell
+# is set right again.
 export PATH="/usr/bin:$PATH"
 
 mkdir -p "$WS/src" "$REPO/build"
@@ -99,7 +102,8 @@ done
 
 log "building $WS (${CMAKE_ARGS[*]:-Release})"
 cd "$WS"
-catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 "${CMAKE_ARGS[@]}" \
+catkin_make -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DPython3_EXECUTABLE=/usr/bin/python3 "${CMAKE_ARGS[@]}" \
   -j"$(nproc)" >"$WS/build.log" 2>&1 || {
   tail -n 60 "$WS/build.log" >&2
   echo "setup.sh: catkin_make failed (full log: $WS/build.log)" >&2

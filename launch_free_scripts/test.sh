@@ -108,7 +108,8 @@ else
   if ! (cd "$REPO" && colcon --log-base "$COLCON/log" build --base-paths "$REPO" \
     --build-base "$COLCON/build" --install-base "$COLCON/install" \
     --cmake-args -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF \
-    -DPYTHON_EXECUTABLE=/usr/bin/python3 >"$COLCON.log" 2>&1); then
+    -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
+    >"$COLCON.log" 2>&1); then
     tail -n 40 "$COLCON.log" >&2
     echo "[test] colcon build failed (full log: $COLCON.log)" >&2
     status=1
