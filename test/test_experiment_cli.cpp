@@ -350,3 +350,23 @@ TEST(ExperimentCli, Table2RowsPerBudget) {
   EXPECT_NE(run.out.find("\"min_clearance_m\": {\"min\": "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("\"time_within_0.3m_s\": {\"median\": "), std::string::npos) << run.out;
 }
+
+TEST(ExperimentCli, ReplayOfWhatIsNoBagIsOneLineAndExitTwo) {
+  const std::string text = ::testing::TempDir() + "not_a_bag.bag";
+  std::ofstream(text) << "format: 1\nname: not a bag\n";
+  const std::string empty = ::testing::TempDir() + "empty.bag";
+  std::ofstream(empty).flush();
+  for (const std::string& args :
+       {std::string("replay /nonexistent/run.bag"), "replay " + text, "replay " + empty,
+        "replay " + ::testing::TempDir(), std::string("replay"), "replay " + text + " " + empty,
+        "replay " + text + " --bogus 1", "replay " + text + " --seed -1"}) {
+    SCOPED_TRACE(args);
+    const Invocation run = experiment(args);
+    EXPECT_EQ(run.status, 2);
+    EXPECT_TRUE(run.out.empty()) << run.out;
+    EXPECT_EQ(lines(run.err), 1) << run.err;
+    EXPECT_EQ(run.err.rfind("experiment: ", 0), 0u) << run.err;
+  }
+  EXPECT_NE(experiment("replay /nonexistent/run.bag").err.find("'/nonexistent/run.bag'"),
+            std::string::npos);
+}
