@@ -15,7 +15,7 @@
 // first, the period last, and otherwise in the bag's order; /tf_static first; a goal at the time
 // the recorder received it. In lockstep the replay is then the run, cycle for cycle. Without
 // lockstep the cycles ran on whatever had arrived by each tick of /clock, which no recording
-// keeps: the replay runs the cycles as if every input had come at once.
+// keeps: the replay runs each tick on every input stamped before it.
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <rosgraph_msgs/Clock.h>
