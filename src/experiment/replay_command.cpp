@@ -99,31 +99,24 @@ std::string takeBag(std::vector<std::string>& args) {
   return positional.front();
 }
 
-// What a topic must carry, so that a bag of something else is named, not misread.
+template <class T>
+std::pair<std::string, std::string> typeOf() {
+  return {ros::message_traits::DataType<T>::value(), ros::message_traits::MD5Sum<T>::value()};
+}
+
+// What a topic the replay reads must carry, so that a bag of something else is named, not
+// misread. (The recorded /planner/status, only reported, is skipped when it is of another version.)
 void requireType(const rosbag::ConnectionInfo& connection, const std::string& bag) {
   static const std::map<std::string, std::pair<std::string, std::string>> kTypes{
-      {kTf, {"tf2_msgs/TFMessage", ros::message_traits::MD5Sum<tf2_msgs::TFMessage>::value()}},
-      {kTfStatic,
-       {"tf2_msgs/TFMessage", ros::message_traits::MD5Sum<tf2_msgs::TFMessage>::value()}},
-      {kOdom, {"nav_msgs/Odometry", ros::message_traits::MD5Sum<nav_msgs::Odometry>::value()}},
-      {kScan,
-       {"sensor_msgs/LaserScan", ros::message_traits::MD5Sum<sensor_msgs::LaserScan>::value()}},
-      {kGoal,
-       {"geometry_msgs/PoseStamped",
-        ros::message_traits::MD5Sum<geometry_msgs::PoseStamped>::value()}},
-      {kClock, {"rosgraph_msgs/Clock", ros::message_traits::MD5Sum<rosgraph_msgs::Clock>::value()}},
-      {kPeriod,
-       {"rrt_replanner/LockstepPeriod",
-        ros::message_traits::MD5Sum<rrt_replanner::LockstepPeriod>::value()}},
-      {kCommand,
-       {"geometry_msgs/TwistStamped",
-        ros::message_traits::MD5Sum<geometry_msgs::TwistStamped>::value()}},
-      {kConfig,
-       {"rrt_replanner/PlannerConfig",
-        ros::message_traits::MD5Sum<rrt_replanner::PlannerConfig>::value()}},
-      {kStatus,
-       {"rrt_replanner/PlanningStatus",
-        ros::message_traits::MD5Sum<rrt_replanner::PlanningStatus>::value()}},
+      {kTf, typeOf<tf2_msgs::TFMessage>()},
+      {kTfStatic, typeOf<tf2_msgs::TFMessage>()},
+      {kOdom, typeOf<nav_msgs::Odometry>()},
+      {kScan, typeOf<sensor_msgs::LaserScan>()},
+      {kGoal, typeOf<geometry_msgs::PoseStamped>()},
+      {kClock, typeOf<rosgraph_msgs::Clock>()},
+      {kPeriod, typeOf<rrt_replanner::LockstepPeriod>()},
+      {kCommand, typeOf<geometry_msgs::TwistStamped>()},
+      {kConfig, typeOf<rrt_replanner::PlannerConfig>()},
   };
   const auto it = kTypes.find(connection.topic);
   if (it == kTypes.end()) return;
@@ -202,7 +195,7 @@ Recording readBag(const std::string& path) {
           if (!msg->header.stamp.isZero()) r.commands.emplace(msg->header.stamp, *msg);
         } else if (topic == kConfig) {
           if (r.configs++ == 0) r.config = *m.instantiate<rrt_replanner::PlannerConfig>();
-        } else if (topic == kStatus) {
+        } else if (topic == kStatus && m.isType<rrt_replanner::PlanningStatus>()) {
           r.last_status = *m.instantiate<rrt_replanner::PlanningStatus>();
         }
         continue;
