@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""rostest: `experiment replay` on a bag that demo.sh --bag recorded (lockstep, short_crossing.yaml):
-the replay, with the settings the bag carries, reproduces every command the planner sent, from
-the first period on; a bag without the planner's inputs is refused in one line."""
+"""rostest: `experiment replay` on a bag that demo.sh --bag recorded (lockstep,
+short_crossing.yaml): the replay, with the settings the bag carries, reproduces every command the
+planner sent, from the first period on; a bag without the planner's inputs is refused in one
+line."""
 import json
 import os
 import subprocess
