@@ -9,12 +9,12 @@ endif()
 
 # ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
-  roscpp rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs visualization_msgs
-  tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
+  roscpp rosbag_storage rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
+  visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Clearance.msg Collision.msg LockstepPeriod.msg ObstacleStates.msg
-  PlanningStatus.msg)
+  PlannerConfig.msg PlanningStatus.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.
@@ -121,13 +121,14 @@ add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
 
 # The replanner fed with ROS messages: planner_node's and `experiment replay`'s translator.
-add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/ros_replanner.cpp)
+add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
+  src/ros/ros_replanner.cpp)
 target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
   rrt_replanner_world ${catkin_LIBRARIES})
 
-add_executable(planner_node src/ros/planner_node.cpp)
+add_executable(planner_node src/ros/connections.cpp src/ros/planner_node.cpp)
 target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(planner_node rrt_replanner_ros ${catkin_LIBRARIES})
 
@@ -142,6 +143,7 @@ add_executable(experiment
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
   src/experiment/plan_command.cpp
+  src/experiment/replay_command.cpp
   src/experiment/static_planning.cpp
   src/experiment/statistics.cpp
   src/experiment/sim_bench_command.cpp
@@ -149,8 +151,10 @@ add_executable(experiment
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(experiment SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
-target_link_libraries(experiment rrt_replanner_planning rrt_replanner_collision rrt_replanner_sim
-  rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES})
+# replay: planner_node's translator on a bag (rosbag_storage reads it; no node, no master).
+add_dependencies(experiment ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(experiment rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
+  rrt_replanner_sim rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES} ${catkin_LIBRARIES})
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
@@ -159,7 +163,7 @@ target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${P
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
 install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-  rrt_replanner_sim sim_node planner_node experiment
+  rrt_replanner_sim rrt_replanner_ros sim_node planner_node experiment
   check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -227,10 +231,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim_node_topics ${catkin_LIBRARIES})
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
-  # rostests: planner_node and sim_node in the closed loop, goals, rates, the demo script.
+  # rostests: planner_node and sim_node in the closed loop, goals, rates, the demo script, and
+  # `experiment replay` on a demo's bag.
   foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star planner_goals
-      planner_node_rates demo_script rviz_loads)
-    add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node
+      planner_node_rates demo_script rviz_loads replay_bag)
+    add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node experiment
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()
 
