@@ -12,6 +12,7 @@
 #include "../src/experiment/scan_from_sim.h"
 #include "rrt_replanner/planning/replanner.h"
 #include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/world/input_resolution.h"
 #include "rrt_replanner/world/world_loader.h"
 
 using namespace rrt_replanner;
@@ -58,6 +59,36 @@ TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
       EXPECT_EQ(reused, 0) << "every Modified RRT* plan starts from scratch";
     }
   }
+}
+
+TEST(Replanner, DoesNotSlowDownInALaneAheadOfAHusky) {
+  // Modified RRT* on report.yaml, seed 1, as `experiment episode --latency zero` runs it: the
+  // robot crosses husky_obs_1's lane 1.7 m ahead of it. Its path was checked at cruise speed;
+  // slowed near the Husky as it came (to 0.6 m/s), it was still in the lane when the Husky got
+  // there, found no way out in time and was hit (40 contact events from t = 21.8 s). It slows
+  // only where the path is free at the slower speed too, and crosses at full speed.
+  const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml");
+  SimParams sim_params;
+  sim_params.seed = 1;
+  Simulation sim(world, sim_params);
+  std::mt19937_64 rng(1);
+  ReplannerParams params;
+  params.algorithm = "modified_rrt_star";
+  Replanner replanner(world, world.robot.footprint, params, rng);
+  replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+  long collisions = 0;
+  bool reached = false;
+  while (sim.time() < 120.0 && !reached) {
+    replanner.onScan(scanOf(sim));
+    const FollowerCommand command =
+        replanner.control(atInputResolution(sim.robotPose()), atStampResolution(sim.time()));
+    reached = command.reached;
+    sim.command(command.linear, command.angular);
+    sim.advance(0.05);
+    collisions += static_cast<long>(sim.takeCollisionEvents().size());
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_EQ(collisions, 0);
 }
 
 TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {

@@ -80,9 +80,10 @@ void Replanner::setGoal(const Point2& goal) {
 }
 
 std::shared_ptr<const MotionChecker> Replanner::checkerWithPredictions(
-    const Caution caution) const {
+    const Caution caution, const double speed_scale) const {
   CheckerParams params = params_.checker;
   if (caution != Caution::kFull) params.margin = 0.0;
+  params.timing.linear_speed *= speed_scale;
   return std::make_shared<const MotionChecker>(
       scene_, robot_, tracker_.predictions(caution != Caution::kTight), params);
 }
@@ -299,7 +300,16 @@ double Replanner::speedScale(const Pose2& pose, const double now) const {
   }
   const double f =
       (closest - params_.slow_closest) / (params_.slow_distance - params_.slow_closest);
-  return std::clamp(params_.slow_scale + (1.0 - params_.slow_scale) * f, params_.slow_scale, 1.0);
+  const double scale =
+      std::clamp(params_.slow_scale + (1.0 - params_.slow_scale) * f, params_.slow_scale, 1.0);
+  if (scale >= 1.0) return 1.0;
+  // The path was checked at cruise speed: driven slower, it meets the traffic at other times. A
+  // robot crossing a lane ahead of a Husky must not dawdle in it, so it slows only when the rest
+  // of the path, timed at the slower speed, is free as well.
+  const PathContact contact =
+      firstContactOnPath(*checkerWithPredictions(path_caution_, scale), pose, now, follower_.path(),
+                         follower_.segment() + 1, params_.horizon);
+  return contact.result.collides ? 1.0 : scale;
 }
 
 FollowerCommand Replanner::control(const Pose2& pose, const double now) {

@@ -29,7 +29,8 @@ struct ReplannerParams {
   FollowerParams follower;
   double horizon{8.0};  // s of the remaining path checked against predictions
   // A tracked obstacle closer than slow_distance (centre to centre) slows the robot, linearly
-  // down to slow_scale of its speed at slow_closest.
+  // down to slow_scale of its speed at slow_closest, where the rest of the path is free at the
+  // slower speed too (it was checked at cruise speed).
   double slow_distance{2.5};  // m
   double slow_closest{1.2};   // m
   double slow_scale{0.4};
@@ -119,7 +120,9 @@ class Replanner {
  private:
   // control(), without remembering the command.
   FollowerCommand decide(const Pose2& pose, double now);
-  std::shared_ptr<const MotionChecker> checkerWithPredictions(Caution caution) const;
+  // Paths timed at speed_scale times the cruise speed.
+  std::shared_ptr<const MotionChecker> checkerWithPredictions(Caution caution,
+                                                              double speed_scale = 1.0) const;
   // Empty when the rest of the path is safe over the horizon, else why not.
   std::string unsafe(const MotionChecker& checker, const Pose2& pose, double now) const;
   // Plans from `pose` at `now`, with less caution while the start itself is in collision.
@@ -135,7 +138,8 @@ class Replanner {
   // The first contact of the follower driving `mode` from `pose` at `now` within rollout_time,
   // checked as the path is.
   CheckResult rolloutContact(const Pose2& pose, double now, Following mode) const;
-  // The follower's speed scale near tracked obstacles at time `now`.
+  // The follower's speed scale near tracked obstacles at time `now`: 1 where the path timed at
+  // the slower speed meets something.
   double speedScale(const Pose2& pose, double now) const;
   // The escape above; false when the robot may stand still or nowhere is safe.
   bool escape(const Pose2& pose, double now);
