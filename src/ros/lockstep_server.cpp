@@ -60,6 +60,18 @@ void LockstepServer::awaitController(std::vector<const ros::Publisher*> publishe
   }
 }
 
+void LockstepServer::awaitStatePublisher(const ros::Publisher& joint_states) {
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(kConnectTimeout);
+  while (joint_states.getNumSubscribers() == 0 && ros::ok()) {
+    if (ros::WallTime::now() > give_up) {
+      ROS_INFO("sim_node: lockstep: nothing subscribes to %s after %.0f s: starting the clock",
+               joint_states.getTopic().c_str(), kConnectTimeout);
+      return;
+    }
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+  }
+}
+
 void LockstepServer::awaitCommand(const ros::Time& stamp, const ros::Time& last_scan) {
   awaited_ = stamp;
   rrt_replanner::LockstepPeriod period;

@@ -34,6 +34,14 @@ class LockstepServer {
   void awaitController(std::vector<const ros::Publisher*> publishers,
                        const std::function<void()>& idle);
   static constexpr double kConnectTimeout = 5.0;  // s of wall time
+  // Before the first /clock: waits up to kConnectTimeout for `joint_states` to have a subscriber.
+  // robot_state_publisher sends the robot's fixed transforms (the laser's mount) once, from a timer
+  // of ROS time that it starts right after subscribing to joint states: started before any clock,
+  // the timer fires at the first one; started after, only once the clock moves, and in lockstep
+  // the clock waits for a controller that waits for the laser's mount. roslaunch starts nodes in no
+  // set order. Without a subscriber (a set-up that sends the mount otherwise) the clock starts
+  // after the timeout.
+  void awaitStatePublisher(const ros::Publisher& joint_states);
   // Announces the period at `stamp` and waits until its command has come (or the timeout).
   void awaitCommand(const ros::Time& stamp, const ros::Time& last_scan);
 

@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
           });
 
   publisher.publishStaticMarkers(*sim);
+  if (lock) lock->awaitStatePublisher(publisher.jointStates());
   Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
       scan{1.0 / params.laser.rate}, obstacles{1.0 / obstacle_rate}, callbacks{0.005},
       step_lock{lockstep_period};

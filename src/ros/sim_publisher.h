@@ -33,6 +33,7 @@ class SimPublisher {
 
   // Every publisher, for a check that their subscribers are connected.
   std::vector<const ros::Publisher*> publishers() const;
+  const ros::Publisher& jointStates() const { return joints_; }
 
  private:
   ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_,
