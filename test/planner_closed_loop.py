@@ -19,11 +19,11 @@ class ClosedLoop(unittest.TestCase):
         watcher = StatusWatcher()
         start = start_simulation(watcher)
         wall_begin = time.monotonic()
-        ended = watcher.wait(lambda s: s.state in ("reached", "failed"),
-                             rospy.get_param("~wall_limit", 150.0))
-        status = watcher.latest
-        self.assertTrue(ended, "neither reached nor failed; last state %s (%s)"
-                        % (status.state, status.reason))
+        status = watcher.wait(lambda s: s.state in ("reached", "failed"),
+                              rospy.get_param("~wall_limit", 150.0))
+        last = watcher.latest
+        self.assertIsNotNone(status, "neither reached nor failed; last state %s (%s)"
+                             % (last.state, last.reason))
         self.assertEqual(status.state, "reached", status.reason)
         time.sleep(0.2)  # contact events of the last moments
         self.assertEqual([c.obstacle for c in collisions], [])

@@ -1,5 +1,6 @@
 """Shared by the Python rostests: start a paused lockstep simulation once planner_node is up, and
 wait for planner states."""
+import threading
 import time
 
 import rospy
@@ -9,23 +10,35 @@ from rrt_replanner.msg import PlanningStatus
 
 
 class StatusWatcher:
-    """The latest /planner/status, and a wait for a condition on it."""
+    """Every /planner/status, the latest, and a wait for the first that meets a condition."""
 
     def __init__(self):
         self.latest = None
+        self._history = []
+        self._lock = threading.Lock()
         rospy.Subscriber("/planner/status", PlanningStatus, self._on_status, queue_size=100)
 
     def _on_status(self, msg):
-        self.latest = msg
+        with self._lock:
+            self._history.append(msg)
+            self.latest = msg
 
     def wait(self, condition, wall_seconds):
-        """True once condition(status) holds, False after wall_seconds."""
+        """The first status, from the latest one at the call on, for which condition(status)
+        holds (the planner goes on publishing: at ten times real time a status noticed 10 ms of
+        wall time late is 0.1 s of sim time late); None after wall_seconds."""
         deadline = time.monotonic() + wall_seconds
+        with self._lock:
+            index = max(0, len(self._history) - 1)
         while time.monotonic() < deadline and not rospy.is_shutdown():
-            if self.latest is not None and condition(self.latest):
-                return True
+            with self._lock:
+                pending = self._history[index:]
+            for status in pending:
+                if condition(status):
+                    return status
+            index += len(pending)
             time.sleep(0.01)
-        return False
+        return None
 
 
 def paused_clock(wall_seconds):
