@@ -84,11 +84,18 @@ void LockstepServer::awaitCommand(const ros::Time& stamp, const ros::Time& last_
   };
   while (answered_ != stamp && ros::ok()) {
     if (waited() > timeout_) {
-      ROS_WARN_THROTTLE(10.0,
-                        "sim_node: lockstep: no answer to t = %.3f s within %.1f s: stepping on",
-                        stamp.toSec(), timeout_);
-      ++timeouts_;
-      break;
+      // A controller still connected is slow (a loaded machine, a long plan): stepping on without
+      // its answer would make the run another one. One that has gone is not waited for.
+      if (command_.getNumPublishers() == 0) {
+        ROS_WARN_THROTTLE(10.0,
+                          "sim_node: lockstep: nothing publishes %s for %.1f s: stepping on at "
+                          "t = %.3f s",
+                          command_.getTopic().c_str(), timeout_, stamp.toSec());
+        ++timeouts_;
+        break;
+      }
+      ROS_WARN_THROTTLE(5.0, "sim_node: lockstep: waiting %.0f s for the answer to t = %.3f s",
+                        waited(), stamp.toSec());
     }
     // Wakes as soon as the command arrives.
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));

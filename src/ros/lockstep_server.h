@@ -24,7 +24,8 @@ namespace rrt_replanner {
 
 class LockstepServer {
  public:
-  // `timeout`: wall seconds to wait for an answer before stepping on with the last command.
+  // `timeout`: wall seconds after which a period steps on with the last command when nothing
+  // publishes lockstep/cmd_vel any more; a connected controller is waited for as long as it takes.
   LockstepServer(ros::NodeHandle& nh, Simulation& sim, double timeout);
 
   // Waits for the controller's "ready", sent from now on (for ever: a lockstep run without its
@@ -42,7 +43,8 @@ class LockstepServer {
   // set order. Without a subscriber (a set-up that sends the mount otherwise) the clock starts
   // after the timeout.
   void awaitStatePublisher(const ros::Publisher& joint_states);
-  // Announces the period at `stamp` and waits until its command has come (or the timeout).
+  // Announces the period at `stamp` and waits until its command has come (or the controller has
+  // gone for the timeout).
   void awaitCommand(const ros::Time& stamp, const ros::Time& last_scan);
 
   long periods() const { return periods_; }

@@ -8,7 +8,8 @@
 // truth), joint_state_rate (10 Hz: the wheels, for robot_state_publisher, which asks the master
 // for a parameter on every message: at 50 Hz and 12 times real time that was a quarter of a core),
 // obstacle_rate (10 Hz), paused (false), lockstep (false), lockstep_period (0.05 s),
-// lockstep_timeout (1.0 s of wall time).
+// lockstep_timeout (1.0 s of wall time: a period steps on without its answer only once nothing
+// has published lockstep/cmd_vel for that long).
 // Commands: cmd_vel (geometry_msgs/Twist), or in lockstep lockstep/cmd_vel
 // (geometry_msgs/TwistStamped, the handshake of lockstep_server.h at every lockstep_period).
 // ROS time is sim time plus kClockStart: /clock is never 0 (a zero time means "no time yet" to
