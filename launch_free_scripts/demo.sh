@@ -34,7 +34,7 @@ while [ $# -gt 0 ]; do
     --rviz) RVIZ=1; shift ;;
     --no-lockstep) LOCKSTEP=false; shift ;;
     --bag) BAG="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "demo.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done

@@ -17,7 +17,7 @@ while [ $# -gt 0 ]; do
     --seed) ARGS+=("_seed:=$2"); shift 2 ;;
     --world-goal) ARGS+=("_use_world_goal:=true"); shift ;;
     _*:=*) ARGS+=("$1"); shift ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "planner.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done

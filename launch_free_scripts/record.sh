@@ -9,7 +9,7 @@
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 case "${1:-}" in
-  ""|-h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+  ""|-h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
 esac
 BAG="$(realpath -m "$1")"
 # shellcheck source=ros_lib.sh

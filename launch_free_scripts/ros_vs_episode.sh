@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     --algorithms) ALGORITHMS="$2"; shift 2 ;;
     --beside) BESIDE=1; shift ;;
     --out) OUT="$(realpath -m "$2")"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "ros_vs_episode.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done

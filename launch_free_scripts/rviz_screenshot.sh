@@ -7,7 +7,7 @@
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 case "${1:-}" in
-  ""|-h|--help) sed -n '2,6p' "$0"; exit 0 ;;
+  ""|-h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
 esac
 OUT="$(realpath -m "$1")"
 shift

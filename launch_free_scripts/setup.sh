@@ -27,7 +27,7 @@ for arg in "$@"; do
   case "$arg" in
     --check) CHECK=1 ;;
     -D*=*) CMAKE_ARGS+=("$arg") ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$arg' (try --help)" >&2; exit 2 ;;
   esac
 done

@@ -28,7 +28,7 @@ while [ $# -gt 0 ]; do
     --world) WORLD="$(realpath "$2")"; shift 2 ;;
     --seed) SEED="$2"; shift 2 ;;
     --algorithm) ALGORITHM="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "soak.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
 done

@@ -15,7 +15,7 @@ SANITIZE=0
 case "${1:-}" in
   "") ;;
   --sanitize) SANITIZE=1 ;;
-  -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
   *) echo "test.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
 esac
 
