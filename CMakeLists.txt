@@ -254,6 +254,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target(pyunit requirements_table pyunit-requirements_table.xml
     COMMAND "${PYTHON_EXECUTABLE} ${requirements_test} --gtest_output=xml:${requirements_xml}")
 
+  # Python unit test, no master: the zero-latency episodes of test/golden_episodes.jsonl.
+  set(golden_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-golden_episodes.xml)
+  catkin_run_tests_target(pyunit golden_episodes pyunit-golden_episodes.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/golden_episodes.py --experiment $<TARGET_FILE:experiment> --gtest_output=xml:${golden_xml}"
+    DEPENDENCIES experiment)
+
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
