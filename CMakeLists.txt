@@ -76,15 +76,16 @@ add_library(rrt_replanner_collision
 target_compile_options(rrt_replanner_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
 
-# --- planning/: the RRT family, the optimum reference, replanning --------------------------------------------
+# --- planning/: the RRT family and the optimum reference; perception/: the obstacle tracker;
+# control/: the path follower; the replanner that runs them each control cycle -----------------
 add_library(rrt_replanner_planning
+  src/control/path_follower.cpp
+  src/perception/obstacle_tracker.cpp
   src/planning/dynamic_rrt.cpp
   src/planning/modified_rrt_star.cpp
   src/planning/nearest_neighbors.cpp
-  src/planning/obstacle_tracker.cpp
   src/planning/optimum.cpp
   src/planning/path_check.cpp
-  src/planning/path_follower.cpp
   src/planning/planner.cpp
   src/planning/replanner.cpp
   src/planning/replanning_planner.cpp
@@ -239,13 +240,19 @@ if(CATKIN_ENABLE_TESTING)
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()
 
-  catkin_add_gtest(test_perception test/test_obstacle_tracker.cpp test/test_path_follower.cpp
-    test/test_replanner.cpp)
-  target_compile_options(test_perception PRIVATE ${RRT_REPLANNER_WARNINGS})
-  target_compile_definitions(test_perception PRIVATE
-    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_perception rrt_replanner_planning rrt_replanner_sim
-    rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+  # One target per layer above the checker: perception (the tracker), control (the follower),
+  # navigation (the replanner that runs planning, perception and control each cycle).
+  set(layer_tests_perception test/test_obstacle_tracker.cpp)
+  set(layer_tests_control test/test_path_follower.cpp)
+  set(layer_tests_navigation test/test_replanner.cpp)
+  foreach(layer perception control navigation)
+    catkin_add_gtest(test_${layer} ${layer_tests_${layer}})
+    target_compile_options(test_${layer} PRIVATE ${RRT_REPLANNER_WARNINGS})
+    target_compile_definitions(test_${layer} PRIVATE
+      RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(test_${layer} rrt_replanner_planning rrt_replanner_sim
+      rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+  endforeach()
 
   # Python unit test, no master: requirements.list names a package for every import, include,
   # program and node of the sources.

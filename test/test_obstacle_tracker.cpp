@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "../src/experiment/scan_from_sim.h"
-#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/perception/obstacle_tracker.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "rrt_replanner/planning/path_follower.h"
+#include "rrt_replanner/control/path_follower.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 

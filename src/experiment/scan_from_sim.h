@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/perception/obstacle_tracker.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/input_resolution.h"
 

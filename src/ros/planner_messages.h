@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/perception/obstacle_tracker.h"
 #include "rrt_replanner/planning/tree.h"
 #include "rrt_replanner/world/pose2.h"
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "rrt_replanner/collision/motion_checker.h"
-#include "rrt_replanner/planning/obstacle_tracker.h"
-#include "rrt_replanner/planning/path_follower.h"
+#include "rrt_replanner/perception/obstacle_tracker.h"
+#include "rrt_replanner/control/path_follower.h"
 #include "rrt_replanner/planning/planner.h"
 #include "rrt_replanner/planning/replanning_planner.h"
 #include "rrt_replanner/world/world.h"

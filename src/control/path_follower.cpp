@@ -1,4 +1,4 @@
-#include "rrt_replanner/planning/path_follower.h"
+#include "rrt_replanner/control/path_follower.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "rrt_replanner/planning/obstacle_tracker.h"
+#include "rrt_replanner/perception/obstacle_tracker.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
