@@ -41,9 +41,9 @@ struct Obstacle {
 // Walls, blocks and moving obstacles of a world.
 std::vector<Obstacle> obstaclesOf(const World& world, bool with_moving);
 
-// The edge as DESIGN.md defines it, computed independently: rotate (shortest way) to the
-// direction of travel, translate, rotate to `to.yaw`; durations proportional to angle / 1.0 rad/s
-// and distance / 0.5 m/s by default, stretched to [t0, t1] when t1 >= 0.
+// The edge as doc/design.md defines it ("Planning problem"), computed independently: rotate
+// (shortest way) to the direction of travel, translate, rotate to `to.yaw`; durations proportional
+// to angle / 1.0 rad/s and distance / 0.5 m/s by default, stretched to [t0, t1] when t1 >= 0.
 struct Edge {
   Pose2 from;
   Pose2 to;

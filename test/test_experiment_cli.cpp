@@ -1,5 +1,5 @@
 // The `experiment` executable's contract: JSON on stdout, one-line errors and exit status 2 on bad
-// input (DESIGN.md).
+// input (doc/design.md, "The experiment command line").
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>

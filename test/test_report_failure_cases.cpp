@@ -1,6 +1,7 @@
 // The cases where the report's collision check (two Bullet rayTests from the front wheels) gave
-// wrong answers (FACTS.md, "Bullet rayTest"), each named as such. Every case is also confirmed by
-// the independent oracle, so the test shows the situation is real, not only that we flag it.
+// wrong answers (doc/design.md, "The report's failure cases"), each named as such. Every case is
+// also confirmed by the independent oracle, so the test shows the situation is real, not only that
+// we flag it.
 #include <gtest/gtest.h>
 
 #include "oracle.h"

@@ -1,4 +1,5 @@
-// The world loader: round trips of the shipped worlds, and one test per bad input (DESIGN.md):
+// The world loader: round trips of the shipped worlds, and one test per bad input
+// (doc/design.md, "World file"):
 // each error names the file, the line and the field.
 #include <gtest/gtest.h>
 

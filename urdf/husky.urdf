@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!--
   Clearpath Husky A200, written for rrt_replanner from the platform's public description
-  (../shared/FACTS.md): chassis box, four wheels on continuous joints, a 2D laser on top.
+  (doc/design.md, "The Husky URDF"): chassis box, four wheels on continuous joints, a 2D laser
+  in the front bumper.
   Primitive collision shapes only: the planning footprint is computed from them
   (rrt_replanner::footprintFromUrdf) and the ODE simulator builds its geoms from them.
 

@@ -1,5 +1,5 @@
-// The verbs of `experiment` (DESIGN.md, "experiment command line"). Each prints JSON lines on
-// stdout and returns the process exit status; bad input throws (main prints one line).
+// The verbs of `experiment` (doc/design.md, "The experiment command line"). Each prints JSON lines
+// on stdout and returns the process exit status; bad input throws (main prints one line).
 #pragma once
 
 #include <string>

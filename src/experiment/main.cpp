@@ -1,5 +1,5 @@
 // experiment: the package's cores without a ROS master, for reproducible checks, tables and
-// benchmarks. Contract: DESIGN.md, "experiment command line".
+// benchmarks. Contract: doc/design.md, "The experiment command line".
 #include <iostream>
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
-// Glue between the two cores that do not include each other (DESIGN.md, "Layers"): a scan of the
-// simulator as the perception core takes it, with the laser's pose in the map frame. Its numbers
-// are those a sensor_msgs/LaserScan carries (float32 angles and limits), so that an episode sees
-// what planner_node sees over ROS (input_resolution.h).
+// Glue between the two cores that do not include each other (doc/design.md, "Layers"): a scan of
+// the simulator as the perception core takes it, with the laser's pose in the map frame. Its
+// numbers are those a sensor_msgs/LaserScan carries (float32 angles and limits), so that an episode
+// sees what planner_node sees over ROS (input_resolution.h).
 #pragma once
 
 #include <cmath>

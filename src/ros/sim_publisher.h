@@ -1,5 +1,5 @@
-// Translates the simulation core's state into standard ROS messages (DESIGN.md, "ROS
-// interface"): /clock, /odom and odom -> base_link from wheel odometry, map -> odom so that
+// Translates the simulation core's state into standard ROS messages (doc/design.md,
+// "ROS interface"): /clock, /odom and odom -> base_link from wheel odometry, map -> odom so that
 // map -> base_link is exact, /ground_truth/odom, /joint_states, /scan, /world/markers,
 // /obstacles/ground_truth, /ground_truth/clearance, /collisions. No decisions here: the core makes
 // them.

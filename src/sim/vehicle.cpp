@@ -84,7 +84,7 @@ Vehicle::Vehicle(dWorldID world, dSpaceID space, const VehicleModel& model, cons
       addShape(space, wheels_[k], shape,
                Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())), wheel_tag);
       // Attached as (wheel, chassis): the hinge rate is the wheel's relative to the chassis,
-      // positive about the URDF axis (FACTS.md).
+      // positive about the URDF axis (doc/design.md, "Simulator").
       hinges_[k] = dJointCreateHinge(world, nullptr);
       dJointAttach(hinges_[k], wheels_[k], chassis_);
     }

@@ -1,7 +1,7 @@
 // Exact planar geometry for the narrowphase: rectangles, convex hulls of their corners, and a
 // separating-axis test. The swept area of a rectangle that translates is exactly the convex hull
-// of the rectangle at both ends (FACTS.md), so one separating-axis test of that hull is an exact
-// continuous check of a translation.
+// of the rectangle at both ends (doc/design.md, "The motion checker: why the swept check cannot
+// miss"), so one separating-axis test of that hull is an exact continuous check of a translation.
 #pragma once
 
 #include <array>

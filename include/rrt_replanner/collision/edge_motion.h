@@ -1,4 +1,4 @@
-// How the robot moves along an edge (DESIGN.md, "Planning problem"): rotate in place from the
+// How the robot moves along an edge (doc/design.md, "Planning problem"): rotate in place from the
 // parent's yaw to the edge's direction, drive straight at that heading, and rotate to the child's
 // yaw if it differs. Each phase is linear in time in (x, y, yaw), which is what makes the swept
 // checks exact (translation) or tightly bounded (rotation).

@@ -1,7 +1,8 @@
 // The narrowphase through FCL: the swept hull as a convex prism against the obstacle as a box,
-// with FCL's own GJK (GST_INDEP; FACTS.md: GST_LIBCCD misses touching contacts). Same answer as
-// polygonOverlapsRect (a test checks they agree), about 20 times slower because FCL builds
-// its convex's adjacency on every construction; selectable with Narrowphase::kFclGjk.
+// with FCL's own GJK (GST_INDEP: GST_LIBCCD misses touching contacts; doc/design.md, "FCL: where it
+// is used and where it is not"). Same answer as polygonOverlapsRect (a test checks they agree),
+// about 20 times slower because FCL builds its convex's adjacency on every construction; selectable
+// with Narrowphase::kFclGjk.
 #pragma once
 
 #include "rrt_replanner/collision/convex_2d.h"

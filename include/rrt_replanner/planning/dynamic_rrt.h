@@ -1,8 +1,8 @@
 // Dynamic RRT: D. Ferguson, N. Kalra and A. Stentz, "Replanning with RRTs", ICRA 2006 (the
 // report's Algorithms 5-8). The tree is rooted at the goal and grown towards the robot, which
 // drives up it towards the root. On every replan the edges that the latest predictions make
-// collide are invalidated, every node below an invalid one is trimmed with it (FACTS.md: the
-// report's trimRRT marked only direct children), and the tree regrows until it reaches the robot
+// collide are invalidated, every node below an invalid one is trimmed with it (the report's
+// trimRRT marked only direct children), and the tree regrows until it reaches the robot
 // again, its samples biased towards the robot and the old path's waypoints (the waypoint cache of
 // Bruce & Veloso's ERRT, 2002).
 //

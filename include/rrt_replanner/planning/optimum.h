@@ -1,6 +1,6 @@
-// The optimum reference of DESIGN.md: the shortest path of a disk robot among the blocks inflated
-// by the disk's radius, inside the arena shrunk by it, by a visibility graph over polygons that
-// approximate the rounded inflated blocks, and Dijkstra.
+// The optimum reference (doc/design.md): the shortest path of a disk robot among the blocks
+// inflated by the disk's radius, inside the arena shrunk by it, by a visibility graph over polygons
+// that approximate the rounded inflated blocks, and Dijkstra.
 //
 // The two radii bracket the best path of the rectangular robot:
 // - half the footprint's width: a lower bound on any valid path (the rectangle contains that

@@ -31,14 +31,14 @@ enum class PlannerStatus {
 
 const char* toString(PlannerStatus status);
 
-// Start pose and goal position; the final yaw is free (DESIGN.md, "Planning problem").
+// Start pose and goal position; the final yaw is free (doc/design.md, "Planning problem").
 struct PlanningProblem {
   Pose2 start;
   Point2 goal;
   double start_time{0.0};  // s: when the robot is at the start (edges meet moving obstacles then)
 };
 
-// The report's values as defaults (DESIGN.md, "Planning problem").
+// The report's values as defaults (doc/design.md, "Planning problem").
 struct PlannerParams {
   double step_length{1.0};     // m: longest edge grown towards a sample
   double search_radius{5.0};   // m: neighbourhood of chooseParent and rewire (RRT*)

@@ -3,7 +3,7 @@
 // the search radius that gives it the lowest cost through a free edge (chooseParent), then every
 // neighbour that would be cheaper through the new node is moved under it (rewire), with the
 // correct test cost(new) + dist(new, n) < cost(n) (the report's pseudo-code compared a node's cost
-// with itself plus a distance, always true; FACTS.md). A rewired node's heading changes, so the
+// with itself plus a distance, always true). A rewired node's heading changes, so the
 // turns at it towards its children are checked again before the move.
 //
 // With PlannerParams::informed, once a solution exists samples come from its informed ellipse

@@ -13,7 +13,7 @@
 // each contact slides turns it into the cone for sliding contacts; then a turn in place settles
 // where the friction torques balance, and the 1.875 multiplier gives the commanded rate within
 // 1-6 % at 240 and 1000 Hz, as an analysis with point contacts predicts (4 %). Softness
-// (CFM 1e-5, ERP 0.5) keeps QuickStep well conditioned with strong motors (FACTS.md).
+// (CFM 1e-5, ERP 0.5) keeps QuickStep well conditioned with strong motors.
 #pragma once
 
 #include <deque>

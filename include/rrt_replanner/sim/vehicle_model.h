@@ -1,6 +1,6 @@
 // A skid-steer vehicle as the simulator builds it, read from its URDF: the chassis (base_link and
 // every link rigidly attached, lumped into one body) and the four wheels on their continuous
-// joints. Husky joint names (FACTS.md).
+// joints, found by the Husky's joint names (doc/design.md, "The Husky URDF").
 #pragma once
 
 #include <Eigen/Geometry>

@@ -1,5 +1,5 @@
 // The planning footprint: the rectangle that bounds a robot's collision geometry projected on the
-// ground, in its base_link frame (DESIGN.md, "Planning problem").
+// ground, in its base_link frame (doc/design.md, "Planning problem").
 #pragma once
 
 namespace rrt_replanner {

@@ -1,5 +1,5 @@
 // The exact motion of a world file's moving obstacle: constant speed along a polyline, heading
-// along the direction of travel (DESIGN.md, "World file").
+// along the direction of travel (doc/design.md, "World file").
 //
 // - loop: the polyline is closed (last point back to the first) and driven round and round.
 // - patrol: driven to the last point and back, and again; on the way back the obstacle drives

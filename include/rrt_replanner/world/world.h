@@ -1,4 +1,4 @@
-// The world a robot plans and drives in, as read from a world file (DESIGN.md, "World file"):
+// The world a robot plans and drives in, as read from a world file (doc/design.md, "World file"):
 // a walled arena centred on the origin, static blocks, the robot, and moving obstacles with an
 // exact pose(t).
 #pragma once
