@@ -45,8 +45,7 @@ class DemoScript(unittest.TestCase):
         summary = json.loads(out.strip().splitlines()[-1])
         self.assertTrue(summary["reached_goal"], err[-2000:])
         # The exit status is the summary's verdict. Whether the planner avoids every contact is
-        # the closed-loop tests' business (planner_closed_loop_*.test, report.yaml); Dynamic RRT
-        # touches the crossing Husky in a few episodes of 20 on this world (README).
+        # the closed-loop tests' business (planner_closed_loop_*.test, report.yaml).
         success = summary["reached_goal"] and summary["collisions"] == 0
         self.assertEqual(proc.returncode, 0 if success else 1, err[-2000:])
         self.assertEqual(summary["algorithm"], "drrt")

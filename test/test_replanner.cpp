@@ -94,7 +94,7 @@ TEST(Replanner, DoesNotSlowDownInALaneAheadOfAHusky) {
 TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
   // One iteration per plan never reaches the far goal, so the robot would stand still; a Husky
   // drives straight at it. It must get out of the way. (Head-on at 0.6 m/s the 3 s trigger comes
-  // too late for a robot that turns before it drives: a known limit, see the README.)
+  // too late for a robot that turns before it drives: a known limit.)
   const std::string text =
       "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
       "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"

@@ -45,14 +45,14 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   settings.replanner.checker.margin = arguments.number("margin", settings.replanner.checker.margin);
   settings.replanner.horizon = arguments.number("horizon", settings.replanner.horizon);
   settings.max_sim_time = arguments.number("max-sim-time", settings.max_sim_time);
-  // The knobs the README's trials turn (defaults are the core's).
+  // The knobs the trials of doc/benchmarks.md turn (defaults are the core's).
   ReplannerParams& r = settings.replanner;
   r.follower.max_linear = arguments.number("max-linear", r.follower.max_linear);
   r.tracker.accel_noise = arguments.number("accel-noise", r.tracker.accel_noise);
   r.tracker.manoeuvre_time = arguments.number("manoeuvre-time", r.tracker.manoeuvre_time);
   r.tracker.reversal_time = arguments.number("reversal-time", r.tracker.reversal_time);
   r.slow_distance = arguments.number("slow-distance", r.slow_distance);
-  // What each safety piece buys, measured by turning it off (README).
+  // What each safety piece buys, measured by turning it off (doc/benchmarks.md).
   if (arguments.flag("no-shortcut")) r.shortcut = false;
   if (arguments.flag("no-back-off")) r.back_off_steps = 0;
   if (arguments.flag("pursuit-only")) r.rollout_time = 0.0;

@@ -52,7 +52,7 @@ struct PlannerParams {
   bool shrinking_radius{false};
   // 1.1 is OMPL's default. Measured with informed_rrt_star at 5000 iterations, 20 seeds, on
   // report_static.yaml: 1.2 gives 0.4 % over the achievable optimum, 1.5 about the same cost at
-  // 1.2 times the time, 2.0 0.0 % at 1.6 times the time (README, "Table 1").
+  // 1.2 times the time, 2.0 0.0 % at 1.6 times the time.
   double rewire_factor{1.2};
 
   // Throws std::invalid_argument naming the first bad parameter.
