@@ -72,6 +72,9 @@ class ObstacleTracker {
 
  private:
   bool isStatic(const Point2& p) const;
+  // Fills dynamic_points_ with the scan's points the static world does not explain (map frame,
+  // in scan order); returns the ray of each.
+  std::vector<size_t> findDynamicPoints(const LaserScanData& scan);
 
   std::vector<OrientedBox> static_boxes_;
   TrackerParams params_;
