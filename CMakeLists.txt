@@ -145,6 +145,7 @@ add_executable(experiment
   src/experiment/picture.cpp
   src/experiment/plan_command.cpp
   src/experiment/replay_command.cpp
+  src/experiment/replay_recording.cpp
   src/experiment/static_planning.cpp
   src/experiment/statistics.cpp
   src/experiment/sim_bench_command.cpp

@@ -1,55 +1,26 @@
 // experiment replay: planner_node run again on a recording of it, without a master. The bag's
 // inputs go to the RosReplanner that planner_node builds (same settings, same translation,
-// ros/ros_replanner.h), and every control cycle's command is set beside the lockstep/cmd_vel the
-// planner answered that period with.
+// ros/ros_replanner.h) in the order replay_recording.h explains, and every control cycle's
+// command is set beside the lockstep/cmd_vel the planner answered that period with.
 //
 // The settings come from the bag's /planner/config (planner_node publishes it once, latched), each
 // flag overriding its field; a bag without one replays with planner_node's defaults and the flags.
-//
-// Order. A recorder stamps each message with its own clock when its callback runs (under
-// /use_sim_time the /clock it last heard, which lags, and in batches: every message of 0.1 s of
-// sim time can carry one time), so the bag's order interleaves lockstep periods. The planner's own
-// order is the one the lockstep handshake imposes: everything sim_node publishes for a period
-// reaches it before that period's cycle, nothing of the next one does. So the inputs are fed in
-// the order of their stamps (the sim time sim_node published them at), at equal stamps /clock
-// first, the period last, and otherwise in the bag's order; /tf_static first; a goal at the time
-// the recorder received it. In lockstep the replay is then the run, cycle for cycle. Without
-// lockstep the cycles ran on whatever had arrived by each tick of /clock, which no recording
-// keeps: the replay runs each tick on every input stamped before it.
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
-#include <rosgraph_msgs/Clock.h>
-#include <rrt_replanner/PlanningStatus.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
-#include <optional>
 #include <set>
-#include <variant>
 
 #include "../ros/planner_settings.h"
 #include "../ros/ros_replanner.h"
 #include "arguments.h"
 #include "commands.h"
 #include "json_writer.h"
+#include "replay_recording.h"
 #include "rrt_replanner/world/world_loader.h"
 
 namespace rrt_replanner::experiment {
 namespace {
-
-constexpr char kTf[] = "/tf";
-constexpr char kTfStatic[] = "/tf_static";
-constexpr char kOdom[] = "/odom";
-constexpr char kScan[] = "/scan";
-constexpr char kGoal[] = "/move_base_simple/goal";
-constexpr char kClock[] = "/clock";
-constexpr char kPeriod[] = "/lockstep/period";
-constexpr char kCommand[] = "/lockstep/cmd_vel";
-constexpr char kConfig[] = "/planner/config";
-constexpr char kStatus[] = "/planner/status";
 
 // A replayed command differs from the recorded one beyond this, relative to the larger of 1 and
 // the recorded value: the same inputs give the same bits, so any difference is a different run.
@@ -57,19 +28,6 @@ constexpr double kTolerance = 1e-9;
 
 const std::set<std::string> kFlags{"compare", "world-goal"};
 const std::set<std::string> kOptions{"world", "algorithm", "iterations", "seed", "control-rate"};
-
-using Message =
-    std::variant<tf2_msgs::TFMessage::ConstPtr, nav_msgs::Odometry::ConstPtr,
-                 sensor_msgs::LaserScan::ConstPtr, geometry_msgs::PoseStamped::ConstPtr,
-                 rosgraph_msgs::Clock::ConstPtr, rrt_replanner::LockstepPeriod::ConstPtr>;
-
-// One message planner_node would have taken, with where it goes in the replay's order.
-struct Input {
-  ros::Time key;  // the stamp it was published with (see the top of this file)
-  int rank;       // at equal keys: /tf_static, /clock, the rest, the period
-  bool is_static;
-  Message message;
-};
 
 // An exact stamp: seconds with all nine decimals, a JSON number.
 std::string stampJson(const ros::Time& stamp) {
@@ -99,124 +57,9 @@ std::string takeBag(std::vector<std::string>& args) {
   return positional.front();
 }
 
-template <class T>
-std::pair<std::string, std::string> typeOf() {
-  return {ros::message_traits::DataType<T>::value(), ros::message_traits::MD5Sum<T>::value()};
-}
-
-// What a topic the replay reads must carry, so that a bag of something else is named, not
-// misread. (The recorded /planner/status, only reported, is skipped when it is of another version.)
-void requireType(const rosbag::ConnectionInfo& connection, const std::string& bag) {
-  static const std::map<std::string, std::pair<std::string, std::string>> kTypes{
-      {kTf, typeOf<tf2_msgs::TFMessage>()},
-      {kTfStatic, typeOf<tf2_msgs::TFMessage>()},
-      {kOdom, typeOf<nav_msgs::Odometry>()},
-      {kScan, typeOf<sensor_msgs::LaserScan>()},
-      {kGoal, typeOf<geometry_msgs::PoseStamped>()},
-      {kClock, typeOf<rosgraph_msgs::Clock>()},
-      {kPeriod, typeOf<rrt_replanner::LockstepPeriod>()},
-      {kCommand, typeOf<geometry_msgs::TwistStamped>()},
-      {kConfig, typeOf<rrt_replanner::PlannerConfig>()},
-  };
-  const auto it = kTypes.find(connection.topic);
-  if (it == kTypes.end()) return;
-  if (connection.datatype != it->second.first || connection.md5sum != it->second.second) {
-    throw UsageError("replay: " + bag + ": " + connection.topic + " carries " +
-                     connection.datatype + " [" + connection.md5sum + "], not " + it->second.first +
-                     " [" + it->second.second + "]");
-  }
-}
-
-// The last stamp of a tf message (sim_node's and robot_state_publisher's carry one each).
-ros::Time tfStamp(const tf2_msgs::TFMessage& msg, const ros::Time& fallback) {
-  ros::Time latest;
-  for (const geometry_msgs::TransformStamped& t : msg.transforms) {
-    latest = std::max(latest, t.header.stamp);
-  }
-  return latest.isZero() ? fallback : latest;
-}
-
-struct Recording {
-  std::optional<rrt_replanner::PlannerConfig> config;
-  long configs{0};
-  std::vector<Input> inputs;  // in the bag's order, for either mode (filtered when fed)
-  std::vector<size_t> order;  // of inputs, in the replay's
-  std::map<ros::Time, geometry_msgs::TwistStamped> commands;  // lockstep/cmd_vel by stamp
-  std::map<std::string, long> counts;                         // messages per topic
-  std::optional<rrt_replanner::PlanningStatus> last_status;
-};
-
-Recording readBag(const std::string& path) {
-  rosbag::Bag bag;
-  Recording r;
-  try {
-    bag.open(path, rosbag::bagmode::Read);
-    const std::vector<std::string> topics{kTf,    kTfStatic, kOdom,    kScan,   kGoal,
-                                          kClock, kPeriod,   kCommand, kConfig, kStatus};
-    rosbag::View view(bag, rosbag::TopicQuery(topics));
-    for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
-      requireType(*connection, path);
-    }
-    for (const rosbag::MessageInstance& m : view) {
-      const std::string& topic = m.getTopic();
-      ++r.counts[topic];
-      Input input{m.getTime(), 2, false, {}};
-      if (topic == kTf || topic == kTfStatic) {
-        const auto msg = m.instantiate<tf2_msgs::TFMessage>();
-        input.is_static = topic == kTfStatic;
-        input.key = input.is_static ? ros::Time() : tfStamp(*msg, m.getTime());
-        input.rank = input.is_static ? 0 : 2;
-        input.message = tf2_msgs::TFMessage::ConstPtr(msg);
-      } else if (topic == kOdom) {
-        const auto msg = m.instantiate<nav_msgs::Odometry>();
-        input.key = msg->header.stamp;
-        input.message = nav_msgs::Odometry::ConstPtr(msg);
-      } else if (topic == kScan) {
-        const auto msg = m.instantiate<sensor_msgs::LaserScan>();
-        input.key = msg->header.stamp;
-        input.message = sensor_msgs::LaserScan::ConstPtr(msg);
-      } else if (topic == kGoal) {
-        // Sent by someone outside the loop: taken when the recorder got it.
-        input.message =
-            geometry_msgs::PoseStamped::ConstPtr(m.instantiate<geometry_msgs::PoseStamped>());
-      } else if (topic == kClock) {
-        const auto msg = m.instantiate<rosgraph_msgs::Clock>();
-        input.key = msg->clock;
-        input.rank = 1;
-        input.message = rosgraph_msgs::Clock::ConstPtr(msg);
-      } else if (topic == kPeriod) {
-        const auto msg = m.instantiate<rrt_replanner::LockstepPeriod>();
-        input.key = msg->header.stamp;
-        input.rank = 3;
-        input.message = rrt_replanner::LockstepPeriod::ConstPtr(msg);
-      } else {
-        if (topic == kCommand) {
-          const auto msg = m.instantiate<geometry_msgs::TwistStamped>();
-          if (!msg->header.stamp.isZero()) r.commands.emplace(msg->header.stamp, *msg);
-        } else if (topic == kConfig) {
-          if (r.configs++ == 0) r.config = *m.instantiate<rrt_replanner::PlannerConfig>();
-        } else if (topic == kStatus && m.isType<rrt_replanner::PlanningStatus>()) {
-          r.last_status = *m.instantiate<rrt_replanner::PlanningStatus>();
-        }
-        continue;
-      }
-      r.inputs.push_back(std::move(input));
-    }
-  } catch (const rosbag::BagException& error) {
-    throw UsageError("replay: cannot read bag '" + path + "': " + error.what());
-  }
-  r.order.resize(r.inputs.size());
-  for (size_t i = 0; i < r.order.size(); ++i) r.order[i] = i;
-  std::stable_sort(r.order.begin(), r.order.end(), [&r](const size_t a, const size_t b) {
-    const Input& x = r.inputs[a];
-    const Input& y = r.inputs[b];
-    return x.key != y.key ? x.key < y.key : x.rank < y.rank;
-  });
-  return r;
-}
-
-// The settings of the recorded run, each flag overriding its field.
-PlannerSettings replaySettings(const Recording& r, const Arguments& arguments, std::string& from) {
+// The settings the bag's /planner/config gives, or planner_node's defaults (`from` says which).
+PlannerSettings recordedSettings(const Recording& r, const Arguments& arguments,
+                                 std::string& from) {
   PlannerSettings s;
   if (r.config) {
     try {
@@ -239,21 +82,31 @@ PlannerSettings replaySettings(const Recording& r, const Arguments& arguments, s
                        "planner's other settings");
     }
   }
+  return s;
+}
+
+// A whole number of at least `minimum`; `rule` ends the error message.
+double wholeNumber(const Arguments& arguments, const std::string& name, const double minimum,
+                   const std::string& rule) {
+  const double value = arguments.number(name);
+  if (!(value >= minimum) || value != std::floor(value)) {
+    throw UsageError("--" + name + " must be " + rule);
+  }
+  return value;
+}
+
+// The settings of the recorded run, each flag overriding its field.
+PlannerSettings replaySettings(const Recording& r, const Arguments& arguments, std::string& from) {
+  PlannerSettings s = recordedSettings(r, arguments, from);
   if (arguments.has("world")) s.world = arguments.text("world");
   if (arguments.has("algorithm")) s.replanner.algorithm = arguments.text("algorithm");
   if (arguments.has("iterations")) {
-    const double iterations = arguments.number("iterations");
-    if (!(iterations >= 1.0) || iterations != std::floor(iterations)) {
-      throw UsageError("--iterations must be a positive whole number");
-    }
-    s.replanner.iterations = static_cast<long>(iterations);
+    s.replanner.iterations =
+        static_cast<long>(wholeNumber(arguments, "iterations", 1.0, "a positive whole number"));
   }
   if (arguments.has("seed")) {
-    const double seed = arguments.number("seed");
-    if (!(seed >= 0.0) || seed != std::floor(seed)) {
-      throw UsageError("--seed must be a non-negative whole number");
-    }
-    s.seed = static_cast<unsigned long>(seed);
+    s.seed = static_cast<unsigned long>(
+        wholeNumber(arguments, "seed", 0.0, "a non-negative whole number"));
   }
   if (arguments.has("control-rate")) {
     s.control_rate = arguments.number("control-rate");
@@ -266,6 +119,21 @@ PlannerSettings replaySettings(const Recording& r, const Arguments& arguments, s
     throw UsageError(std::string("replay: ") + error.what());
   }
   return s;
+}
+
+// What planner_node subscribes to in this mode, each needed but the goal.
+void requireInputs(const Recording& recording, const PlannerSettings& settings,
+                   const std::string& bag) {
+  std::vector<std::string> needed{kTfStatic, kTf, kOdom, kScan};
+  needed.push_back(settings.lockstep ? kPeriod : kClock);
+  std::string missing;
+  for (const std::string& topic : needed) {
+    if (recording.counts.count(topic) == 0) missing += (missing.empty() ? "" : ", ") + topic;
+  }
+  if (!missing.empty()) {
+    throw UsageError("replay: " + bag + " has no messages on " + missing + " (planner_node" +
+                     (settings.lockstep ? " in lockstep" : " without lockstep") + " needs them)");
+  }
 }
 
 // What the replay came to, compared with what was recorded.
@@ -282,13 +150,10 @@ bool differs(const double replayed, const double recorded) {
   return std::abs(replayed - recorded) > kTolerance * std::max(1.0, std::abs(recorded));
 }
 
-void onCycle(const ControlCycle& cycle, const RosReplanner& core, const Recording& recording,
-             Tally& tally) {
-  ++tally.cycles;
-  tally.last_cycle = cycle.stamp;
-  tally.replayed.insert(cycle.stamp);
+// The cycle's line: its command, and the one recorded for its stamp, if any, with the difference.
+std::string cycleJson(const ControlCycle& cycle, const RosReplanner& core,
+                      const Recording& recording, Tally& tally) {
   const geometry_msgs::TwistStamped command = toTwistMsg(cycle);
-  const Replanner& replanner = core.replanner();
   JsonObject line;
   line.add("type", "cycle")
       .addRaw("stamp", stampJson(cycle.stamp))
@@ -296,34 +161,37 @@ void onCycle(const ControlCycle& cycle, const RosReplanner& core, const Recordin
       .add("linear", command.twist.linear.x)
       .add("angular", command.twist.angular.z)
       .add("has_pose", cycle.has_pose)
-      .add("state", toString(replanner.state()));
+      .add("state", toString(core.replanner().state()));
   const auto recorded = recording.commands.find(cycle.stamp);
-  if (recorded != recording.commands.end()) {
-    const geometry_msgs::Twist& r = recorded->second.twist;
-    const double linear = command.twist.linear.x - r.linear.x;
-    const double angular = command.twist.angular.z - r.angular.z;
-    ++tally.compared;
-    tally.max_linear = std::max(tally.max_linear, std::abs(linear));
-    tally.max_angular = std::max(tally.max_angular, std::abs(angular));
-    // Every other field of the command is zero in both: planner_node sends toTwistMsg too.
-    if (differs(command.twist.linear.x, r.linear.x) ||
-        differs(command.twist.angular.z, r.angular.z) || r.linear.y != 0.0 || r.linear.z != 0.0 ||
-        r.angular.x != 0.0 || r.angular.y != 0.0) {
-      ++tally.mismatches;
-    }
-    line.add("recorded_linear", r.linear.x)
-        .add("recorded_angular", r.angular.z)
-        .add("diff_linear", linear)
-        .add("diff_angular", angular);
-  } else {
-    line.addNull("recorded_linear")
+  if (recorded == recording.commands.end()) {
+    return line.addNull("recorded_linear")
         .addNull("recorded_angular")
         .addNull("diff_linear")
-        .addNull("diff_angular");
+        .addNull("diff_angular")
+        .str();
   }
-  std::cout << line.str() << '\n';
+  const geometry_msgs::Twist& r = recorded->second.twist;
+  const double linear = command.twist.linear.x - r.linear.x;
+  const double angular = command.twist.angular.z - r.angular.z;
+  ++tally.compared;
+  tally.max_linear = std::max(tally.max_linear, std::abs(linear));
+  tally.max_angular = std::max(tally.max_angular, std::abs(angular));
+  // Every other field of the command is zero in both: planner_node sends toTwistMsg too.
+  if (differs(command.twist.linear.x, r.linear.x) ||
+      differs(command.twist.angular.z, r.angular.z) || r.linear.y != 0.0 || r.linear.z != 0.0 ||
+      r.angular.x != 0.0 || r.angular.y != 0.0) {
+    ++tally.mismatches;
+  }
+  return line.add("recorded_linear", r.linear.x)
+      .add("recorded_angular", r.angular.z)
+      .add("diff_linear", linear)
+      .add("diff_angular", angular)
+      .str();
+}
 
-  // The searches this cycle made: the first for a goal, then the replans, with the reason.
+// The searches the cycle made: the first for a goal, then the replans, with the reason.
+void printSearches(const ControlCycle& cycle, const RosReplanner& core, Tally& tally) {
+  const Replanner& replanner = core.replanner();
   const ReplannerStats& stats = replanner.stats();
   if (stats.first_plan_ms != tally.first_plan_ms && stats.first_plan_ms > 0.0) {
     std::cout << JsonObject()
@@ -354,83 +222,82 @@ void onCycle(const ControlCycle& cycle, const RosReplanner& core, const Recordin
   tally.replans = stats.replans;
 }
 
-}  // namespace
+void onCycle(const ControlCycle& cycle, const RosReplanner& core, const Recording& recording,
+             Tally& tally) {
+  ++tally.cycles;
+  tally.last_cycle = cycle.stamp;
+  tally.replayed.insert(cycle.stamp);
+  std::cout << cycleJson(cycle, core, recording, tally) << '\n';
+  printSearches(cycle, core, tally);
+}
 
-int runReplay(const std::vector<std::string>& all_args) {
-  std::vector<std::string> args = all_args;
-  const std::string bag = takeBag(args);
-  const Arguments arguments(args, kOptions, kFlags);
-  // rosconsole's throttled warnings ask ros::Time; no node, no master: wall time.
-  ros::Time::init();
+// A goal given to the replay, and whether it was taken (`error`: why not).
+void printGoal(const Input& input, const geometry_msgs::PoseStamped& goal,
+               const std::string& error) {
+  std::cout << JsonObject()
+                   .add("type", "goal")
+                   .addRaw("received", stampJson(input.key))
+                   .add("x", goal.pose.position.x)
+                   .add("y", goal.pose.position.y)
+                   .add("frame", goal.header.frame_id)
+                   .add("taken", error.empty())
+                   .add("error", error)
+                   .str()
+            << '\n';
+}
 
-  const Recording recording = readBag(bag);
-  std::string settings_from;
-  const PlannerSettings settings = replaySettings(recording, arguments, settings_from);
-  const World world = loadWorld(settings.world);
+// How many inputs went to the core, and how many of them were lockstep periods.
+struct Fed {
+  long inputs{0}, periods{0};
+};
 
-  // What planner_node subscribes to in this mode, each needed but the goal.
-  std::vector<std::string> needed{kTfStatic, kTf, kOdom, kScan};
-  needed.push_back(settings.lockstep ? kPeriod : kClock);
-  std::string missing;
-  for (const std::string& topic : needed) {
-    if (recording.counts.count(topic) == 0) missing += (missing.empty() ? "" : ", ") + topic;
-  }
-  if (!missing.empty()) {
-    throw UsageError("replay: " + bag + " has no messages on " + missing + " (planner_node" +
-                     (settings.lockstep ? " in lockstep" : " without lockstep") + " needs them)");
-  }
-
-  RosReplanner core(world, settings);
-  Tally tally;
-  core.setHandler([&](const ControlCycle& cycle) { onCycle(cycle, core, recording, tally); });
-  long fed = 0, periods = 0;
+// The inputs in the replay's order, those planner_node listens to in this mode.
+Fed feed(RosReplanner& core, const Recording& recording, const bool lockstep) {
+  Fed fed;
   for (const size_t index : recording.order) {
     const Input& input = recording.inputs[index];
-    ++fed;
-    if (const auto* tf = std::get_if<tf2_msgs::TFMessage::ConstPtr>(&input.message)) {
+    const Message& message = input.message;
+    if (const auto* tf = std::get_if<tf2_msgs::TFMessage::ConstPtr>(&message)) {
       core.onTf(**tf, input.is_static);
-    } else if (const auto* odom = std::get_if<nav_msgs::Odometry::ConstPtr>(&input.message)) {
+    } else if (const auto* odom = std::get_if<nav_msgs::Odometry::ConstPtr>(&message)) {
       core.onOdom(**odom);
-    } else if (const auto* scan = std::get_if<sensor_msgs::LaserScan::ConstPtr>(&input.message)) {
+    } else if (const auto* scan = std::get_if<sensor_msgs::LaserScan::ConstPtr>(&message)) {
       core.onScan(**scan);
-    } else if (const auto* goal =
-                   std::get_if<geometry_msgs::PoseStamped::ConstPtr>(&input.message)) {
-      const std::string error = core.onGoal(**goal);
-      std::cout << JsonObject()
-                       .add("type", "goal")
-                       .addRaw("received", stampJson(input.key))
-                       .add("x", (*goal)->pose.position.x)
-                       .add("y", (*goal)->pose.position.y)
-                       .add("frame", (*goal)->header.frame_id)
-                       .add("taken", error.empty())
-                       .add("error", error)
-                       .str()
-                << '\n';
-    } else if (const auto* clock = std::get_if<rosgraph_msgs::Clock::ConstPtr>(&input.message)) {
-      if (settings.lockstep) {
-        --fed;  // planner_node in lockstep does not listen to the clock
-        continue;
-      }
+    } else if (const auto* goal = std::get_if<geometry_msgs::PoseStamped::ConstPtr>(&message)) {
+      printGoal(input, **goal, core.onGoal(**goal));
+    } else if (const auto* clock = std::get_if<rosgraph_msgs::Clock::ConstPtr>(&message)) {
+      if (lockstep) continue;  // planner_node in lockstep does not listen to the clock
       core.onClock((*clock)->clock);
     } else if (const auto* period =
-                   std::get_if<rrt_replanner::LockstepPeriod::ConstPtr>(&input.message)) {
-      if (!settings.lockstep) {
-        --fed;  // nor, without lockstep, to the periods
-        continue;
-      }
-      ++periods;
+                   std::get_if<rrt_replanner::LockstepPeriod::ConstPtr>(&message)) {
+      if (!lockstep) continue;  // nor, without lockstep, to the periods
+      ++fed.periods;
       core.onPeriod(**period);
     }
+    ++fed.inputs;
   }
+  return fed;
+}
 
-  // Recorded commands the replay did not reproduce: before its last cycle, a period it skipped;
-  // after it, the recording's end (the recorder stops before the nodes).
-  long missing_cycles = 0, after_end = 0;
+// Recorded commands the replay did not reproduce: before its last cycle, a period it skipped;
+// after it, the recording's end (the recorder stops before the nodes).
+struct Unreproduced {
+  long missing_cycles{0}, after_end{0};
+};
+
+Unreproduced unreproduced(const Recording& recording, const Tally& tally) {
+  Unreproduced result;
   for (const auto& [stamp, command] : recording.commands) {
     if (tally.replayed.count(stamp) > 0) continue;
-    (stamp < tally.last_cycle ? missing_cycles : after_end) += 1;
+    (stamp < tally.last_cycle ? result.missing_cycles : result.after_end) += 1;
   }
-  const Replanner& replanner = core.replanner();
+  return result;
+}
+
+std::string summaryJson(const std::string& bag, const std::string& settings_from,
+                        const PlannerSettings& settings, const Fed& fed, const Tally& tally,
+                        const Recording& recording, const Unreproduced& unreproduced,
+                        const Replanner& replanner) {
   JsonObject summary;
   summary.add("type", "summary")
       .add("bag", bag)
@@ -440,14 +307,14 @@ int runReplay(const std::vector<std::string>& all_args) {
       .add("iterations", settings.replanner.iterations)
       .add("seed", static_cast<long>(settings.seed))
       .add("lockstep", settings.lockstep)
-      .add("inputs", fed)
-      .add("periods", periods)
+      .add("inputs", fed.inputs)
+      .add("periods", fed.periods)
       .add("cycles", tally.cycles)
       .add("recorded_commands", static_cast<long>(recording.commands.size()))
       .add("cycles_compared", tally.compared)
       .add("mismatches", tally.mismatches)
-      .add("missing_cycles", missing_cycles)
-      .add("recorded_after_last_cycle", after_end)
+      .add("missing_cycles", unreproduced.missing_cycles)
+      .add("recorded_after_last_cycle", unreproduced.after_end)
       .add("max_abs_diff_linear", tally.max_linear)
       .add("max_abs_diff_angular", tally.max_angular)
       .add("replans", replanner.stats().replans)
@@ -459,22 +326,50 @@ int runReplay(const std::vector<std::string>& all_args) {
   } else {
     summary.addNull("recorded_replans").addNull("recorded_state");
   }
-  std::cout << summary.str() << std::endl;
+  return summary.str();
+}
 
-  if (!arguments.flag("compare")) return 0;
+// --compare's verdict: 0 if every recorded command was reproduced, and there was one at least.
+int compareStatus(const Tally& tally, const Unreproduced& unreproduced) {
   if (tally.compared == 0) {
     std::cerr << "replay: no recorded " << kCommand << " to compare with (a lockstep run's bag "
               << "has them)" << std::endl;
     return 1;
   }
-  if (tally.mismatches > 0 || missing_cycles > 0) {
+  if (tally.mismatches > 0 || unreproduced.missing_cycles > 0) {
     std::cerr << "replay: " << tally.mismatches << " of " << tally.compared
               << " commands differ from the recorded ones (max |diff| linear " << tally.max_linear
-              << ", angular " << tally.max_angular << "), " << missing_cycles
+              << ", angular " << tally.max_angular << "), " << unreproduced.missing_cycles
               << " recorded periods not replayed" << std::endl;
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int runReplay(const std::vector<std::string>& all_args) {
+  std::vector<std::string> args = all_args;
+  const std::string bag = takeBag(args);
+  const Arguments arguments(args, kOptions, kFlags);
+  // rosconsole's throttled warnings ask ros::Time; no node, no master: wall time.
+  ros::Time::init();
+
+  const Recording recording = readRecording(bag);
+  std::string settings_from;
+  const PlannerSettings settings = replaySettings(recording, arguments, settings_from);
+  const World world = loadWorld(settings.world);
+  requireInputs(recording, settings, bag);
+
+  RosReplanner core(world, settings);
+  Tally tally;
+  core.setHandler([&](const ControlCycle& cycle) { onCycle(cycle, core, recording, tally); });
+  const Fed fed = feed(core, recording, settings.lockstep);
+  const Unreproduced missed = unreproduced(recording, tally);
+  std::cout << summaryJson(bag, settings_from, settings, fed, tally, recording, missed,
+                           core.replanner())
+            << std::endl;
+  return arguments.flag("compare") ? compareStatus(tally, missed) : 0;
 }
 
 }  // namespace rrt_replanner::experiment

@@ -1,0 +1,142 @@
+#include "replay_recording.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <algorithm>
+
+#include "arguments.h"
+
+namespace rrt_replanner::experiment {
+namespace {
+
+template <class T>
+std::pair<std::string, std::string> typeOf() {
+  return {ros::message_traits::DataType<T>::value(), ros::message_traits::MD5Sum<T>::value()};
+}
+
+// What a topic the replay reads must carry, so that a bag of something else is named, not
+// misread. (The recorded /planner/status, only reported, is skipped when it is of another version.)
+void requireType(const rosbag::ConnectionInfo& connection, const std::string& bag) {
+  static const std::map<std::string, std::pair<std::string, std::string>> kTypes{
+      {kTf, typeOf<tf2_msgs::TFMessage>()},
+      {kTfStatic, typeOf<tf2_msgs::TFMessage>()},
+      {kOdom, typeOf<nav_msgs::Odometry>()},
+      {kScan, typeOf<sensor_msgs::LaserScan>()},
+      {kGoal, typeOf<geometry_msgs::PoseStamped>()},
+      {kClock, typeOf<rosgraph_msgs::Clock>()},
+      {kPeriod, typeOf<rrt_replanner::LockstepPeriod>()},
+      {kCommand, typeOf<geometry_msgs::TwistStamped>()},
+      {kConfig, typeOf<rrt_replanner::PlannerConfig>()},
+  };
+  const auto it = kTypes.find(connection.topic);
+  if (it == kTypes.end()) return;
+  if (connection.datatype != it->second.first || connection.md5sum != it->second.second) {
+    throw UsageError("replay: " + bag + ": " + connection.topic + " carries " +
+                     connection.datatype + " [" + connection.md5sum + "], not " + it->second.first +
+                     " [" + it->second.second + "]");
+  }
+}
+
+// The last stamp of a tf message (sim_node's and robot_state_publisher's carry one each).
+ros::Time tfStamp(const tf2_msgs::TFMessage& msg, const ros::Time& fallback) {
+  ros::Time latest;
+  for (const geometry_msgs::TransformStamped& t : msg.transforms) {
+    latest = std::max(latest, t.header.stamp);
+  }
+  return latest.isZero() ? fallback : latest;
+}
+
+// `m` as an input of planner_node, with its place in the replay's order; nothing for the topics
+// the replay only compares with.
+std::optional<Input> inputOf(const rosbag::MessageInstance& m) {
+  const std::string& topic = m.getTopic();
+  Input input{m.getTime(), 2, false, {}};
+  if (topic == kTf || topic == kTfStatic) {
+    const auto msg = m.instantiate<tf2_msgs::TFMessage>();
+    input.is_static = topic == kTfStatic;
+    input.key = input.is_static ? ros::Time() : tfStamp(*msg, m.getTime());
+    input.rank = input.is_static ? 0 : 2;
+    input.message = tf2_msgs::TFMessage::ConstPtr(msg);
+  } else if (topic == kOdom) {
+    const auto msg = m.instantiate<nav_msgs::Odometry>();
+    input.key = msg->header.stamp;
+    input.message = nav_msgs::Odometry::ConstPtr(msg);
+  } else if (topic == kScan) {
+    const auto msg = m.instantiate<sensor_msgs::LaserScan>();
+    input.key = msg->header.stamp;
+    input.message = sensor_msgs::LaserScan::ConstPtr(msg);
+  } else if (topic == kGoal) {
+    // Sent by someone outside the loop: taken when the recorder got it.
+    input.message =
+        geometry_msgs::PoseStamped::ConstPtr(m.instantiate<geometry_msgs::PoseStamped>());
+  } else if (topic == kClock) {
+    const auto msg = m.instantiate<rosgraph_msgs::Clock>();
+    input.key = msg->clock;
+    input.rank = 1;
+    input.message = rosgraph_msgs::Clock::ConstPtr(msg);
+  } else if (topic == kPeriod) {
+    const auto msg = m.instantiate<rrt_replanner::LockstepPeriod>();
+    input.key = msg->header.stamp;
+    input.rank = 3;
+    input.message = rrt_replanner::LockstepPeriod::ConstPtr(msg);
+  } else {
+    return std::nullopt;
+  }
+  return input;
+}
+
+// What planner_node answered and said of itself: its commands, settings and status.
+void takeAnswer(const rosbag::MessageInstance& m, Recording& r) {
+  const std::string& topic = m.getTopic();
+  if (topic == kCommand) {
+    const auto msg = m.instantiate<geometry_msgs::TwistStamped>();
+    if (!msg->header.stamp.isZero()) r.commands.emplace(msg->header.stamp, *msg);
+  } else if (topic == kConfig) {
+    if (r.configs++ == 0) r.config = *m.instantiate<rrt_replanner::PlannerConfig>();
+  } else if (topic == kStatus && m.isType<rrt_replanner::PlanningStatus>()) {
+    r.last_status = *m.instantiate<rrt_replanner::PlanningStatus>();
+  }
+}
+
+// The replay's order of `inputs` (see the top of replay_recording.h).
+std::vector<size_t> replayOrder(const std::vector<Input>& inputs) {
+  std::vector<size_t> order(inputs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&inputs](const size_t a, const size_t b) {
+    const Input& x = inputs[a];
+    const Input& y = inputs[b];
+    return x.key != y.key ? x.key < y.key : x.rank < y.rank;
+  });
+  return order;
+}
+
+}  // namespace
+
+Recording readRecording(const std::string& path) {
+  rosbag::Bag bag;
+  Recording r;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+    const std::vector<std::string> topics{kTf,    kTfStatic, kOdom,    kScan,   kGoal,
+                                          kClock, kPeriod,   kCommand, kConfig, kStatus};
+    rosbag::View view(bag, rosbag::TopicQuery(topics));
+    for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
+      requireType(*connection, path);
+    }
+    for (const rosbag::MessageInstance& m : view) {
+      ++r.counts[m.getTopic()];
+      if (std::optional<Input> input = inputOf(m)) {
+        r.inputs.push_back(std::move(*input));
+      } else {
+        takeAnswer(m, r);
+      }
+    }
+  } catch (const rosbag::BagException& error) {
+    throw UsageError("replay: cannot read bag '" + path + "': " + error.what());
+  }
+  r.order = replayOrder(r.inputs);
+  return r;
+}
+
+}  // namespace rrt_replanner::experiment
