@@ -148,7 +148,9 @@ add_executable(experiment
   src/experiment/replay_recording.cpp
   src/experiment/static_planning.cpp
   src/experiment/statistics.cpp
+  src/experiment/statistics_json.cpp
   src/experiment/sim_bench_command.cpp
+  src/experiment/sweep.cpp
   src/experiment/table1_command.cpp
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})

@@ -10,6 +10,8 @@
 #include "json_writer.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "statistics.h"
+#include "statistics_json.h"
+#include "sweep.h"
 
 namespace rrt_replanner::experiment {
 namespace {
@@ -74,6 +76,59 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   settings.measured_latency = latency == "measured";
 }
 
+// What the episodes of one (algorithm, budget) came to over the seeds.
+struct EpisodeSamples {
+  std::vector<double> times, replan_ms, clearances, times_near;
+  std::vector<ReplanOutcome> outcomes;
+  long reached{0}, collisions{0}, with_collisions{0};
+
+  void add(const EpisodeResult& r) {
+    reached += r.reached_goal;
+    collisions += r.collisions;
+    with_collisions += r.collisions > 0;
+    if (r.reached_goal) times.push_back(r.sim_time);
+    clearances.push_back(r.clearance.minDistance());
+    times_near.push_back(r.clearance.timeNear());
+    replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
+    outcomes.insert(outcomes.end(), r.replan_outcomes.begin(), r.replan_outcomes.end());
+  }
+};
+
+// The episodes of `settings` for seeds 0 .. seeds - 1; `what` names them in the progress.
+EpisodeSamples runEpisodes(const World& world, EpisodeSettings settings, const long seeds,
+                           const std::string& what) {
+  EpisodeSamples samples;
+  forEachSeed(what, seeds, [&](const long seed) {
+    settings.seed = static_cast<unsigned long>(seed);
+    samples.add(runEpisodeOnce(world, settings));
+  });
+  return samples;
+}
+
+// One row of the table: `algorithm` at `budget` iterations per plan.
+std::string table2Row(const std::string& world, const std::string& algorithm, const long budget,
+                      const long seeds, const EpisodeSamples& s) {
+  JsonObject row;
+  row.add("table", 2)
+      .add("world", world)
+      .add("algorithm", algorithm)
+      .add("iterations", budget)
+      .add("seeds", seeds)
+      .add("reached", s.reached)
+      .add("collisions", s.collisions)
+      .add("episodes_with_collisions", s.with_collisions)
+      .addRaw("min_clearance_m",
+              quantilesJson(s.clearances, {{"min", 0.0}, {"p10", 0.1}, {"median", 0.5}}))
+      .addRaw("time_within_0.3m_s", quantilesJson(s.times_near, {{"median", 0.5}, {"max", 1.0}}));
+  addStatistics(row, "time_to_goal", summarize(s.times),
+                {Statistic::kMean, Statistic::kSd, Statistic::kMedian})
+      .add("replans", static_cast<long>(s.replan_ms.size()))
+      .add("replan_ms_median", quantile(s.replan_ms, 0.5))
+      .add("replan_ms_p99", quantile(s.replan_ms, 0.99))
+      .addRaw("replans_by_outcome", byOutcome(s.replan_ms, s.outcomes));
+  return row.str();
+}
+
 }  // namespace
 
 int runEpisode(const std::vector<std::string>& args) {
@@ -83,13 +138,11 @@ int runEpisode(const std::vector<std::string>& args) {
   EpisodeSettings settings;
   setAlgorithm(settings,
                arguments.has("algorithm") ? arguments.text("algorithm") : "modified_rrt_star");
-  settings.replanner.iterations = static_cast<long>(arguments.number("iterations", 1000));
-  if (settings.replanner.iterations < 1) throw UsageError("--iterations must be positive");
+  settings.replanner.iterations = positiveCount(arguments.number("iterations", 1000), "iterations");
   settings.seed = static_cast<unsigned long>(arguments.number("seed", 0));
   readCommon(arguments, settings);
 
   const EpisodeResult r = runEpisodeOnce(world, settings);
-  const Summary latency = summarize(r.replan_ms);
   std::cout << JsonObject()
                    .add("reached_goal", r.reached_goal)
                    .add("collisions", r.collisions)
@@ -102,11 +155,9 @@ int runEpisode(const std::vector<std::string>& args) {
                    .add("path_length", r.path_length)
                    .add("replans", r.replans)
                    .add("first_plan_ms", r.first_plan_ms)
-                   .addRaw("replan_ms", JsonObject()
-                                            .add("median", latency.median)
-                                            .add("p99", quantile(r.replan_ms, 0.99))
-                                            .add("max", latency.max)
-                                            .str())
+                   .addRaw(
+                       "replan_ms",
+                       quantilesJson(r.replan_ms, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}}))
                    .addRaw("replans_by_outcome", byOutcome(r.replan_ms, r.replan_outcomes))
                    .add("algorithm", settings.replanner.algorithm)
                    .add("seed", static_cast<long>(settings.seed))
@@ -120,20 +171,11 @@ int runTable2(const std::vector<std::string>& args) {
   const Arguments arguments(args, withCommon({"world", "seeds", "iterations", "algorithms"}),
                             kCommonFlags);
   const World world = loadWorld(arguments.text("world"));
-  const long seeds = static_cast<long>(arguments.number("seeds", 20));
-  if (seeds < 1) throw UsageError("--seeds must be positive");
-  std::vector<long> budgets{1000, 2500, 5000};
-  if (arguments.has("iterations")) {
-    budgets.clear();
-    for (const std::string& item : arguments.list("iterations")) {
-      const double value = parseNumber(item, "--iterations");
-      if (!(value >= 1.0)) throw UsageError("--iterations must be positive");
-      budgets.push_back(static_cast<long>(value));
-    }
-  }
+  const long seeds = positiveCount(arguments.number("seeds", 20), "seeds");
+  const std::vector<long> budgets = iterationBudgets(arguments, Budgets::kSeparate);
   // The report's two (modified_informed_rrt_star on request).
-  std::vector<std::string> algorithms{"drrt", "modified_rrt_star"};
-  if (arguments.has("algorithms")) algorithms = arguments.list("algorithms");
+  const std::vector<std::string> algorithms =
+      algorithmList(arguments, {"drrt", "modified_rrt_star"});
   EpisodeSettings settings;
   readCommon(arguments, settings);
   settings.log_collisions = false;
@@ -141,51 +183,9 @@ int runTable2(const std::vector<std::string>& args) {
     setAlgorithm(settings, algorithm);
     for (const long budget : budgets) {
       settings.replanner.iterations = budget;
-      std::vector<double> times, replan_ms, clearances, times_near;
-      std::vector<ReplanOutcome> outcomes;
-      long reached = 0, collisions = 0, with_collisions = 0;
-      for (long seed = 0; seed < seeds; ++seed) {
-        settings.seed = static_cast<unsigned long>(seed);
-        const EpisodeResult r = runEpisodeOnce(world, settings);
-        reached += r.reached_goal;
-        collisions += r.collisions;
-        with_collisions += r.collisions > 0;
-        if (r.reached_goal) times.push_back(r.sim_time);
-        clearances.push_back(r.clearance.minDistance());
-        times_near.push_back(r.clearance.timeNear());
-        replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
-        outcomes.insert(outcomes.end(), r.replan_outcomes.begin(), r.replan_outcomes.end());
-        std::cerr << "table2: " << algorithm << " " << budget << " seed " << seed + 1 << "/"
-                  << seeds << "\r" << std::flush;
-      }
-      std::cerr << std::endl;
-      const Summary time = summarize(times);
-      std::cout << JsonObject()
-                       .add("table", 2)
-                       .add("world", world.name)
-                       .add("algorithm", algorithm)
-                       .add("iterations", budget)
-                       .add("seeds", seeds)
-                       .add("reached", reached)
-                       .add("collisions", collisions)
-                       .add("episodes_with_collisions", with_collisions)
-                       .addRaw("min_clearance_m", JsonObject()
-                                                      .add("min", quantile(clearances, 0.0))
-                                                      .add("p10", quantile(clearances, 0.1))
-                                                      .add("median", quantile(clearances, 0.5))
-                                                      .str())
-                       .addRaw("time_within_0.3m_s", JsonObject()
-                                                         .add("median", quantile(times_near, 0.5))
-                                                         .add("max", quantile(times_near, 1.0))
-                                                         .str())
-                       .add("time_to_goal_mean", time.mean)
-                       .add("time_to_goal_sd", time.sd)
-                       .add("time_to_goal_median", time.median)
-                       .add("replans", static_cast<long>(replan_ms.size()))
-                       .add("replan_ms_median", quantile(replan_ms, 0.5))
-                       .add("replan_ms_p99", quantile(replan_ms, 0.99))
-                       .addRaw("replans_by_outcome", byOutcome(replan_ms, outcomes))
-                       .str()
+      const std::string what = "table2: " + algorithm + " " + std::to_string(budget);
+      std::cout << table2Row(world.name, algorithm, budget, seeds,
+                             runEpisodes(world, settings, seeds, what))
                 << std::endl;
     }
   }

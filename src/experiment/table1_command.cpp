@@ -12,6 +12,8 @@
 #include "ompl_bridge.h"
 #include "static_planning.h"
 #include "statistics.h"
+#include "statistics_json.h"
+#include "sweep.h"
 
 namespace rrt_replanner::experiment {
 namespace {
@@ -20,6 +22,11 @@ struct Samples {
   std::vector<double> costs;  // solved runs only
   std::vector<double> times_ms;
   int solved{0};
+
+  void add(const double time_ms, const bool was_solved, const double cost) {
+    times_ms.push_back(time_ms);
+    if (was_solved) ++solved, costs.push_back(cost);
+  }
 };
 
 // Our planner for seed s: one planner grown through the budgets in turn (a second solve()
@@ -36,14 +43,10 @@ void runOurs(const StaticPlanning& setup, const std::string& algorithm, const un
     elapsed_ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
     done = budget;
-    Samples& s = out[budget];
-    s.times_ms.push_back(elapsed_ms);
-    if (status == PlannerStatus::kSolved) {
-      ++s.solved;
-      s.costs.push_back(planner->bestCost());
-    } else if (status != PlannerStatus::kNoSolutionYet) {
+    if (status != PlannerStatus::kSolved && status != PlannerStatus::kNoSolutionYet) {
       throw UsageError(std::string("table1: ") + toString(status));
     }
+    out[budget].add(elapsed_ms, status == PlannerStatus::kSolved, planner->bestCost());
   }
 }
 
@@ -58,6 +61,71 @@ const char* omplPeer(const std::string& algorithm) {
   return algorithm == "rrt" ? "RRT" : "RRTstar";
 }
 
+// --algorithms, each one of the static planners (the report's two by default).
+std::vector<std::string> table1Algorithms(const Arguments& arguments) {
+  const std::vector<std::string> algorithms = algorithmList(arguments, {"rrt", "rrt_star"});
+  for (const std::string& algorithm : algorithms) {
+    bool known = false;
+    for (const std::string& name : staticPlannerNames()) known = known || name == algorithm;
+    if (!known) throw UsageError("unknown algorithm '" + algorithm + "'");
+  }
+  return algorithms;
+}
+
+// The runs of one algorithm over the seeds, by budget: ours, and OMPL's peer with --with-ompl.
+struct Runs {
+  std::map<long, Samples> ours, ompl;
+};
+
+Runs runSeeds(const StaticPlanning& setup, const std::string& algorithm, const long seeds,
+              const std::vector<long>& budgets, const bool with_ompl) {
+  Runs runs;
+  forEachSeed("table1: " + algorithm, seeds, [&](const long seed) {
+    runOurs(setup, algorithm, static_cast<unsigned long>(seed), budgets, runs.ours);
+    if (!with_ompl) return;
+    for (const long budget : budgets) {
+      const OmplRun run = runOmpl(omplPeer(algorithm), setup.checker, setup.problem, setup.params,
+                                  budget, static_cast<unsigned long>(seed));
+      runs.ompl[budget].add(run.time_ms, run.solved, run.cost);
+    }
+  });
+  return runs;
+}
+
+// One row of the table: `algorithm` at `budget`; `ompl`: its peer's runs, or null.
+std::string table1Row(const std::string& world, const std::string& algorithm, const long budget,
+                      const long seeds, const OptimumReference& optimum, const Samples& ours,
+                      const Samples* ompl) {
+  const Summary cost = summarize(ours.costs);
+  const Summary time = summarize(ours.times_ms);
+  JsonObject row;
+  row.add("table", 1)
+      .add("world", world)
+      .add("algorithm", algorithm)
+      .add("iterations", budget)
+      .add("seeds", seeds)
+      .add("solved", ours.solved);
+  addStatistics(row, "cost", cost,
+                {Statistic::kMean, Statistic::kSd, Statistic::kMin, Statistic::kMax});
+  addStatistics(row, "time_ms", time, {Statistic::kMean, Statistic::kMedian})
+      .add("optimum_lower_bound", optimum.lower_bound)
+      .add("optimum_achievable", optimum.achievable)
+      .add("cost_over_achievable", cost.mean / optimum.achievable - 1.0)
+      .add("within_2pct", withinOf(ours.costs, optimum.achievable, 0.02))
+      .add("within_5pct", withinOf(ours.costs, optimum.achievable, 0.05));
+  if (ompl != nullptr) {
+    const Summary ompl_cost = summarize(ompl->costs);
+    const Summary ompl_time = summarize(ompl->times_ms);
+    row.add("ompl_planner", omplPeer(algorithm)).add("ompl_solved", ompl->solved);
+    addStatistics(row, "ompl_cost", ompl_cost, {Statistic::kMean, Statistic::kSd});
+    addStatistics(row, "ompl_time_ms", ompl_time, {Statistic::kMedian})
+        .add("ompl_cost_over_achievable", ompl_cost.mean / optimum.achievable - 1.0)
+        .add("time_ratio_vs_ompl", time.median / ompl_time.median)
+        .add("cost_ratio_vs_ompl", cost.mean / ompl_cost.mean);
+  }
+  return row.str();
+}
+
 }  // namespace
 
 int runTable1(const std::vector<std::string>& args) {
@@ -66,26 +134,8 @@ int runTable1(const std::vector<std::string>& args) {
   const Arguments arguments(args, options, {"with-ompl"});
   const StaticPlanning setup(arguments);
   const long seeds = integerOption(arguments, "seeds", 20, 1);
-  std::vector<long> budgets{1000, 2500, 5000};
-  if (arguments.has("iterations")) {
-    budgets.clear();
-    for (const std::string& item : arguments.list("iterations")) {
-      const double value = parseNumber(item, "--iterations");
-      if (!(value >= 1.0) || value != std::floor(value) ||
-          (!budgets.empty() && value <= budgets.back())) {
-        throw UsageError("--iterations expects increasing positive integers, got '" +
-                         arguments.text("iterations") + "'");
-      }
-      budgets.push_back(static_cast<long>(value));
-    }
-  }
-  std::vector<std::string> algorithms{"rrt", "rrt_star"};
-  if (arguments.has("algorithms")) algorithms = arguments.list("algorithms");
-  for (const std::string& algorithm : algorithms) {
-    bool known = false;
-    for (const std::string& name : staticPlannerNames()) known = known || name == algorithm;
-    if (!known) throw UsageError("unknown algorithm '" + algorithm + "'");
-  }
+  const std::vector<long> budgets = iterationBudgets(arguments, Budgets::kGrown);
+  const std::vector<std::string> algorithms = table1Algorithms(arguments);
   const bool with_ompl = arguments.flag("with-ompl");
 
   const OptimumReference optimum = setup.optimum();
@@ -93,56 +143,11 @@ int runTable1(const std::vector<std::string>& args) {
             << optimum.achievable << " m, " << seeds << " seeds" << std::endl;
 
   for (const std::string& algorithm : algorithms) {
-    std::map<long, Samples> ours, ompl;
-    for (long seed = 0; seed < seeds; ++seed) {
-      runOurs(setup, algorithm, static_cast<unsigned long>(seed), budgets, ours);
-      if (with_ompl) {
-        for (const long budget : budgets) {
-          const OmplRun run = runOmpl(omplPeer(algorithm), setup.checker, setup.problem,
-                                      setup.params, budget, static_cast<unsigned long>(seed));
-          Samples& s = ompl[budget];
-          s.times_ms.push_back(run.time_ms);
-          if (run.solved) ++s.solved, s.costs.push_back(run.cost);
-        }
-      }
-      std::cerr << "table1: " << algorithm << " seed " << seed + 1 << "/" << seeds << "\r"
-                << std::flush;
-    }
-    std::cerr << std::endl;
+    const Runs runs = runSeeds(setup, algorithm, seeds, budgets, with_ompl);
     for (const long budget : budgets) {
-      const Summary cost = summarize(ours[budget].costs);
-      const Summary time = summarize(ours[budget].times_ms);
-      JsonObject row;
-      row.add("table", 1)
-          .add("world", setup.world.name)
-          .add("algorithm", algorithm)
-          .add("iterations", budget)
-          .add("seeds", seeds)
-          .add("solved", ours[budget].solved)
-          .add("cost_mean", cost.mean)
-          .add("cost_sd", cost.sd)
-          .add("cost_min", cost.min)
-          .add("cost_max", cost.max)
-          .add("time_ms_mean", time.mean)
-          .add("time_ms_median", time.median)
-          .add("optimum_lower_bound", optimum.lower_bound)
-          .add("optimum_achievable", optimum.achievable)
-          .add("cost_over_achievable", cost.mean / optimum.achievable - 1.0)
-          .add("within_2pct", withinOf(ours[budget].costs, optimum.achievable, 0.02))
-          .add("within_5pct", withinOf(ours[budget].costs, optimum.achievable, 0.05));
-      if (with_ompl) {
-        const Summary ompl_cost = summarize(ompl[budget].costs);
-        const Summary ompl_time = summarize(ompl[budget].times_ms);
-        row.add("ompl_planner", omplPeer(algorithm))
-            .add("ompl_solved", ompl[budget].solved)
-            .add("ompl_cost_mean", ompl_cost.mean)
-            .add("ompl_cost_sd", ompl_cost.sd)
-            .add("ompl_time_ms_median", ompl_time.median)
-            .add("ompl_cost_over_achievable", ompl_cost.mean / optimum.achievable - 1.0)
-            .add("time_ratio_vs_ompl", time.median / ompl_time.median)
-            .add("cost_ratio_vs_ompl", cost.mean / ompl_cost.mean);
-      }
-      std::cout << row.str() << std::endl;
+      std::cout << table1Row(setup.world.name, algorithm, budget, seeds, optimum,
+                             runs.ours.at(budget), with_ompl ? &runs.ompl.at(budget) : nullptr)
+                << std::endl;
     }
   }
   return 0;
