@@ -21,11 +21,6 @@ struct ContextDeleter {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
 
-bool endsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 void box(cairo_t* cr, const OrientedBox& b) {
   cairo_save(cr);
   cairo_translate(cr, b.center.x, b.center.y);
@@ -42,78 +37,83 @@ void footprintAt(cairo_t* cr, const Footprint& f, const Pose2& p) {
   cairo_restore(cr);
 }
 
-}  // namespace
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 
-void drawPicture(const PictureContent& content, const std::string& file) {
-  const World& world = *content.world;
-  const double t = world.arena.wall_thickness;
-  const double width_m = world.arena.size_x + 2 * t, height_m = world.arena.size_y + 2 * t;
-  const double width = width_m * kPixelsPerMetre + 2 * kBorder + kLegend;
-  const double height = height_m * kPixelsPerMetre + 2 * kBorder;
-
-  const bool svg = endsWith(file, ".svg");
-  if (!svg && !endsWith(file, ".png")) {
-    throw std::runtime_error("picture '" + file + "': the name must end in .png or .svg");
-  }
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      svg ? cairo_svg_surface_create(file.c_str(), width, height)
-          : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
-                                       static_cast<int>(height)));
+// An SVG surface writing to `file`, or an image to write as PNG when drawn.
+Surface createSurface(const std::string& file, const PictureFormat format, const double width,
+                      const double height) {
+  Surface surface(format == PictureFormat::kSvg
+                      ? cairo_svg_surface_create(file.c_str(), width, height)
+                      : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                                   static_cast<int>(height)));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
     throw std::runtime_error("picture '" + file + "': cannot create it");
   }
-  std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
-  cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
+  return surface;
+}
 
-  // World coordinates: metres, y up, origin at the arena's centre.
-  cairo_save(cr);
-  cairo_translate(cr, kBorder + 0.5 * width_m * kPixelsPerMetre,
-                  kBorder + 0.5 * height_m * kPixelsPerMetre);
-  cairo_scale(cr, kPixelsPerMetre, -kPixelsPerMetre);
-  const double pixel = 1.0 / kPixelsPerMetre;
+void writeSurface(cairo_surface_t* surface, const PictureFormat format, const std::string& file) {
+  if (format == PictureFormat::kSvg) {
+    cairo_surface_finish(surface);
+  } else if (cairo_surface_write_to_png(surface, file.c_str()) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("picture '" + file + "': cannot write it");
+  }
+  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
+    throw std::runtime_error("picture '" + file + "': cannot write it");
+  }
+}
 
+// The layers below are drawn in world coordinates (metres); `pixel`: one pixel in metres.
+
+void drawObstacles(cairo_t* cr, const World& world) {
   cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
   for (const OrientedBox& wall : world.walls()) box(cr, wall);
   cairo_fill(cr);
   cairo_set_source_rgb(cr, 0.55, 0.42, 0.30);
   for (const OrientedBox& block : world.blocks) box(cr, block);
   cairo_fill(cr);
+}
 
-  if (content.tree != nullptr) {
-    cairo_set_source_rgba(cr, 0.2, 0.4, 0.8, 0.45);
-    cairo_set_line_width(cr, 0.8 * pixel);
-    const Tree& tree = *content.tree;
-    for (int i = 1; i < tree.size(); ++i) {
-      const Pose2& a = tree.node(tree.node(i).parent).pose;
-      const Pose2& b = tree.node(i).pose;
-      cairo_move_to(cr, a.x, a.y);
-      cairo_line_to(cr, b.x, b.y);
-    }
-    cairo_stroke(cr);
+void drawTree(cairo_t* cr, const Tree& tree, const double pixel) {
+  cairo_set_source_rgba(cr, 0.2, 0.4, 0.8, 0.45);
+  cairo_set_line_width(cr, 0.8 * pixel);
+  for (int i = 1; i < tree.size(); ++i) {
+    const Pose2& a = tree.node(tree.node(i).parent).pose;
+    const Pose2& b = tree.node(i).pose;
+    cairo_move_to(cr, a.x, a.y);
+    cairo_line_to(cr, b.x, b.y);
   }
-  if (content.reference.size() >= 2) {
-    const double dash[] = {6 * pixel, 4 * pixel};
-    cairo_set_dash(cr, dash, 2, 0);
-    cairo_set_source_rgb(cr, 0.1, 0.6, 0.2);
-    cairo_set_line_width(cr, 2 * pixel);
-    cairo_move_to(cr, content.reference[0].x, content.reference[0].y);
-    for (const Point2& p : content.reference) cairo_line_to(cr, p.x, p.y);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, nullptr, 0, 0);
-  }
-  if (!content.path.empty()) {
-    cairo_set_source_rgba(cr, 0.85, 0.1, 0.1, 0.35);
-    cairo_set_line_width(cr, 1 * pixel);
-    for (const Pose2& p : content.path) footprintAt(cr, content.footprint, p);
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
-    cairo_set_line_width(cr, 3 * pixel);
-    cairo_move_to(cr, content.path[0].x, content.path[0].y);
-    for (const Pose2& p : content.path) cairo_line_to(cr, p.x, p.y);
-    cairo_stroke(cr);
-  }
+  cairo_stroke(cr);
+}
+
+// Dashed.
+void drawReference(cairo_t* cr, const std::vector<Point2>& reference, const double pixel) {
+  const double dash[] = {6 * pixel, 4 * pixel};
+  cairo_set_dash(cr, dash, 2, 0);
+  cairo_set_source_rgb(cr, 0.1, 0.6, 0.2);
+  cairo_set_line_width(cr, 2 * pixel);
+  cairo_move_to(cr, reference[0].x, reference[0].y);
+  for (const Point2& p : reference) cairo_line_to(cr, p.x, p.y);
+  cairo_stroke(cr);
+  cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+// The footprint at each pose, faint, and the line through them.
+void drawPath(cairo_t* cr, const std::vector<Pose2>& path, const Footprint& footprint,
+              const double pixel) {
+  cairo_set_source_rgba(cr, 0.85, 0.1, 0.1, 0.35);
+  cairo_set_line_width(cr, 1 * pixel);
+  for (const Pose2& p : path) footprintAt(cr, footprint, p);
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
+  cairo_set_line_width(cr, 3 * pixel);
+  cairo_move_to(cr, path[0].x, path[0].y);
+  for (const Pose2& p : path) cairo_line_to(cr, p.x, p.y);
+  cairo_stroke(cr);
+}
+
+// A dot at the start, the goal region's circle.
+void drawStartAndGoal(cairo_t* cr, const PictureContent& content, const double pixel) {
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   cairo_arc(cr, content.start.x, content.start.y, 0.3, 0, 2 * M_PI);
   cairo_fill(cr);
@@ -121,15 +121,15 @@ void drawPicture(const PictureContent& content, const std::string& file) {
   cairo_set_line_width(cr, 2 * pixel);
   cairo_arc(cr, content.goal.x, content.goal.y, content.goal_tolerance, 0, 2 * M_PI);
   cairo_stroke(cr);
-  cairo_restore(cr);
+}
 
-  // Legend, in pixels.
-  const double x = width - kLegend + 10;
+// The legend's lines, then the colours' keys, in pixels from (x, kBorder).
+void drawLegend(cairo_t* cr, const std::vector<std::string>& legend, const double x) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 14);
   double y = kBorder + 16;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  for (const std::string& line : content.legend) {
+  for (const std::string& line : legend) {
     cairo_move_to(cr, x, y);
     cairo_show_text(cr, line.c_str());
     y += 20;
@@ -151,15 +151,52 @@ void drawPicture(const PictureContent& content, const std::string& file) {
     cairo_show_text(cr, key.text);
     y += 20;
   }
+}
 
-  if (svg) {
-    cairo_surface_finish(surface.get());
-  } else if (cairo_surface_write_to_png(surface.get(), file.c_str()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("picture '" + file + "': cannot write it");
+}  // namespace
+
+std::optional<PictureFormat> pictureFormat(const std::string& file) {
+  const auto ends = [&file](const std::string& suffix) {
+    return file.size() > suffix.size() &&
+           file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends(".png")) return PictureFormat::kPng;
+  if (ends(".svg")) return PictureFormat::kSvg;
+  return std::nullopt;
+}
+
+void drawPicture(const PictureContent& content, const std::string& file) {
+  const World& world = *content.world;
+  const double t = world.arena.wall_thickness;
+  const double width_m = world.arena.size_x + 2 * t, height_m = world.arena.size_y + 2 * t;
+  const double width = width_m * kPixelsPerMetre + 2 * kBorder + kLegend;
+  const double height = height_m * kPixelsPerMetre + 2 * kBorder;
+
+  const std::optional<PictureFormat> format = pictureFormat(file);
+  if (!format) {
+    throw std::runtime_error("picture '" + file + "': the name must end in .png or .svg");
   }
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("picture '" + file + "': cannot write it");
-  }
+  const Surface surface = createSurface(file, *format, width, height);
+  const std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
+  cairo_t* cr = context.get();
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+
+  // World coordinates: metres, y up, origin at the arena's centre.
+  cairo_save(cr);
+  cairo_translate(cr, kBorder + 0.5 * width_m * kPixelsPerMetre,
+                  kBorder + 0.5 * height_m * kPixelsPerMetre);
+  cairo_scale(cr, kPixelsPerMetre, -kPixelsPerMetre);
+  const double pixel = 1.0 / kPixelsPerMetre;
+  drawObstacles(cr, world);
+  if (content.tree != nullptr) drawTree(cr, *content.tree, pixel);
+  if (content.reference.size() >= 2) drawReference(cr, content.reference, pixel);
+  if (!content.path.empty()) drawPath(cr, content.path, content.footprint, pixel);
+  drawStartAndGoal(cr, content, pixel);
+  cairo_restore(cr);
+
+  drawLegend(cr, content.legend, width - kLegend + 10);
+  writeSurface(surface.get(), *format, file);
 }
 
 }  // namespace rrt_replanner::experiment
