@@ -89,13 +89,8 @@ CheckResult check(const MotionChecker& checker, const Case& c) {
                   : checker.checkEdge(c.from, c.to, c.t0);
 }
 
-}  // namespace
-
-int runCheck(const std::vector<std::string>& args) {
-  const Arguments arguments(
-      args, {"world", "from", "to", "t0", "t1", "cases", "footprint", "margin", "narrowphase"});
-  const World world = loadWorld(arguments.text("world"));
-
+// --margin and --narrowphase.
+CheckerParams checkerParams(const Arguments& arguments) {
   CheckerParams params;
   params.margin = arguments.number("margin", params.margin);
   if (params.margin < 0.0) throw UsageError("--margin must be >= 0");
@@ -109,42 +104,46 @@ int runCheck(const std::vector<std::string>& args) {
       throw UsageError("--narrowphase expects 'sat' or 'fcl', got '" + name + "'");
     }
   }
-  Footprint footprint = world.robot.footprint;
-  if (arguments.has("footprint")) {
-    const std::vector<double> size = arguments.numbers("footprint", 2);
-    if (!(size[0] > 0.0 && size[1] > 0.0)) throw UsageError("--footprint sizes must be positive");
-    footprint = Footprint::centered(size[0], size[1]);
-  }
-  const MotionChecker checker =
-      makeWorldChecker(world, params, WorldObstacles::kWithMoving, &footprint);
+  return params;
+}
 
-  if (arguments.has("cases")) {
-    for (const char* single : {"from", "to", "t0", "t1"}) {
-      if (arguments.has(single)) {
-        throw UsageError(std::string("--") + single + " cannot be combined with --cases");
-      }
-    }
-    const std::vector<Case> cases = readCases(arguments.text("cases"));
-    std::vector<CheckResult> results;
-    results.reserve(cases.size());
-    const auto begin = std::chrono::steady_clock::now();
-    for (const Case& c : cases) results.push_back(check(checker, c));
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    long colliding = 0;
-    for (const CheckResult& result : results) {
-      std::cout << resultJson(result) << "\n";
-      colliding += result.collides ? 1 : 0;
-    }
-    std::cout << JsonObject()
-                     .add("cases", static_cast<long>(cases.size()))
-                     .add("colliding", colliding)
-                     .add("checks_per_second", seconds > 0.0 ? cases.size() / seconds : 0.0)
-                     .str()
-              << std::endl;
-    return 0;
-  }
+// --footprint L,W, or the robot's.
+Footprint robotFootprint(const Arguments& arguments, const World& world) {
+  if (!arguments.has("footprint")) return world.robot.footprint;
+  const std::vector<double> size = arguments.numbers("footprint", 2);
+  if (!(size[0] > 0.0 && size[1] > 0.0)) throw UsageError("--footprint sizes must be positive");
+  return Footprint::centered(size[0], size[1]);
+}
 
+// --cases: one line per case, then the count and the rate.
+void checkCases(const MotionChecker& checker, const Arguments& arguments) {
+  for (const char* single : {"from", "to", "t0", "t1"}) {
+    if (arguments.has(single)) {
+      throw UsageError(std::string("--") + single + " cannot be combined with --cases");
+    }
+  }
+  const std::vector<Case> cases = readCases(arguments.text("cases"));
+  std::vector<CheckResult> results;
+  results.reserve(cases.size());
+  const auto begin = std::chrono::steady_clock::now();
+  for (const Case& c : cases) results.push_back(check(checker, c));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  long colliding = 0;
+  for (const CheckResult& result : results) {
+    std::cout << resultJson(result) << "\n";
+    colliding += result.collides ? 1 : 0;
+  }
+  std::cout << JsonObject()
+                   .add("cases", static_cast<long>(cases.size()))
+                   .add("colliding", colliding)
+                   .add("checks_per_second", seconds > 0.0 ? cases.size() / seconds : 0.0)
+                   .str()
+            << std::endl;
+}
+
+// --from, --to, --t0, --t1.
+Case singleCase(const Arguments& arguments) {
   Case c;
   c.from = arguments.pose("from");
   c.to = arguments.pose("to");
@@ -154,7 +153,24 @@ int runCheck(const std::vector<std::string>& args) {
     c.t1 = arguments.number("t1");
     if (c.t1 < c.t0) throw UsageError("--t1 is before --t0");
   }
-  std::cout << resultJson(check(checker, c)) << std::endl;
+  return c;
+}
+
+}  // namespace
+
+int runCheck(const std::vector<std::string>& args) {
+  const Arguments arguments(
+      args, {"world", "from", "to", "t0", "t1", "cases", "footprint", "margin", "narrowphase"});
+  const World world = loadWorld(arguments.text("world"));
+  const CheckerParams params = checkerParams(arguments);
+  const Footprint footprint = robotFootprint(arguments, world);
+  const MotionChecker checker =
+      makeWorldChecker(world, params, WorldObstacles::kWithMoving, &footprint);
+  if (arguments.has("cases")) {
+    checkCases(checker, arguments);
+  } else {
+    std::cout << resultJson(check(checker, singleCase(arguments))) << std::endl;
+  }
   return 0;
 }
 
