@@ -30,6 +30,30 @@ void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm) {
   settings.replanner.algorithm = algorithm;
 }
 
+namespace {
+
+// The collisions of the last steps, each on stderr if `log`.
+void countCollisions(Simulation& sim, const bool log, EpisodeResult& result) {
+  for (const CollisionEvent& event : sim.takeCollisionEvents()) {
+    ++result.collisions;
+    if (log) {
+      std::cerr << "episode: collision with " << event.obstacle << " at t = " << event.time
+                << " s, (" << event.position.x << ", " << event.position.y << ")" << std::endl;
+    }
+  }
+}
+
+// What the replanner's searches came to.
+void takeStats(const ReplannerStats& stats, EpisodeResult& result) {
+  result.replans = stats.replans;
+  result.first_plan_ms = stats.first_plan_ms;
+  result.replan_ms = stats.replan_ms;
+  result.replan_outcomes = stats.replan_outcomes;
+  result.last_reason = stats.last_reason;
+}
+
+}  // namespace
+
 EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings) {
   SimParams sim_params;
   sim_params.seed = settings.seed;
@@ -70,13 +94,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
     if (settings.measured_latency && cost > 0.01) advance(std::min(cost, 1.0));
     sim.command(command.linear, command.angular);
     advance(control_period);
-    for (const CollisionEvent& event : sim.takeCollisionEvents()) {
-      ++result.collisions;
-      if (settings.log_collisions) {
-        std::cerr << "episode: collision with " << event.obstacle << " at t = " << event.time
-                  << " s, (" << event.position.x << ", " << event.position.y << ")" << std::endl;
-      }
-    }
+    countCollisions(sim, settings.log_collisions, result);
     const Pose2 now = sim.robotPose();
     result.path_length += std::hypot(now.x - last.x, now.y - last.y);
     last = now;
@@ -85,11 +103,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_begin).count();
   result.sim_time = sim.time();
-  result.replans = replanner.stats().replans;
-  result.first_plan_ms = replanner.stats().first_plan_ms;
-  result.replan_ms = replanner.stats().replan_ms;
-  result.replan_outcomes = replanner.stats().replan_outcomes;
-  result.last_reason = replanner.stats().last_reason;
+  takeStats(replanner.stats(), result);
   return result;
 }
 
