@@ -66,9 +66,9 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
   if (!(r.tracker.manoeuvre_time >= 0.0) || !(r.tracker.reversal_time >= 0.0)) {
     throw UsageError("--manoeuvre-time and --reversal-time must be >= 0");
   }
-  // "measured": the world moves on while the planner thinks, for as long as it thought (the
-  // issue's contract; runs then depend on the machine). "zero": planning takes no sim time, and
-  // the same seed gives the same episode bit for bit.
+  // "measured": the world moves on while the planner thinks, for as long as it thought, as it
+  // does for a real robot (runs then depend on the machine). "zero": planning takes no sim time,
+  // and the same seed gives the same episode bit for bit.
   const std::string latency = arguments.has("latency") ? arguments.text("latency") : "measured";
   if (latency != "measured" && latency != "zero") {
     throw UsageError("--latency expects 'measured' or 'zero', got '" + latency + "'");
