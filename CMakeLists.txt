@@ -45,7 +45,7 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${urdfdo
 
 # --- world/: model, YAML loader, trajectories, footprint from the URDF -------------------------
 add_library(rrt_replanner_world
-  src/world/angles.cpp
+  src/world/geometry.cpp
   src/world/footprint.cpp
   src/world/input_resolution.cpp
   src/world/one_line.cpp
@@ -115,15 +115,15 @@ target_link_libraries(rrt_replanner_sim rrt_replanner_collision rrt_replanner_wo
   ${ODE_LIBRARIES})
 
 # --- nodes: thin translators between ROS and the cores ------------------------------------------
-add_executable(sim_node src/ros/connections.cpp src/ros/lockstep_server.cpp src/ros/sim_node.cpp
-  src/ros/sim_publisher.cpp)
+add_executable(sim_node src/ros/connections.cpp src/ros/lockstep_server.cpp src/ros/pose_messages.cpp
+  src/ros/sim_node.cpp src/ros/sim_publisher.cpp)
 target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
 
 # The replanner fed with ROS messages: planner_node's and `experiment replay`'s translator.
 add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
-  src/ros/ros_replanner.cpp)
+  src/ros/pose_messages.cpp src/ros/ros_replanner.cpp)
 target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
@@ -185,6 +185,7 @@ if(CATKIN_ENABLE_TESTING)
     test/fuzz/yaml_edits.cpp
     test/test_angles.cpp
     test/test_footprint.cpp
+    test/test_geometry.cpp
     test/test_input_resolution.cpp
     test/test_loader_fuzz.cpp
     test/test_loader_regressions.cpp

@@ -10,8 +10,8 @@ namespace {
 std::array<std::array<double, 2>, 4> corners(const PlacedRect& r) {
   const double c = std::cos(r.pose.yaw), s = std::sin(r.pose.yaw);
   std::array<std::array<double, 2>, 4> out{};
-  const double xs[4] = {r.min_x, r.max_x, r.max_x, r.min_x};
-  const double ys[4] = {r.min_y, r.min_y, r.max_y, r.max_y};
+  const double xs[4] = {r.rect.min_x, r.rect.max_x, r.rect.max_x, r.rect.min_x};
+  const double ys[4] = {r.rect.min_y, r.rect.min_y, r.rect.max_y, r.rect.max_y};
   for (int i = 0; i < 4; ++i) {
     out[i] = {r.pose.x + c * xs[i] - s * ys[i], r.pose.y + s * xs[i] + c * ys[i]};
   }
@@ -64,7 +64,7 @@ Pose2 lerp(const Pose2& a, const Pose2& b, double f) {
 }
 
 PlacedRect placed(const Footprint& f, const Pose2& p, double grow) {
-  return PlacedRect{p, f.min_x - grow, f.max_x + grow, f.min_y - grow, f.max_y + grow};
+  return PlacedRect{p, f.grown(grow)};
 }
 
 bool outside(const PlacedRect& r, const Arena& arena) {
@@ -146,7 +146,7 @@ Result check(const Edge& edge, const Footprint& robot_footprint, const double ma
              const double grow) {
   const Footprint robot = robot_footprint.inflated(margin);
   const std::vector<Timed> phases = phasesOf(edge);
-  const double radius = robot.circumscribedRadius() + grow;
+  const double radius = robot.circumradius() + grow;
   Result result;
   if (outside(placed(robot, phases.front().a, 0.0), arena)) return Result{true, edge.t0, "arena"};
 
@@ -180,7 +180,7 @@ Result check(const Edge& edge, const Footprint& robot_footprint, const double ma
         }
         for (const Pose2& p : poses) {
           if (std::hypot(p.x - r.pose.x, p.y - r.pose.y) >
-              radius + o.footprint.circumscribedRadius() + 1e-9) {
+              radius + o.footprint.circumradius() + 1e-9) {
             continue;
           }
           if (rectanglesOverlap(r, placed(o.footprint, p, 0.0))) return Result{true, t, o.name};

@@ -2,7 +2,7 @@
 // benchmark: it samples the motion densely in time and tests every sampled robot rectangle
 // against every obstacle rectangle with a plain separating-axis test. Slow and approximate (it
 // can miss a contact shallower than its resolution), but it shares no code with the checker
-// beyond the Trajectory sources and the world model.
+// beyond the Trajectory sources and the world model (Box2 included); its rotations are its own.
 #pragma once
 
 #include <memory>
@@ -15,13 +15,10 @@
 
 namespace rrt_replanner::oracle {
 
-// A rectangle [min_x, max_x] x [min_y, max_y] in its own frame, placed at `pose`.
+// A rectangle in its own frame, placed at `pose`.
 struct PlacedRect {
   Pose2 pose;
-  double min_x{0.0};
-  double max_x{0.0};
-  double min_y{0.0};
-  double max_y{0.0};
+  Box2 rect;
 };
 
 bool rectanglesOverlap(const PlacedRect& a, const PlacedRect& b);

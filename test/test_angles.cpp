@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 using rrt_replanner::shortestRotation;
 using rrt_replanner::wrapAngle;

@@ -12,7 +12,7 @@
 using namespace rrt_replanner;
 
 TEST(Convex2d, HullOfTwoTranslatedSquaresIsAHexagon) {
-  const AlignedRect square = AlignedRect::centered(1.0, 1.0);
+  const Box2 square = Box2::centered(1.0, 1.0);
   const auto a = placedCorners(square, Pose2{0, 0, 0});
   const auto b = placedCorners(square, Pose2{2, 2, 0});
   Point2 points[8], hull[8];
@@ -27,8 +27,8 @@ TEST(Convex2d, HullOfTwoTranslatedSquaresIsAHexagon) {
 
 TEST(Convex2d, SweptHullCatchesWhatBothEndsMiss) {
   // A unit square jumping over a thin wall: neither end touches it, the sweep does.
-  const AlignedRect square = AlignedRect::centered(1.0, 1.0);
-  const AlignedRect wall{-0.05, 0.05, -5.0, 5.0};
+  const Box2 square = Box2::centered(1.0, 1.0);
+  const Box2 wall{-0.05, 0.05, -5.0, 5.0};
   const auto a = placedCorners(square, Pose2{-2, 0, 0});
   const auto b = placedCorners(square, Pose2{2, 0, 0});
   EXPECT_FALSE(polygonOverlapsRect(a.data(), 4, 0.0, wall));
@@ -40,10 +40,10 @@ TEST(Convex2d, SweptHullCatchesWhatBothEndsMiss) {
 }
 
 TEST(Convex2d, TouchingCountsAndInflationIsConservative) {
-  const AlignedRect box = AlignedRect::centered(2.0, 2.0);
-  const auto touching = placedCorners(AlignedRect::centered(1.0, 1.0), Pose2{1.5, 0, 0});
+  const Box2 box = Box2::centered(2.0, 2.0);
+  const auto touching = placedCorners(Box2::centered(1.0, 1.0), Pose2{1.5, 0, 0});
   EXPECT_TRUE(polygonOverlapsRect(touching.data(), 4, 0.0, box));
-  const auto apart = placedCorners(AlignedRect::centered(1.0, 1.0), Pose2{1.6, 0, 0});
+  const auto apart = placedCorners(Box2::centered(1.0, 1.0), Pose2{1.6, 0, 0});
   EXPECT_FALSE(polygonOverlapsRect(apart.data(), 4, 0.0, box));
   EXPECT_TRUE(polygonOverlapsRect(apart.data(), 4, 0.11, box));
 }
@@ -53,14 +53,13 @@ TEST(Convex2d, AgreesWithOracleAndFclOnRandomRectangles) {
   std::uniform_real_distribution<double> pos(-2.0, 2.0), angle(-M_PI, M_PI), size(0.1, 2.0);
   int overlapping = 0;
   for (int i = 0; i < 3000; ++i) {
-    const AlignedRect obstacle = AlignedRect::centered(size(rng), size(rng));
-    const AlignedRect robot = AlignedRect::centered(size(rng), size(rng));
+    const Box2 obstacle = Box2::centered(size(rng), size(rng));
+    const Box2 robot = Box2::centered(size(rng), size(rng));
     const Pose2 pose{pos(rng), pos(rng), angle(rng)};
     const auto corners = placedCorners(robot, pose);
     const bool sat = polygonOverlapsRect(corners.data(), 4, 0.0, obstacle);
-    const oracle::PlacedRect a{pose, robot.min_x, robot.max_x, robot.min_y, robot.max_y};
-    const oracle::PlacedRect b{Pose2{}, obstacle.min_x, obstacle.max_x, obstacle.min_y,
-                               obstacle.max_y};
+    const oracle::PlacedRect a{pose, robot};
+    const oracle::PlacedRect b{Pose2{}, obstacle};
     EXPECT_EQ(sat, oracle::rectanglesOverlap(a, b)) << i;
     // FCL's GJK may disagree only when the two are within a hair of touching.
     const bool fcl_says = fclHullOverlapsRect(corners.data(), 4, 0.0, obstacle);
@@ -75,26 +74,17 @@ TEST(Convex2d, AgreesWithOracleAndFclOnRandomRectangles) {
   EXPECT_LT(overlapping, 2700);
 }
 
-TEST(Convex2d, DistanceToRect) {
-  const AlignedRect r{0, 1, 0, 1};
-  EXPECT_DOUBLE_EQ(distanceToRect(Point2{0.5, 0.5}, r), 0.0);
-  EXPECT_DOUBLE_EQ(distanceToRect(Point2{2, 0.5}, r), 1.0);
-  EXPECT_DOUBLE_EQ(distanceToRect(Point2{4, 5}, r), 5.0);
-}
-
 TEST(Convex2d, RectanglesDistanceHandMadeCases) {
-  const AlignedRect unit = AlignedRect::centered(1.0, 1.0);
+  const Box2 unit = Box2::centered(1.0, 1.0);
   const Pose2 origin{};
   // Edge to edge: apart, then touching, then overlapping, then one inside the other.
   EXPECT_DOUBLE_EQ(rectanglesDistance(unit, origin, unit, Pose2{3.0, 0.0, 0.0}), 2.0);
   EXPECT_DOUBLE_EQ(rectanglesDistance(unit, origin, unit, Pose2{1.0, 0.0, 0.0}), 0.0);
   EXPECT_DOUBLE_EQ(rectanglesDistance(unit, origin, unit, Pose2{0.5, 0.3, 0.7}), 0.0);
-  EXPECT_DOUBLE_EQ(
-      rectanglesDistance(AlignedRect::centered(4.0, 4.0), origin, unit, Pose2{0.2, 0.1, 1.0}),
-      0.0);
+  EXPECT_DOUBLE_EQ(rectanglesDistance(Box2::centered(4.0, 4.0), origin, unit, Pose2{0.2, 0.1, 1.0}),
+                   0.0);
   // Corner to corner, along the diagonal.
-  EXPECT_NEAR(rectanglesDistance(unit, origin, unit, Pose2{2.0, 2.0, 0.0}), std::sqrt(2.0),
-              1e-12);
+  EXPECT_NEAR(rectanglesDistance(unit, origin, unit, Pose2{2.0, 2.0, 0.0}), std::sqrt(2.0), 1e-12);
   // A corner of a square turned 45 degrees facing an edge, 0.25 m away, then touching it.
   const double half_diagonal = 0.5 * std::sqrt(2.0);
   EXPECT_NEAR(rectanglesDistance(unit, origin, unit, Pose2{0.75 + half_diagonal, 0.0, M_PI / 4}),
@@ -105,7 +95,7 @@ TEST(Convex2d, RectanglesDistanceHandMadeCases) {
   EXPECT_NEAR(rectanglesDistance(unit, Pose2{0.75 + half_diagonal, 0.0, M_PI / 4}, unit, origin),
               0.25, 1e-12);
   // A footprint off its frame's origin (base_link behind the centre) turned half a turn.
-  const AlignedRect footprint{-0.2, 0.8, -0.3, 0.3};
+  const Box2 footprint{-0.2, 0.8, -0.3, 0.3};
   EXPECT_NEAR(rectanglesDistance(footprint, Pose2{0.0, 0.0, M_PI}, unit, Pose2{-2.0, 0.0, 0.0}),
               0.7, 1e-12);
 }
@@ -119,15 +109,13 @@ TEST(Convex2d, RectanglesDistanceAgreesWithBruteForceOnRandomPoses) {
   for (int i = 0; i < 300; ++i) {
     const auto random_rect = [&] {
       const double cx = offset(rng), cy = offset(rng), sx = size(rng), sy = size(rng);
-      return AlignedRect{cx - 0.5 * sx, cx + 0.5 * sx, cy - 0.5 * sy, cy + 0.5 * sy};
+      return Box2{cx - 0.5 * sx, cx + 0.5 * sx, cy - 0.5 * sy, cy + 0.5 * sy};
     };
-    const AlignedRect a = random_rect(), b = random_rect();
+    const Box2 a = random_rect(), b = random_rect();
     const Pose2 pa{pos(rng), pos(rng), angle(rng)}, pb{pos(rng), pos(rng), angle(rng)};
     const double exact = rectanglesDistance(a, pa, b, pb);
     const double brute =
-        oracle::rectanglesDistance(oracle::PlacedRect{pa, a.min_x, a.max_x, a.min_y, a.max_y},
-                                   oracle::PlacedRect{pb, b.min_x, b.max_x, b.min_y, b.max_y},
-                                   spacing);
+        oracle::rectanglesDistance(oracle::PlacedRect{pa, a}, oracle::PlacedRect{pb, b}, spacing);
     EXPECT_GE(exact, 0.0) << i;
     EXPECT_LE(exact, brute + 1e-9) << i;
     EXPECT_LE(brute - exact, spacing + 1e-9) << i;

@@ -33,8 +33,8 @@ MotionChecker makeChecker(const bool with_traffic) {
 }  // namespace
 
 TEST(InscribedDisk, RadiusIsTheNearestSide) {
-  EXPECT_DOUBLE_EQ((AlignedRect{-0.6, 0.4, -0.3, 0.35}).inscribedRadiusAboutOrigin(), 0.3);
-  EXPECT_DOUBLE_EQ((AlignedRect{0.1, 0.4, -0.3, 0.3}).inscribedRadiusAboutOrigin(), 0.0);
+  EXPECT_DOUBLE_EQ((Box2{-0.6, 0.4, -0.3, 0.35}).inscribedRadius(), 0.3);
+  EXPECT_DOUBLE_EQ((Box2{0.1, 0.4, -0.3, 0.3}).inscribedRadius(), 0.0);
 }
 
 TEST(InscribedDisk, CollidesAtEveryYawOnlyWhenEveryYawCollides) {

@@ -29,7 +29,7 @@ TEST(Footprint, HuskyFromUrdf) {
   EXPECT_NEAR(f.max_x, 0.4937, 1e-9);
   EXPECT_NEAR(f.width(), 0.6851, 1e-9);
   EXPECT_NEAR(f.min_y, -f.max_y, 1e-12);
-  EXPECT_NEAR(f.circumscribedRadius(), std::hypot(0.4937, 0.34255), 1e-9);
+  EXPECT_NEAR(f.circumradius(), std::hypot(0.4937, 0.34255), 1e-9);
   EXPECT_NEAR(f.max_z, 0.03282 + 0.1651, 1e-9);  // the wheels' tops; the laser has no collision
 }
 

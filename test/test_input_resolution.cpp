@@ -11,9 +11,9 @@ namespace {
 // it) differ in their last bits; at the input resolution they are one.
 TEST(InputResolution, LastBitsOfAPoseVanish) {
   const Pose2 pose{-11.956468567866523, 12.005207198186437, 0.082210221572054};
-  const double c = std::cos(0.7), s = std::sin(0.7);
-  const double rx = c * pose.x - s * pose.y, ry = s * pose.x + c * pose.y;
-  const Pose2 round_trip{c * rx + s * ry, -s * rx + c * ry, (pose.yaw + 0.7) - 0.7};
+  const Rotation2 rotation(0.7);
+  const Point2 back = rotation.unrotate(rotation.rotate(Point2{pose.x, pose.y}));
+  const Pose2 round_trip{back.x, back.y, (pose.yaw + 0.7) - 0.7};
   ASSERT_TRUE(round_trip.x != pose.x || round_trip.y != pose.y || round_trip.yaw != pose.yaw);
   const Pose2 a = atInputResolution(pose), b = atInputResolution(round_trip);
   EXPECT_EQ(a.x, b.x);

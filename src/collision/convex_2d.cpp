@@ -12,23 +12,10 @@ double cross(const Point2& o, const Point2& a, const Point2& b) {
 
 }  // namespace
 
-double AlignedRect::radiusAboutOrigin() const {
-  return std::hypot(std::max(std::abs(min_x), std::abs(max_x)),
-                    std::max(std::abs(min_y), std::abs(max_y)));
-}
-
-double AlignedRect::inscribedRadiusAboutOrigin() const {
-  return std::max(0.0, std::min({-min_x, max_x, -min_y, max_y}));
-}
-
-std::array<Point2, 4> placedCorners(const AlignedRect& rect, const Pose2& pose) {
-  const double c = std::cos(pose.yaw);
-  const double s = std::sin(pose.yaw);
-  const auto place = [&](double x, double y) {
-    return Point2{pose.x + c * x - s * y, pose.y + s * x + c * y};
-  };
-  return {place(rect.min_x, rect.min_y), place(rect.max_x, rect.min_y),
-          place(rect.max_x, rect.max_y), place(rect.min_x, rect.max_y)};
+std::array<Point2, 4> placedCorners(const Box2& rect, const Pose2& pose) {
+  const Transform2 placement(pose);
+  return {placement.apply({rect.min_x, rect.min_y}), placement.apply({rect.max_x, rect.min_y}),
+          placement.apply({rect.max_x, rect.max_y}), placement.apply({rect.min_x, rect.max_y})};
 }
 
 int convexHull(const Point2* points, const int count, Point2* hull) {
@@ -57,21 +44,14 @@ int convexHull(const Point2* points, const int count, Point2* hull) {
   return size;
 }
 
-bool boundsApart(const Point2* points, const int n, const double inflation,
-                 const AlignedRect& rect) {
-  double min_x = points[0].x, max_x = points[0].x, min_y = points[0].y, max_y = points[0].y;
-  for (int i = 1; i < n; ++i) {
-    min_x = std::min(min_x, points[i].x);
-    max_x = std::max(max_x, points[i].x);
-    min_y = std::min(min_y, points[i].y);
-    max_y = std::max(max_y, points[i].y);
-  }
-  return min_x > rect.max_x + inflation || max_x < rect.min_x - inflation ||
-         min_y > rect.max_y + inflation || max_y < rect.min_y - inflation;
+bool boundsApart(const Point2* points, const int n, const double inflation, const Box2& rect) {
+  const Box2 bounds = Box2::bounding(points, n);
+  return bounds.min_x > rect.max_x + inflation || bounds.max_x < rect.min_x - inflation ||
+         bounds.min_y > rect.max_y + inflation || bounds.max_y < rect.min_y - inflation;
 }
 
 bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflation,
-                         const AlignedRect& rect) {
+                         const Box2& rect) {
   if (boundsApart(polygon, n, inflation, rect)) return false;  // the rectangle's axes
   if (n < 3)
     return true;  // a point or a segment: its normals are covered by the box test
@@ -91,7 +71,7 @@ bool polygonOverlapsRect(const Point2* polygon, const int n, const double inflat
 }
 
 bool hullOverlapsRectOnAxes(const Point2* points, const int n, const Point2* axes,
-                            const int axis_count, const double inflation, const AlignedRect& rect) {
+                            const int axis_count, const double inflation, const Box2& rect) {
   if (boundsApart(points, n, inflation, rect)) return false;
   for (int k = 0; k < axis_count; ++k) {
     const Point2& a = axes[k];
@@ -111,20 +91,13 @@ bool hullOverlapsRectOnAxes(const Point2* points, const int n, const Point2* axe
   return true;
 }
 
-double distanceToRect(const Point2& p, const AlignedRect& rect) {
-  const double dx = std::max({rect.min_x - p.x, 0.0, p.x - rect.max_x});
-  const double dy = std::max({rect.min_y - p.y, 0.0, p.y - rect.max_y});
-  return norm(dx, dy);
-}
-
-double rectanglesDistance(const AlignedRect& a, const Pose2& a_pose, const AlignedRect& b,
-                          const Pose2& b_pose) {
+double rectanglesDistance(const Box2& a, const Pose2& a_pose, const Box2& b, const Pose2& b_pose) {
   const auto b_in_a = placedCorners(b, inFrame(a_pose, b_pose));
   if (polygonOverlapsRect(b_in_a.data(), 4, 0.0, a)) return 0.0;
   const auto a_in_b = placedCorners(a, inFrame(b_pose, a_pose));
-  double distance = distanceToRect(b_in_a[0], a);
+  double distance = a.distanceTo(b_in_a[0]);
   for (int i = 0; i < 4; ++i) {
-    distance = std::min({distance, distanceToRect(b_in_a[i], a), distanceToRect(a_in_b[i], b)});
+    distance = std::min({distance, a.distanceTo(b_in_a[i]), b.distanceTo(a_in_b[i])});
   }
   return distance;
 }

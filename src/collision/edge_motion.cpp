@@ -67,9 +67,7 @@ EdgeMotion EdgeMotion::straight(const Pose2& from, const double distance, const 
                                 const double t1) {
   if (!(t1 > t0)) throw std::invalid_argument("a straight motion needs t1 > t0");
   EdgeMotion motion;
-  const Pose2 to{from.x + distance * std::cos(from.yaw), from.y + distance * std::sin(from.yaw),
-                 from.yaw};
-  motion.phases_[0] = MotionPhase{t0, t1, from, to};
+  motion.phases_[0] = MotionPhase{t0, t1, from, ahead(from, distance)};
   motion.count_ = 1;
   return motion;
 }

@@ -10,7 +10,7 @@
 namespace rrt_replanner {
 
 bool fclHullOverlapsRect(const Point2* polygon, const int n, const double inflation,
-                         const AlignedRect& rect) {
+                         const Box2& rect) {
   // A prism of height 1 over the polygon, and the rectangle as a box of the same height.
   auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
   for (int i = 0; i < n; ++i) vertices->emplace_back(polygon[i].x, polygon[i].y, 0.0);

@@ -9,36 +9,21 @@
 namespace rrt_replanner {
 namespace {
 
-Aabb2 boundsOf(const std::array<Point2, 4>& corners, Aabb2 box) {
-  for (const Point2& p : corners) {
-    box.min_x = std::min(box.min_x, p.x);
-    box.max_x = std::max(box.max_x, p.x);
-    box.min_y = std::min(box.min_y, p.y);
-    box.max_y = std::max(box.max_y, p.y);
-  }
-  return box;
-}
-
 // Bounds of the area the robot sweeps in one phase.
-Aabb2 phaseBounds(const MotionPhase& phase, const AlignedRect& robot, const double radius,
-                  const double epsilon) {
-  Aabb2 box;
+Box2 phaseBounds(const MotionPhase& phase, const Box2& robot, const double radius,
+                 const double epsilon) {
+  Box2 box;
   if (phase.rotation() != 0.0) {  // rotation in place: the disk the footprint turns in
-    box = Aabb2{phase.begin.x - radius, phase.begin.x + radius, phase.begin.y - radius,
-                phase.begin.y + radius};
+    box = Box2::around(Point2{phase.begin.x, phase.begin.y}).grown(radius);
   } else {
     // A translation: the bounds of the rectangle at the start, stretched by the displacement.
     const auto a = placedCorners(robot, phase.begin);
-    box = boundsOf(a, Aabb2{a[0].x, a[0].x, a[0].y, a[0].y});
+    box = Box2::bounding(a.data(), 4);
     const double dx = phase.end.x - phase.begin.x, dy = phase.end.y - phase.begin.y;
-    box = Aabb2{box.min_x + std::min(dx, 0.0), box.max_x + std::max(dx, 0.0),
-                box.min_y + std::min(dy, 0.0), box.max_y + std::max(dy, 0.0)};
+    box = Box2{box.min_x + std::min(dx, 0.0), box.max_x + std::max(dx, 0.0),
+               box.min_y + std::min(dy, 0.0), box.max_y + std::max(dy, 0.0)};
   }
-  return Aabb2{box.min_x - epsilon, box.max_x + epsilon, box.min_y - epsilon, box.max_y + epsilon};
-}
-
-bool overlap(const Aabb2& a, const Aabb2& b) {
-  return a.min_x <= b.max_x && b.min_x <= a.max_x && a.min_y <= b.max_y && b.min_y <= a.max_y;
+  return box.grown(epsilon);
 }
 
 void record(CheckResult& result, const double t, const std::string& name) {
@@ -58,8 +43,7 @@ CheckResult invalidInput(const double t0) {
   return result;
 }
 
-bool insideArena(const Arena& arena, const AlignedRect& robot, const double radius,
-                 const Pose2& pose) {
+bool insideArena(const Arena& arena, const Box2& robot, const double radius, const Pose2& pose) {
   // Most poses are well inside: the circumscribed disk says so without the corners' sin and cos.
   if (std::abs(pose.x) + radius <= 0.5 * arena.size_x &&
       std::abs(pose.y) + radius <= 0.5 * arena.size_y) {
@@ -80,9 +64,9 @@ MotionChecker::MotionChecker(std::shared_ptr<const StaticScene> scene,
     : scene_(std::move(scene)),
       moving_(std::move(moving_obstacles)),
       params_(params),
-      robot_(AlignedRect::of(robot_footprint.inflated(params.margin))),
-      robot_radius_(robot_.radiusAboutOrigin()),
-      robot_inscribed_radius_(robot_.inscribedRadiusAboutOrigin()) {
+      robot_(robot_footprint.inflated(params.margin)),
+      robot_radius_(robot_.circumradius()),
+      robot_inscribed_radius_(robot_.inscribedRadius()) {
   if (!scene_) throw std::invalid_argument("MotionChecker needs a scene");
   if (!(std::isfinite(params.margin) && params.margin >= 0.0)) {
     throw std::invalid_argument("margin must be finite and >= 0");
@@ -172,20 +156,17 @@ bool MotionChecker::collidesAtEveryYaw(const Point2& p, const double t,
     }
     thread_local std::vector<int> candidates;
     candidates.clear();
-    scene_->candidates(Aabb2{p.x - r, p.x + r, p.y - r, p.y + r}, candidates);
+    scene_->candidates(Box2::around(p).grown(r), candidates);
     for (const int index : candidates) {
       const OrientedBox& box = scene_->boxes()[index];
-      const Pose2 local = inFrame(box.center, Pose2{p.x, p.y, 0.0});
-      if (distanceToRect(Point2{local.x, local.y}, AlignedRect::centered(box.size_x, box.size_y)) <
-          r) {
+      if (Box2::centered(box.size_x, box.size_y).distanceTo(inFrame(box.center, p)) < r) {
         return true;
       }
     }
   }
   if (against != Against::kStatic) {
     for (const MovingObstacleModel& obstacle : moving_) {
-      const Pose2 local = inFrame(obstacle.trajectory->pose(t), Pose2{p.x, p.y, 0.0});
-      if (distanceToRect(Point2{local.x, local.y}, AlignedRect::of(obstacle.footprint)) < r) {
+      if (obstacle.footprint.distanceTo(inFrame(obstacle.trajectory->pose(t), p)) < r) {
         return true;
       }
     }
@@ -196,13 +177,12 @@ bool MotionChecker::collidesAtEveryYaw(const Point2& p, const double t,
 void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) const {
   // One broadphase query for the whole motion, then each phase against the candidates whose
   // bounds meet its own.
-  std::array<Aabb2, 3> bounds{};
-  Aabb2 all = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
+  std::array<Box2, 3> bounds{};
   for (int i = 0; i < motion.phaseCount(); ++i) {
     bounds[i] = phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon);
-    all = Aabb2{std::min(all.min_x, bounds[i].min_x), std::max(all.max_x, bounds[i].max_x),
-                std::min(all.min_y, bounds[i].min_y), std::max(all.max_y, bounds[i].max_y)};
   }
+  Box2 all = bounds[0];
+  for (int i = 1; i < motion.phaseCount(); ++i) all = all.united(bounds[i]);
   thread_local std::vector<int> candidates;
   candidates.clear();
   scene_->candidates(all, candidates);
@@ -210,11 +190,11 @@ void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) c
   for (int i = 0; i < motion.phaseCount(); ++i) {
     const MotionPhase& phase = motion.phase(i);
     for (const int index : candidates) {
-      if (!overlap(bounds[i], scene_->bounds(index))) continue;
+      if (!bounds[i].overlaps(scene_->bounds(index))) continue;
       const OrientedBox& box = scene_->boxes()[index];
       const double t = firstContact(robot_, robot_radius_, inFrame(box.center, phase.begin),
                                     phase.t_begin, inFrame(box.center, phase.end), phase.t_end,
-                                    AlignedRect::centered(box.size_x, box.size_y), sweep_);
+                                    Box2::centered(box.size_x, box.size_y), sweep_);
       if (!std::isnan(t)) record(result, t, box.name);
     }
     if (result.collides) return;  // later phases can only touch later
@@ -226,35 +206,27 @@ void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleMo
   const Trajectory& trajectory = *obstacle.trajectory;
   const double t_end =
       result.collides ? std::min(result.time_of_contact, motion.t1()) : motion.t1();
-  const AlignedRect shape = AlignedRect::of(obstacle.footprint);
-  const double obstacle_radius = obstacle.footprint.circumscribedRadius();
+  const Box2& shape = obstacle.footprint;
+  const double obstacle_radius = shape.circumradius();
   thread_local std::vector<double> cuts;
   cuts.clear();
   trajectory.breakpoints(motion.t0(), t_end, cuts);
 
   // Quick rejection: bounds of everything the robot sweeps against bounds of the obstacle's
   // positions (piecewise linear between breakpoints) grown by its radius.
-  Aabb2 robot_bounds = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
+  Box2 robot_bounds = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
   for (int i = 1; i < motion.phaseCount(); ++i) {
-    const Aabb2 b = phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon);
-    robot_bounds =
-        Aabb2{std::min(robot_bounds.min_x, b.min_x), std::max(robot_bounds.max_x, b.max_x),
-              std::min(robot_bounds.min_y, b.min_y), std::max(robot_bounds.max_y, b.max_y)};
+    robot_bounds = robot_bounds.united(
+        phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon));
   }
-  const Pose2 first = trajectory.pose(motion.t0());
-  Aabb2 obstacle_bounds{first.x, first.x, first.y, first.y};
-  const auto extend = [&obstacle_bounds](const Pose2& p) {
-    obstacle_bounds.min_x = std::min(obstacle_bounds.min_x, p.x);
-    obstacle_bounds.max_x = std::max(obstacle_bounds.max_x, p.x);
-    obstacle_bounds.min_y = std::min(obstacle_bounds.min_y, p.y);
-    obstacle_bounds.max_y = std::max(obstacle_bounds.max_y, p.y);
+  const auto position = [&trajectory](const double t) {
+    const Pose2 p = trajectory.pose(t);
+    return Point2{p.x, p.y};
   };
-  for (const double t : cuts) extend(trajectory.pose(t));
-  extend(trajectory.pose(t_end));
-  obstacle_bounds =
-      Aabb2{obstacle_bounds.min_x - obstacle_radius, obstacle_bounds.max_x + obstacle_radius,
-            obstacle_bounds.min_y - obstacle_radius, obstacle_bounds.max_y + obstacle_radius};
-  if (!overlap(robot_bounds, obstacle_bounds)) return;
+  Box2 obstacle_bounds = Box2::around(position(motion.t0()));
+  for (const double t : cuts) obstacle_bounds = obstacle_bounds.including(position(t));
+  obstacle_bounds = obstacle_bounds.including(position(t_end)).grown(obstacle_radius);
+  if (!robot_bounds.overlaps(obstacle_bounds)) return;
 
   // At a corner of its path the obstacle turns on the spot, instantly: at that instant it may be
   // anywhere in the disk it turns in. Test the robot's footprint then against that disk.
@@ -264,8 +236,7 @@ void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleMo
     const Pose2 after = trajectory.pose(cut);
     previous = cut;
     if (std::abs(shortestRotation(before, after.yaw)) <= 1e-12) continue;
-    const Pose2 centre = inFrame(motion.at(cut), Pose2{after.x, after.y, 0.0});
-    if (distanceToRect(Point2{centre.x, centre.y}, robot_) <=
+    if (robot_.distanceTo(inFrame(motion.at(cut), Point2{after.x, after.y})) <=
         obstacle_radius + sweep_.contact_epsilon) {
       record(result, cut, obstacle.name);
       break;

@@ -10,7 +10,7 @@ namespace {
 class AabbQuery : public fcl::CollisionObjectd {
  public:
   AabbQuery() : fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0)) {}
-  void setBounds(const Aabb2& box) {
+  void setBounds(const Box2& box) {
     aabb = fcl::AABBd(fcl::Vector3d(box.min_x, box.min_y, -1.0),
                       fcl::Vector3d(box.max_x, box.max_y, 1.0));
   }
@@ -38,11 +38,7 @@ StaticScene::StaticScene(const Arena& arena, const std::vector<OrientedBox>& box
   std::vector<fcl::CollisionObjectd*> raw;
   for (size_t i = 0; i < boxes_.size(); ++i) {
     const OrientedBox& box = boxes_[i];
-    const double c = std::abs(std::cos(box.center.yaw)), s = std::abs(std::sin(box.center.yaw));
-    const double hx = 0.5 * (c * box.size_x + s * box.size_y);
-    const double hy = 0.5 * (s * box.size_x + c * box.size_y);
-    bounds_.push_back(
-        Aabb2{box.center.x - hx, box.center.x + hx, box.center.y - hy, box.center.y + hy});
+    bounds_.push_back(box.bounds());
     fcl::Transform3d pose = fcl::Transform3d::Identity();
     pose.translation() = fcl::Vector3d(box.center.x, box.center.y, 0.5 * box.height);
     pose.linear() = fcl::AngleAxisd(box.center.yaw, fcl::Vector3d::UnitZ()).toRotationMatrix();
@@ -56,7 +52,7 @@ StaticScene::StaticScene(const Arena& arena, const std::vector<OrientedBox>& box
   manager_.setup();
 }
 
-void StaticScene::candidates(const Aabb2& query, std::vector<int>& out) const {
+void StaticScene::candidates(const Box2& query, std::vector<int>& out) const {
   if (boxes_.empty()) return;
   // One query object per thread, made once: constructing a CollisionObject writes to its geometry
   // (computeLocalAABB) and costs more than the query.

@@ -6,8 +6,8 @@
 
 namespace rrt_replanner {
 
-double firstContact(const AlignedRect& robot, const double robot_radius, const Pose2& qa,
-                    const double ta, const Pose2& qb, const double tb, const AlignedRect& obstacle,
+double firstContact(const Box2& robot, const double robot_radius, const Pose2& qa, const double ta,
+                    const Pose2& qb, const double tb, const Box2& obstacle,
                     const SweepSettings& settings) {
   constexpr double kFree = std::numeric_limits<double>::quiet_NaN();
   const bool stationary = qa.x == qb.x && qa.y == qb.y && qa.yaw == qb.yaw;

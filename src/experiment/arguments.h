@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner::experiment {
 

@@ -22,9 +22,8 @@ inline LaserScanData scanFromSimulation(Simulation& sim) {
   scan.range_max = static_cast<float>(laser.range_max);
   const Pose2 base = sim.robotPose();
   const Eigen::Vector3d offset = sim.laserInBase().translation();
-  const double c = std::cos(base.yaw), s = std::sin(base.yaw);
-  scan.sensor = atInputResolution(Pose2{base.x + c * offset.x() - s * offset.y(),
-                                        base.y + s * offset.x() + c * offset.y(), base.yaw});
+  const Point2 sensor = apply(base, Point2{offset.x(), offset.y()});
+  scan.sensor = atInputResolution(Pose2{sensor.x, sensor.y, base.yaw});
   scan.time = atStampResolution(sim.time());
   return scan;
 }

@@ -15,7 +15,7 @@ namespace rrt_replanner {
 struct NearestNeighbors::Index {
   static constexpr size_t kBucket = 12;
   struct Cell {
-    double min_x, max_x, min_y, max_y;
+    Box2 box;
     int child[2]{-1, -1};  // lower, upper half; -1: a leaf
     bool split_x{true};
     double split{0.0};
@@ -31,38 +31,28 @@ struct NearestNeighbors::Index {
     root = -1;
   }
 
-  static bool contains(const Cell& c, const Point2& p) {
-    return p.x >= c.min_x && p.x <= c.max_x && p.y >= c.min_y && p.y <= c.max_y;
-  }
-
-  static double squaredDistanceToCell(const Cell& c, const Point2& p) {
-    const double dx = std::max({c.min_x - p.x, 0.0, p.x - c.max_x});
-    const double dy = std::max({c.min_y - p.y, 0.0, p.y - c.max_y});
-    return dx * dx + dy * dy;
-  }
-
   void growRootTowards(const Point2& p) {
-    while (!contains(cells[root], p)) {
+    while (!cells[root].box.contains(p)) {
       const Cell old = cells[root];
-      const double w = old.max_x - old.min_x, h = old.max_y - old.min_y;
-      Cell parent{old.min_x, old.max_x, old.min_y, old.max_y, {-1, -1}, w <= h, 0.0, {}};
+      const double w = old.box.length(), h = old.box.width();
+      Cell parent{old.box, {-1, -1}, w <= h, 0.0, {}};
       const bool grow_x = w <= h;
-      const bool towards_low = grow_x ? p.x < old.min_x : p.y < old.min_y;
+      const bool towards_low = grow_x ? p.x < old.box.min_x : p.y < old.box.min_y;
       if (grow_x) {
-        parent.min_x = towards_low ? old.min_x - w : old.min_x;
-        parent.max_x = towards_low ? old.max_x : old.max_x + w;
-        parent.split = towards_low ? old.min_x : old.max_x;
+        parent.box.min_x = towards_low ? old.box.min_x - w : old.box.min_x;
+        parent.box.max_x = towards_low ? old.box.max_x : old.box.max_x + w;
+        parent.split = towards_low ? old.box.min_x : old.box.max_x;
       } else {
-        parent.min_y = towards_low ? old.min_y - h : old.min_y;
-        parent.max_y = towards_low ? old.max_y : old.max_y + h;
-        parent.split = towards_low ? old.min_y : old.max_y;
+        parent.box.min_y = towards_low ? old.box.min_y - h : old.box.min_y;
+        parent.box.max_y = towards_low ? old.box.max_y : old.box.max_y + h;
+        parent.split = towards_low ? old.box.min_y : old.box.max_y;
       }
       Cell sibling = parent;
       sibling.child[0] = sibling.child[1] = -1;
       if (grow_x) {
-        (towards_low ? sibling.max_x : sibling.min_x) = parent.split;
+        (towards_low ? sibling.box.max_x : sibling.box.min_x) = parent.split;
       } else {
-        (towards_low ? sibling.max_y : sibling.min_y) = parent.split;
+        (towards_low ? sibling.box.max_y : sibling.box.min_y) = parent.split;
       }
       cells.push_back(sibling);
       const int sibling_id = static_cast<int>(cells.size()) - 1;
@@ -75,13 +65,14 @@ struct NearestNeighbors::Index {
 
   void splitLeaf(const int id) {
     Cell& c = cells[id];
-    const bool split_x = c.max_x - c.min_x >= c.max_y - c.min_y;
-    const double split = split_x ? 0.5 * (c.min_x + c.max_x) : 0.5 * (c.min_y + c.max_y);
-    if ((split_x ? c.max_x - c.min_x : c.max_y - c.min_y) < 1e-9) return;  // coincident points
-    Cell low{c.min_x, c.max_x, c.min_y, c.max_y, {-1, -1}, true, 0.0, {}};
+    const bool split_x = c.box.length() >= c.box.width();
+    const double split =
+        split_x ? 0.5 * (c.box.min_x + c.box.max_x) : 0.5 * (c.box.min_y + c.box.max_y);
+    if ((split_x ? c.box.length() : c.box.width()) < 1e-9) return;  // coincident points
+    Cell low{c.box, {-1, -1}, true, 0.0, {}};
     Cell high = low;
-    (split_x ? low.max_x : low.max_y) = split;
-    (split_x ? high.min_x : high.min_y) = split;
+    (split_x ? low.box.max_x : low.box.max_y) = split;
+    (split_x ? high.box.min_x : high.box.min_y) = split;
     for (const int i : c.points) {
       ((split_x ? points[i].x : points[i].y) < split ? low : high).points.push_back(i);
     }
@@ -100,7 +91,7 @@ struct NearestNeighbors::Index {
     const int id = static_cast<int>(points.size());
     points.push_back(p);
     if (root < 0) {
-      cells.push_back(Cell{p.x - 1.0, p.x + 1.0, p.y - 1.0, p.y + 1.0, {-1, -1}, true, 0.0, {}});
+      cells.push_back(Cell{Box2::around(p).grown(1.0), {-1, -1}, true, 0.0, {}});
       root = 0;
     }
     growRootTowards(p);
@@ -146,7 +137,7 @@ struct NearestNeighbors::Index {
     const int first = (c.split_x ? q.x : q.y) < c.split ? 0 : 1;
     for (const int side : {first, 1 - first}) {
       const Cell& child = cells[c.child[side]];
-      if (squaredDistanceToCell(child, q) <= best_squared)
+      if (child.box.squaredDistanceTo(q) <= best_squared)
         nearest(c.child[side], q, best, best_squared);
     }
   }
@@ -154,7 +145,7 @@ struct NearestNeighbors::Index {
   void withinRadius(const int cell, const Point2& q, const double squared_radius,
                     std::vector<int>& out) const {
     const Cell& c = cells[cell];
-    if (squaredDistanceToCell(c, q) >= squared_radius) return;
+    if (c.box.squaredDistanceTo(q) >= squared_radius) return;
     if (c.child[0] < 0) {
       for (const int i : c.points) {
         const double dx = q.x - points[i].x, dy = q.y - points[i].y;

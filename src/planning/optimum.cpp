@@ -166,9 +166,8 @@ OptimumReference optimumReference(const World& world, const Footprint& footprint
   const DiskPath lower = shortestDiskPath(world.arena, world.blocks, start, goal,
                                           0.5 * footprint.width(), ArcApproximation::kInside);
   reference.lower_bound = lower.found ? std::max(0.0, lower.length - goal_tolerance) : kNan;
-  reference.achievable_path =
-      shortestDiskPath(world.arena, world.blocks, start, goal, footprint.circumscribedRadius(),
-                       ArcApproximation::kOutside);
+  reference.achievable_path = shortestDiskPath(
+      world.arena, world.blocks, start, goal, footprint.circumradius(), ArcApproximation::kOutside);
   reference.achievable = reference.achievable_path.found
                              ? std::max(0.0, reference.achievable_path.length - goal_tolerance)
                              : kNan;

@@ -6,11 +6,9 @@
 
 namespace rrt_replanner {
 
-Aabb2 samplingBounds(const Arena& arena) {
-  return Aabb2{-0.5 * arena.size_x, 0.5 * arena.size_x, -0.5 * arena.size_y, 0.5 * arena.size_y};
-}
+Box2 samplingBounds(const Arena& arena) { return Box2::centered(arena.size_x, arena.size_y); }
 
-Sampler::Sampler(const Aabb2& bounds, const Point2& goal, const double goal_bias)
+Sampler::Sampler(const Box2& bounds, const Point2& goal, const double goal_bias)
     : bounds_(bounds),
       goal_(goal),
       goal_bias_(goal_bias),
@@ -20,11 +18,6 @@ Sampler::Sampler(const Aabb2& bounds, const Point2& goal, const double goal_bias
 void Sampler::setInformed(const Point2& start, const double major_axis) {
   focus_ = start;
   major_axis_ = major_axis;
-}
-
-bool Sampler::inside(const Point2& p) const {
-  return p.x >= bounds_.min_x && p.x <= bounds_.max_x && p.y >= bounds_.min_y &&
-         p.y <= bounds_.max_y;
 }
 
 Point2 Sampler::uniform(std::mt19937_64& rng) const {
@@ -41,21 +34,19 @@ Point2 Sampler::uniform(std::mt19937_64& rng) const {
   const double a = 0.5 * major_axis_;
   const double b = 0.5 * std::sqrt(major_axis_ * major_axis_ - focal * focal);
   const double angle = std::atan2(goal_.y - focus_.y, goal_.x - focus_.x);
-  const double c = std::cos(angle), s = std::sin(angle);
-  const Point2 centre{0.5 * (goal_.x + focus_.x), 0.5 * (goal_.y + focus_.y)};
+  const Transform2 ellipse(Pose2{0.5 * (goal_.x + focus_.x), 0.5 * (goal_.y + focus_.y), angle});
   for (int attempt = 0; attempt < 100; ++attempt) {
     const double r = std::sqrt(unit(rng));
     const double theta = 2.0 * M_PI * unit(rng);
-    const double ex = a * r * std::cos(theta), ey = b * r * std::sin(theta);
-    const Point2 p{centre.x + c * ex - s * ey, centre.y + s * ex + c * ey};
-    if (inside(p)) return p;
+    const Point2 p = ellipse.apply(Point2{a * r * std::cos(theta), b * r * std::sin(theta)});
+    if (bounds_.contains(p)) return p;
   }
   const double px = x(rng);
   return Point2{px, y(rng)};
 }
 
 double Sampler::measure() const {
-  const double bounds_area = (bounds_.max_x - bounds_.min_x) * (bounds_.max_y - bounds_.min_y);
+  const double bounds_area = bounds_.length() * bounds_.width();
   const double focal = norm(goal_.x - focus_.x, goal_.y - focus_.y);
   if (!std::isfinite(major_axis_) || major_axis_ <= focal) return bounds_area;
   const double a = 0.5 * major_axis_;

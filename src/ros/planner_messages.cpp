@@ -1,9 +1,5 @@
 #include "planner_messages.h"
 
-#include <tf2/utils.h>
-
-#include <cmath>
-
 namespace rrt_replanner {
 namespace {
 
@@ -13,13 +9,6 @@ geometry_msgs::Point point(const double x, const double y, const double z = 0.0)
   p.y = y;
   p.z = z;
   return p;
-}
-
-geometry_msgs::Quaternion yawQuaternion(const double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(yaw / 2.0);
-  q.w = std::cos(yaw / 2.0);
-  return q;
 }
 
 visualization_msgs::Marker marker(const std::string& ns, const int id, const int type,
@@ -37,20 +26,6 @@ visualization_msgs::Marker marker(const std::string& ns, const int id, const int
 }
 
 }  // namespace
-
-Pose2 toPose2(const geometry_msgs::Pose& pose) {
-  return Pose2{pose.position.x, pose.position.y, tf2::getYaw(pose.orientation)};
-}
-
-Pose2 toPose2(const geometry_msgs::Transform& transform) {
-  return Pose2{transform.translation.x, transform.translation.y, tf2::getYaw(transform.rotation)};
-}
-
-Pose2 compose(const Pose2& a, const Pose2& b) {
-  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
-  return Pose2{a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y,
-               std::remainder(a.yaw + b.yaw, 2.0 * M_PI)};
-}
 
 LaserScanData toScanData(const sensor_msgs::LaserScan& scan, const Pose2& sensor) {
   LaserScanData data;
@@ -71,8 +46,7 @@ nav_msgs::Path toPathMsg(const std::vector<Pose2>& path, const ros::Time& stamp)
   for (const Pose2& pose : path) {
     geometry_msgs::PoseStamped p;
     p.header = msg.header;
-    p.pose.position = point(pose.x, pose.y);
-    p.pose.orientation = yawQuaternion(pose.yaw);
+    p.pose = toPoseMsg(pose);
     msg.poses.push_back(p);
   }
   return msg;
@@ -111,8 +85,7 @@ visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacle
     const Pose2 later = model.trajectory->pose(now + horizon);
 
     visualization_msgs::Marker box = marker("tracked", id, visualization_msgs::Marker::CUBE, stamp);
-    box.pose.position = point(at.x, at.y, 0.25);
-    box.pose.orientation = yawQuaternion(at.yaw);
+    box.pose = toPoseMsg(at, 0.25);
     box.scale.x = model.footprint.length();
     box.scale.y = model.footprint.width();
     box.scale.z = 0.5;

@@ -3,8 +3,6 @@
 // tracked obstacles into nav_msgs and rviz markers (frame map). No decisions here.
 #pragma once
 
-#include <geometry_msgs/Pose.h>
-#include <geometry_msgs/Transform.h>
 #include <nav_msgs/Path.h>
 #include <sensor_msgs/LaserScan.h>
 #include <visualization_msgs/Marker.h>
@@ -12,17 +10,12 @@
 
 #include <vector>
 
+#include "pose_messages.h"
 #include "rrt_replanner/perception/obstacle_tracker.h"
 #include "rrt_replanner/planning/tree.h"
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
-
-// The planar part of a 3D pose (REP 103: yaw about z).
-Pose2 toPose2(const geometry_msgs::Pose& pose);
-Pose2 toPose2(const geometry_msgs::Transform& transform);
-// `a` then `b`: b expressed in a's parent frame.
-Pose2 compose(const Pose2& a, const Pose2& b);
 
 // `sensor`: the laser's pose in the map frame at the scan's stamp.
 LaserScanData toScanData(const sensor_msgs::LaserScan& scan, const Pose2& sensor);

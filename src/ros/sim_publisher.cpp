@@ -8,42 +8,23 @@
 #include <rrt_replanner/ObstacleStates.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
-#include <tf2/LinearMath/Quaternion.h>
-#include <tf2/LinearMath/Transform.h>
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include "pose_messages.h"
 #include "rrt_replanner/sim/clearance_stats.h"
 
 namespace rrt_replanner {
 namespace {
 
-geometry_msgs::Quaternion yawQuaternion(const double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(0.5 * yaw);
-  q.w = std::cos(0.5 * yaw);
-  return q;
-}
-
-tf2::Transform planar(const Pose2& p) {
-  tf2::Quaternion q;
-  q.setRPY(0, 0, p.yaw);
-  return tf2::Transform(q, tf2::Vector3(p.x, p.y, 0));
-}
-
-geometry_msgs::TransformStamped stamped(const tf2::Transform& t, const std::string& parent,
+// `child`'s frame at `pose` in `parent`'s.
+geometry_msgs::TransformStamped stamped(const Pose2& pose, const std::string& parent,
                                         const std::string& child, const ros::Time& now) {
   geometry_msgs::TransformStamped msg;
   msg.header.stamp = now;
   msg.header.frame_id = parent;
   msg.child_frame_id = child;
-  msg.transform.translation.x = t.getOrigin().x();
-  msg.transform.translation.y = t.getOrigin().y();
-  msg.transform.translation.z = t.getOrigin().z();
-  msg.transform.rotation.x = t.getRotation().x();
-  msg.transform.rotation.y = t.getRotation().y();
-  msg.transform.rotation.z = t.getRotation().z();
-  msg.transform.rotation.w = t.getRotation().w();
+  msg.transform = toTransformMsg(pose);
   return msg;
 }
 
@@ -56,10 +37,7 @@ visualization_msgs::Marker boxMarker(const std::string& ns, const int id, const 
   m.id = id;
   m.type = visualization_msgs::Marker::CUBE;
   m.action = visualization_msgs::Marker::ADD;
-  m.pose.position.x = pose.x;
-  m.pose.position.y = pose.y;
-  m.pose.position.z = z;
-  m.pose.orientation = yawQuaternion(pose.yaw);
+  m.pose = toPoseMsg(pose, z);
   m.scale.x = sx;
   m.scale.y = sy;
   m.scale.z = sz;
@@ -101,9 +79,7 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
   odom.header.stamp = now;
   odom.header.frame_id = "odom";
   odom.child_frame_id = "base_link";
-  odom.pose.pose.position.x = odometry.pose().x;
-  odom.pose.pose.position.y = odometry.pose().y;
-  odom.pose.pose.orientation = yawQuaternion(odometry.pose().yaw);
+  odom.pose.pose = toPoseMsg(odometry.pose());
   odom.twist.twist.linear.x = odometry.linear();
   odom.twist.twist.angular.z = odometry.angular();
   odom_.publish(odom);
@@ -114,22 +90,18 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
   ground.header.stamp = now;
   ground.header.frame_id = "map";
   ground.child_frame_id = "base_link";
-  ground.pose.pose.position.x = truth.x;
-  ground.pose.pose.position.y = truth.y;
-  ground.pose.pose.orientation = yawQuaternion(truth.yaw);
+  ground.pose.pose = toPoseMsg(truth);
   // Twist in the child frame (REP 105 / nav_msgs convention).
-  const double c = std::cos(truth.yaw), s = std::sin(truth.yaw);
-  ground.twist.twist.linear.x = c * twist.vx + s * twist.vy;
-  ground.twist.twist.linear.y = -s * twist.vx + c * twist.vy;
+  const Point2 velocity = Rotation2(truth.yaw).unrotate(Point2{twist.vx, twist.vy});
+  ground.twist.twist.linear.x = velocity.x;
+  ground.twist.twist.linear.y = velocity.y;
   ground.twist.twist.angular.z = twist.wz;
   truth_.publish(ground);
 
   // map -> odom makes map -> odom -> base_link equal the ground truth.
-  const tf2::Transform odom_to_base = planar(odometry.pose());
-  const tf2::Transform map_to_base = planar(truth);
   tf2_msgs::TFMessage tf;
-  tf.transforms = {stamped(map_to_base * odom_to_base.inverse(), "map", "odom", now),
-                   stamped(odom_to_base, "odom", "base_link", now)};
+  tf.transforms = {stamped(compose(truth, inverse(odometry.pose())), "map", "odom", now),
+                   stamped(odometry.pose(), "odom", "base_link", now)};
   tf_.publish(tf);
 }
 
@@ -171,11 +143,7 @@ void SimPublisher::publishObstacles(const Simulation& sim, const ros::Time& now)
   int id = 0;
   for (const ObstacleState& o : sim.obstacles()) {
     states.names.push_back(o.name);
-    geometry_msgs::Pose pose;
-    pose.position.x = o.pose.x;
-    pose.position.y = o.pose.y;
-    pose.orientation = yawQuaternion(o.pose.yaw);
-    states.poses.push_back(pose);
+    states.poses.push_back(toPoseMsg(o.pose));
     geometry_msgs::Twist twist;
     twist.linear.x = o.twist.vx;
     twist.linear.y = o.twist.vy;
@@ -184,12 +152,11 @@ void SimPublisher::publishObstacles(const Simulation& sim, const ros::Time& now)
     const MovingObstacle& spec = sim.world().moving_obstacles[id];
     const Footprint& f = spec.footprint;
     // The footprint box, centred where it is in the obstacle's base_link.
-    const double cx = 0.5 * (f.min_x + f.max_x), cy = 0.5 * (f.min_y + f.max_y);
-    const Pose2 centre{o.pose.x + std::cos(o.pose.yaw) * cx - std::sin(o.pose.yaw) * cy,
-                       o.pose.y + std::sin(o.pose.yaw) * cx + std::cos(o.pose.yaw) * cy,
-                       o.pose.yaw};
-    visualization_msgs::Marker m = boxMarker("moving_obstacles", id++, centre, f.length(),
-                                             f.width(), 0.3, 0.25, 0.9f, 0.5f, 0.1f);
+    const Point2 centre =
+        apply(o.pose, Point2{0.5 * (f.min_x + f.max_x), 0.5 * (f.min_y + f.max_y)});
+    visualization_msgs::Marker m =
+        boxMarker("moving_obstacles", id++, Pose2{centre.x, centre.y, o.pose.yaw}, f.length(),
+                  f.width(), 0.3, 0.25, 0.9f, 0.5f, 0.1f);
     m.header.stamp = now;
     markers.markers.push_back(m);
   }

@@ -349,19 +349,19 @@ std::vector<ObstacleState> Simulation::obstacles() const {
 }
 
 ObstacleClearance Simulation::clearance() const {
-  const AlignedRect robot = AlignedRect::of(world_.robot.footprint);
+  const Box2& robot = world_.robot.footprint;
   const Pose2 pose = robotPose();
   ObstacleClearance nearest;
-  const auto consider = [&](const std::string& name, const AlignedRect& rect, const Pose2& at) {
+  const auto consider = [&](const std::string& name, const Box2& rect, const Pose2& at) {
     const double distance = rectanglesDistance(robot, pose, rect, at);
     if (distance < nearest.distance) nearest = ObstacleClearance{distance, name};
   };
   for (const OrientedBox& box : static_boxes_) {
-    consider(box.name, AlignedRect::centered(box.size_x, box.size_y), box.center);
+    consider(box.name, Box2::centered(box.size_x, box.size_y), box.center);
   }
   for (size_t i = 0; i < world_.moving_obstacles.size(); ++i) {
     const MovingObstacle& obstacle = world_.moving_obstacles[i];
-    consider(obstacle.name, AlignedRect::of(obstacle.footprint), vehicles_[i + 1]->pose());
+    consider(obstacle.name, obstacle.footprint, vehicles_[i + 1]->pose());
   }
   return nearest;
 }

@@ -17,14 +17,16 @@ std::vector<OrientedBox> Arena::walls() const {
   };
 }
 
-bool boxContains(const OrientedBox& box, const Point2& p) {
-  const double dx = p.x - box.center.x;
-  const double dy = p.y - box.center.y;
-  const double c = std::cos(box.center.yaw);
-  const double s = std::sin(box.center.yaw);
-  const double local_x = c * dx + s * dy;
-  const double local_y = -s * dx + c * dy;
-  return std::abs(local_x) <= 0.5 * box.size_x && std::abs(local_y) <= 0.5 * box.size_y;
+Box2 OrientedBox::bounds() const {
+  const Rotation2 rotation(center.yaw);
+  const double c = std::abs(rotation.c), s = std::abs(rotation.s);
+  const double hx = 0.5 * (c * size_x + s * size_y);
+  const double hy = 0.5 * (s * size_x + c * size_y);
+  return Box2{center.x - hx, center.x + hx, center.y - hy, center.y + hy};
+}
+
+bool OrientedBox::contains(const Point2& p) const {
+  return Box2::centered(size_x, size_y).contains(inFrame(center, p));
 }
 
 }  // namespace rrt_replanner

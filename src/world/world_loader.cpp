@@ -157,7 +157,7 @@ void checkFreePoint(const FieldReader& reader, const World& world, const YAML::N
     reader.fail(node, field, "is outside the arena");
   }
   for (const OrientedBox& block : world.blocks) {
-    if (boxContains(block, Point2{pose.x, pose.y})) {
+    if (block.contains(Point2{pose.x, pose.y})) {
       reader.fail(node, field, "is inside block '" + block.name + "'");
     }
   }
@@ -237,9 +237,9 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
     root = YAML::Load(yaml_text);
   } catch (const YAML::DeepRecursion& error) {
     // yaml-cpp's own message for this is "bad file".
-    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
-                         "nested deeper than the YAML parser takes (" +
-                             std::to_string(error.depth()) + " levels)");
+    throw WorldFileError(
+        file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
+        "nested deeper than the YAML parser takes (" + std::to_string(error.depth()) + " levels)");
   } catch (const YAML::Exception& error) {
     throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)", error.msg);
   }

@@ -6,7 +6,7 @@
 
 #include <array>
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

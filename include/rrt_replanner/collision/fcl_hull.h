@@ -10,6 +10,6 @@
 namespace rrt_replanner {
 
 // Same contract as polygonOverlapsRect; the inflation grows the box (conservative).
-bool fclHullOverlapsRect(const Point2* polygon, int n, double inflation, const AlignedRect& rect);
+bool fclHullOverlapsRect(const Point2* polygon, int n, double inflation, const Box2& rect);
 
 }  // namespace rrt_replanner

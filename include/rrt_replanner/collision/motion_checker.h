@@ -88,7 +88,7 @@ class MotionChecker {
   const StaticScene& scene() const { return *scene_; }
   const std::vector<MovingObstacleModel>& movingObstacles() const { return moving_; }
   // The robot's footprint with the margin.
-  const AlignedRect& robotRect() const { return robot_; }
+  const Box2& robotRect() const { return robot_; }
 
  private:
   // Earliest contact with the static boxes, before `best` (NaN: none yet).
@@ -100,7 +100,7 @@ class MotionChecker {
   std::shared_ptr<const StaticScene> scene_;
   std::vector<MovingObstacleModel> moving_;
   CheckerParams params_;
-  AlignedRect robot_;
+  Box2 robot_;
   double robot_radius_{0.0};
   double robot_inscribed_radius_{0.0};
   SweepSettings sweep_;

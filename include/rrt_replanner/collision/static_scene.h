@@ -15,13 +15,6 @@
 
 namespace rrt_replanner {
 
-struct Aabb2 {
-  double min_x{0.0};
-  double max_x{0.0};
-  double min_y{0.0};
-  double max_y{0.0};
-};
-
 class StaticScene {
  public:
   // The world's walls and blocks.
@@ -32,17 +25,17 @@ class StaticScene {
   StaticScene& operator=(const StaticScene&) = delete;
 
   // Appends the indices of the boxes whose bounding box meets `query`.
-  void candidates(const Aabb2& query, std::vector<int>& out) const;
+  void candidates(const Box2& query, std::vector<int>& out) const;
 
   const std::vector<OrientedBox>& boxes() const { return boxes_; }
   // The axis-aligned bounds of box i.
-  const Aabb2& bounds(int i) const { return bounds_[i]; }
+  const Box2& bounds(int i) const { return bounds_[i]; }
   const Arena& arena() const { return arena_; }
 
  private:
   Arena arena_;
   std::vector<OrientedBox> boxes_;
-  std::vector<Aabb2> bounds_;
+  std::vector<Box2> bounds_;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects_;  // user data: index in boxes_
   fcl::DynamicAABBTreeCollisionManagerd manager_;
 };

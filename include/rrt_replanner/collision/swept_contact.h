@@ -15,8 +15,7 @@
 namespace rrt_replanner {
 
 // The narrowphase test the sweep uses: our separating-axis test, or FCL's GJK on the hull.
-using PolygonRectTest = bool (*)(const Point2* polygon, int n, double inflation,
-                                 const AlignedRect& rect);
+using PolygonRectTest = bool (*)(const Point2* polygon, int n, double inflation, const Box2& rect);
 
 struct SweepSettings {
   double time_tolerance{1e-3};     // s: the first contact is reported at most this early
@@ -28,8 +27,8 @@ struct SweepSettings {
 // The moving rectangle `robot` (radius: its largest distance from its frame's origin) goes from
 // pose qa at time ta to qb at tb, linearly; `obstacle` is fixed, in the same frame. Returns the
 // earliest time of (possible) contact, or NaN when the motion is free.
-double firstContact(const AlignedRect& robot, double robot_radius, const Pose2& qa, double ta,
-                    const Pose2& qb, double tb, const AlignedRect& obstacle,
+double firstContact(const Box2& robot, double robot_radius, const Pose2& qa, double ta,
+                    const Pose2& qb, double tb, const Box2& obstacle,
                     const SweepSettings& settings);
 
 }  // namespace rrt_replanner

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

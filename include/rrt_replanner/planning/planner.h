@@ -13,7 +13,7 @@
 
 #include "rrt_replanner/collision/motion_checker.h"
 #include "rrt_replanner/planning/tree.h"
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

@@ -5,17 +5,17 @@
 
 #include <random>
 
-#include "rrt_replanner/collision/static_scene.h"
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
+#include "rrt_replanner/world/world.h"
 
 namespace rrt_replanner {
 
 // The arena as sampling bounds.
-Aabb2 samplingBounds(const Arena& arena);
+Box2 samplingBounds(const Arena& arena);
 
 class Sampler {
  public:
-  Sampler(const Aabb2& bounds, const Point2& goal, double goal_bias);
+  Sampler(const Box2& bounds, const Point2& goal, double goal_bias);
 
   // The point sampled with probability goal_bias (a goal-rooted tree's is the robot, which moves).
   void setGoal(const Point2& goal) { goal_ = goal; }
@@ -31,9 +31,8 @@ class Sampler {
 
  private:
   Point2 uniform(std::mt19937_64& rng) const;
-  bool inside(const Point2& p) const;
 
-  Aabb2 bounds_;
+  Box2 bounds_;
   Point2 goal_;
   double goal_bias_;
   Point2 focus_;

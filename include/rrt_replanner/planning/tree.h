@@ -10,7 +10,7 @@
 
 #include "rrt_replanner/collision/edge_motion.h"
 #include "rrt_replanner/planning/nearest_neighbors.h"
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

@@ -6,7 +6,7 @@
 // robot's does. Plain math: no ODE here.
 #pragma once
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

@@ -11,7 +11,7 @@
 
 #include "rrt_replanner/sim/skid_steer.h"
 #include "rrt_replanner/sim/vehicle_model.h"
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

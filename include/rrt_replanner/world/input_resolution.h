@@ -7,7 +7,7 @@
 // anything a sensor resolves.
 #pragma once
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

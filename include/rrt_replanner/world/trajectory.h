@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

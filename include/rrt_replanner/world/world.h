@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "rrt_replanner/world/footprint.h"
+#include "rrt_replanner/world/geometry.h"
 #include "rrt_replanner/world/path_trajectory.h"
-#include "rrt_replanner/world/pose2.h"
 
 namespace rrt_replanner {
 
@@ -21,6 +21,11 @@ struct OrientedBox {
   double size_x{0.0};  // along the box's own x axis
   double size_y{0.0};
   double height{0.0};
+
+  // The axis-aligned bounds of the box in its parent frame.
+  Box2 bounds() const;
+  // True when p lies inside the box or on its border.
+  bool contains(const Point2& p) const;
 };
 
 struct Arena {
@@ -68,8 +73,5 @@ struct World {
 
   std::vector<OrientedBox> walls() const { return arena.walls(); }
 };
-
-// True when p lies inside the box or on its border.
-bool boxContains(const OrientedBox& box, const Point2& p);
 
 }  // namespace rrt_replanner
