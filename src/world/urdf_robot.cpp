@@ -190,7 +190,9 @@ UrdfRobot loadUrdfRobot(const std::string& file) {
 
 namespace {
 
-UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
+// The model urdfdom reads from the document, refused whole when it nests too deep for the parsers
+// or urdfdom skipped part of it.
+urdf::ModelInterfaceSharedPtr parseModel(const std::string& xml_text, const std::string& file) {
   if (xmlNestingDepth(xml_text) > kMaxXmlDepth) {
     throw std::runtime_error("URDF '" + file + "' nests elements more than " +
                              std::to_string(kMaxXmlDepth) + " deep");
@@ -198,14 +200,19 @@ UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml_text);
   if (!model) throw std::runtime_error("cannot parse URDF '" + file + "'");
   checkNothingSkipped(xml_text, *model, file);
+  return model;
+}
 
-  // Poses in the root frame at zero joint positions: a joint's origin is the child link's frame
-  // in the parent's frame when the joint is at zero. urdfdom 3 accepts a link that is the child of
-  // two joints or its own parent: each link must be reached once, or this walk would loop forever
-  // or leave a link without a pose.
-  std::map<std::string, Eigen::Isometry3d> in_root;
-  std::vector<urdf::LinkConstSharedPtr> pending{model->getRoot()};
-  in_root.emplace(model->getRoot()->name, Eigen::Isometry3d::Identity());
+using PosesInRoot = std::map<std::string, Eigen::Isometry3d>;
+
+// Poses in the root frame at zero joint positions: a joint's origin is the child link's frame in
+// the parent's frame when the joint is at zero. urdfdom 3 accepts a link that is the child of two
+// joints or its own parent: each link must be reached once, or this walk would loop forever or
+// leave a link without a pose.
+PosesInRoot posesInRoot(const urdf::ModelInterface& model, const std::string& file) {
+  PosesInRoot in_root;
+  std::vector<urdf::LinkConstSharedPtr> pending{model.getRoot()};
+  in_root.emplace(model.getRoot()->name, Eigen::Isometry3d::Identity());
   while (!pending.empty()) {
     const urdf::LinkConstSharedPtr link = pending.back();
     pending.pop_back();
@@ -219,15 +226,69 @@ UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
     }
     for (const urdf::LinkSharedPtr& child : link->child_links) pending.push_back(child);
   }
-  std::vector<urdf::LinkSharedPtr> links;
-  model->getLinks(links);
+  return in_root;
+}
+
+// Every link has a pose in the root frame: none hangs off a loop of joints.
+void checkConnected(const std::vector<urdf::LinkSharedPtr>& links, const PosesInRoot& in_root,
+                    const urdf::ModelInterface& model, const std::string& file) {
   for (const urdf::LinkSharedPtr& link : links) {
     if (in_root.count(link->name) == 0) {
       throw std::runtime_error("URDF '" + file + "': link '" + link->name +
-                               "' is not connected to the root link '" +
-                               model->getRoot()->name + "' (its joints make a loop)");
+                               "' is not connected to the root link '" + model.getRoot()->name +
+                               "' (its joints make a loop)");
     }
   }
+}
+
+std::string jointTypeName(const int type) {
+  switch (type) {
+    case urdf::Joint::FIXED:
+      return "fixed";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    default:
+      return "other";
+  }
+}
+
+// The link at `pose` in base_link: its inertial, collision shapes and joint in base_link.
+UrdfLink linkInBase(const urdf::Link& link, const Eigen::Isometry3d& pose) {
+  UrdfLink out;
+  out.name = link.name;
+  out.pose = pose;
+  if (link.inertial) {
+    out.mass = link.inertial->mass;
+    const Eigen::Isometry3d inertial = out.pose * toEigen(link.inertial->origin);
+    out.com = inertial.translation();
+    const auto& i = *link.inertial;
+    Eigen::Matrix3d local;
+    local << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+    out.inertia = inertial.linear() * local * inertial.linear().transpose();
+  }
+  for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    UrdfShape shape = shapeOf(*collision->geometry, link.name);
+    shape.pose = out.pose * toEigen(collision->origin);
+    out.shapes.push_back(shape);
+  }
+  if (const urdf::JointConstSharedPtr joint = link.parent_joint) {
+    out.joint = joint->name;
+    out.parent = joint->parent_link_name;
+    out.joint_type = jointTypeName(joint->type);
+    out.axis = out.pose.linear() * Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
+  }
+  return out;
+}
+
+UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
+  const urdf::ModelInterfaceSharedPtr model = parseModel(xml_text, file);
+  const PosesInRoot in_root = posesInRoot(*model, file);
+  std::vector<urdf::LinkSharedPtr> links;
+  model->getLinks(links);
+  checkConnected(links, in_root, *model, file);
   const auto base = in_root.find("base_link");
   if (base == in_root.end()) {
     throw std::runtime_error("URDF '" + file + "' has no link named base_link");
@@ -237,43 +298,7 @@ UrdfRobot readUrdfRobot(const std::string& xml_text, const std::string& file) {
   UrdfRobot robot;
   robot.file = file;
   for (const urdf::LinkSharedPtr& link : links) {
-    UrdfLink out;
-    out.name = link->name;
-    out.pose = root_in_base * in_root.at(link->name);
-    if (link->inertial) {
-      out.mass = link->inertial->mass;
-      const Eigen::Isometry3d inertial = out.pose * toEigen(link->inertial->origin);
-      out.com = inertial.translation();
-      const auto& i = *link->inertial;
-      Eigen::Matrix3d local;
-      local << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
-      out.inertia = inertial.linear() * local * inertial.linear().transpose();
-    }
-    for (const urdf::CollisionSharedPtr& collision : link->collision_array) {
-      if (!collision || !collision->geometry) continue;
-      UrdfShape shape = shapeOf(*collision->geometry, link->name);
-      shape.pose = out.pose * toEigen(collision->origin);
-      out.shapes.push_back(shape);
-    }
-    if (const urdf::JointConstSharedPtr joint = link->parent_joint) {
-      out.joint = joint->name;
-      out.parent = joint->parent_link_name;
-      switch (joint->type) {
-        case urdf::Joint::FIXED:
-          out.joint_type = "fixed";
-          break;
-        case urdf::Joint::CONTINUOUS:
-          out.joint_type = "continuous";
-          break;
-        case urdf::Joint::REVOLUTE:
-          out.joint_type = "revolute";
-          break;
-        default:
-          out.joint_type = "other";
-          break;
-      }
-      out.axis = out.pose.linear() * Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
-    }
+    UrdfLink out = linkInBase(*link, root_in_base * in_root.at(link->name));
     checkFinite(out, file);
     robot.links.push_back(std::move(out));
   }
