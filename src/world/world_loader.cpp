@@ -215,6 +215,58 @@ MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
   return obstacle;
 }
 
+// The document's root node; a YAML error is a WorldFileError at its line.
+YAML::Node loadYaml(const std::string& yaml_text, const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp's own message for this is "bad file".
+    throw WorldFileError(
+        file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
+        "nested deeper than the YAML parser takes (" + std::to_string(error.depth()) + " levels)");
+  } catch (const YAML::Exception& error) {
+    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)", error.msg);
+  }
+  if (!root || root.IsNull()) throw WorldFileError(file, 1, "(file)", "is empty");
+  return root;
+}
+
+// The list `key` of the root (none: empty), each element read by read(node, field). Walls,
+// blocks and moving obstacles share one namespace, `names`, which each element's name joins.
+template <typename Element, typename ReadElement>
+std::vector<Element> readNamedList(const FieldReader& reader, const YAML::Node& root,
+                                   const std::string& key, std::set<std::string>& names,
+                                   const ReadElement& read) {
+  std::vector<Element> out;
+  const YAML::Node list = root[key];
+  if (!list) return out;
+  if (!list.IsSequence()) reader.fail(list, key, "expected a list");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string field = key + "[" + std::to_string(i) + "]";
+    out.push_back(read(list[i], field));
+    if (!names.insert(out.back().name).second) {
+      reader.fail(list[i]["name"], field + ".name", "duplicate name '" + out.back().name + "'");
+    }
+  }
+  return out;
+}
+
+// The robot, whose start and goal must be free of the world's arena walls and blocks.
+RobotSpec readRobot(const FieldReader& reader, const YAML::Node& robot, const World& world) {
+  reader.expectMap(robot, "robot", {"urdf", "start", "goal"});
+  RobotSpec spec;
+  spec.footprint =
+      readFootprint(reader, reader.require(robot, "urdf", "robot"), "robot.urdf", spec.urdf_file);
+  const YAML::Node start = reader.require(robot, "start", "robot");
+  spec.start = readPose(reader, start, "robot.start");
+  checkFreePoint(reader, world, start, "robot.start", spec.start);
+  const YAML::Node goal = reader.require(robot, "goal", "robot");
+  spec.goal = readPose(reader, goal, "robot.goal");
+  checkFreePoint(reader, world, goal, "robot.goal", spec.goal);
+  return spec;
+}
+
 }  // namespace
 
 WorldFileError::WorldFileError(const std::string& file, const int line, const std::string& field,
@@ -232,18 +284,7 @@ std::string urdfDirectory() {
 
 World parseWorld(const std::string& yaml_text, const std::string& file) {
   const FieldReader reader(file);
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::DeepRecursion& error) {
-    // yaml-cpp's own message for this is "bad file".
-    throw WorldFileError(
-        file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
-        "nested deeper than the YAML parser takes (" + std::to_string(error.depth()) + " levels)");
-  } catch (const YAML::Exception& error) {
-    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)", error.msg);
-  }
-  if (!root || root.IsNull()) throw WorldFileError(file, 1, "(file)", "is empty");
+  const YAML::Node root = loadYaml(yaml_text, file);
   reader.expectMap(root, "", {"format", "name", "arena", "robot", "blocks", "moving_obstacles"});
 
   const YAML::Node format = reader.require(root, "format", "");
@@ -255,43 +296,18 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
   world.source_file = file;
   world.name = reader.text(reader.require(root, "name", ""), "name");
   world.arena = readArena(reader, reader.require(root, "arena", ""));
-
   std::set<std::string> names;
   for (const OrientedBox& wall : world.walls()) names.insert(wall.name);
-  if (const YAML::Node blocks = root["blocks"]) {
-    if (!blocks.IsSequence()) reader.fail(blocks, "blocks", "expected a list");
-    for (size_t i = 0; i < blocks.size(); ++i) {
-      const std::string field = "blocks[" + std::to_string(i) + "]";
-      world.blocks.push_back(readBlock(reader, blocks[i], field));
-      if (!names.insert(world.blocks.back().name).second) {
-        reader.fail(blocks[i]["name"], field + ".name",
-                    "duplicate name '" + world.blocks.back().name + "'");
-      }
-    }
-  }
-
-  const YAML::Node robot = reader.require(root, "robot", "");
-  reader.expectMap(robot, "robot", {"urdf", "start", "goal"});
-  world.robot.footprint = readFootprint(reader, reader.require(robot, "urdf", "robot"),
-                                        "robot.urdf", world.robot.urdf_file);
-  const YAML::Node start = reader.require(robot, "start", "robot");
-  world.robot.start = readPose(reader, start, "robot.start");
-  checkFreePoint(reader, world, start, "robot.start", world.robot.start);
-  const YAML::Node goal = reader.require(robot, "goal", "robot");
-  world.robot.goal = readPose(reader, goal, "robot.goal");
-  checkFreePoint(reader, world, goal, "robot.goal", world.robot.goal);
-
-  if (const YAML::Node moving = root["moving_obstacles"]) {
-    if (!moving.IsSequence()) reader.fail(moving, "moving_obstacles", "expected a list");
-    for (size_t i = 0; i < moving.size(); ++i) {
-      const std::string field = "moving_obstacles[" + std::to_string(i) + "]";
-      world.moving_obstacles.push_back(readMovingObstacle(reader, world, moving[i], field));
-      if (!names.insert(world.moving_obstacles.back().name).second) {
-        reader.fail(moving[i]["name"], field + ".name",
-                    "duplicate name '" + world.moving_obstacles.back().name + "'");
-      }
-    }
-  }
+  world.blocks = readNamedList<OrientedBox>(reader, root, "blocks", names,
+                                            [&](const YAML::Node& node, const std::string& field) {
+                                              return readBlock(reader, node, field);
+                                            });
+  world.robot = readRobot(reader, reader.require(root, "robot", ""), world);
+  world.moving_obstacles =
+      readNamedList<MovingObstacle>(reader, root, "moving_obstacles", names,
+                                    [&](const YAML::Node& node, const std::string& field) {
+                                      return readMovingObstacle(reader, world, node, field);
+                                    });
   return world;
 }
 
