@@ -26,6 +26,19 @@ Box2 phaseBounds(const MotionPhase& phase, const Box2& robot, const double radiu
   return box.grown(epsilon);
 }
 
+// Bounds of the obstacle's positions at t0, at the breakpoints and at t_end: the bounds of its
+// path over [t0, t_end], which is linear between breakpoints.
+Box2 positionBounds(const Trajectory& trajectory, const double t0, const std::vector<double>& cuts,
+                    const double t_end) {
+  const auto position = [&trajectory](const double t) {
+    const Pose2 p = trajectory.pose(t);
+    return Point2{p.x, p.y};
+  };
+  Box2 bounds = Box2::around(position(t0));
+  for (const double t : cuts) bounds = bounds.including(position(t));
+  return bounds.including(position(t_end));
+}
+
 void record(CheckResult& result, const double t, const std::string& name) {
   if (!result.collides || t < result.time_of_contact) {
     result.collides = true;
@@ -201,35 +214,18 @@ void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) c
   }
 }
 
-void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
-                                CheckResult& result) const {
-  const Trajectory& trajectory = *obstacle.trajectory;
-  const double t_end =
-      result.collides ? std::min(result.time_of_contact, motion.t1()) : motion.t1();
-  const Box2& shape = obstacle.footprint;
-  const double obstacle_radius = shape.circumradius();
-  thread_local std::vector<double> cuts;
-  cuts.clear();
-  trajectory.breakpoints(motion.t0(), t_end, cuts);
-
-  // Quick rejection: bounds of everything the robot sweeps against bounds of the obstacle's
-  // positions (piecewise linear between breakpoints) grown by its radius.
-  Box2 robot_bounds = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
+Box2 MotionChecker::sweptBounds(const EdgeMotion& motion) const {
+  Box2 bounds = phaseBounds(motion.phase(0), robot_, robot_radius_, sweep_.contact_epsilon);
   for (int i = 1; i < motion.phaseCount(); ++i) {
-    robot_bounds = robot_bounds.united(
-        phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon));
+    bounds =
+        bounds.united(phaseBounds(motion.phase(i), robot_, robot_radius_, sweep_.contact_epsilon));
   }
-  const auto position = [&trajectory](const double t) {
-    const Pose2 p = trajectory.pose(t);
-    return Point2{p.x, p.y};
-  };
-  Box2 obstacle_bounds = Box2::around(position(motion.t0()));
-  for (const double t : cuts) obstacle_bounds = obstacle_bounds.including(position(t));
-  obstacle_bounds = obstacle_bounds.including(position(t_end)).grown(obstacle_radius);
-  if (!robot_bounds.overlaps(obstacle_bounds)) return;
+  return bounds;
+}
 
-  // At a corner of its path the obstacle turns on the spot, instantly: at that instant it may be
-  // anywhere in the disk it turns in. Test the robot's footprint then against that disk.
+double MotionChecker::contactAtTurns(const EdgeMotion& motion, const Trajectory& trajectory,
+                                     const std::vector<double>& cuts,
+                                     const double obstacle_radius) const {
   double previous = motion.t0();
   for (const double cut : cuts) {
     const double before = trajectory.pose(0.5 * (previous + cut)).yaw;
@@ -238,18 +234,21 @@ void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleMo
     if (std::abs(shortestRotation(before, after.yaw)) <= 1e-12) continue;
     if (robot_.distanceTo(inFrame(motion.at(cut), Point2{after.x, after.y})) <=
         obstacle_radius + sweep_.contact_epsilon) {
-      record(result, cut, obstacle.name);
-      break;
+      return cut;
     }
   }
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
-  // Walk the motion in pieces where both the robot and the obstacle move linearly: the robot's
-  // phases cut at the obstacle's breakpoints.
+double MotionChecker::contactInPieces(const EdgeMotion& motion, const Trajectory& trajectory,
+                                      const std::vector<double>& cuts, const double t_end,
+                                      const Box2& shape) const {
+  constexpr double kFree = std::numeric_limits<double>::quiet_NaN();
   size_t next_cut = 0;
   for (int i = 0; i < motion.phaseCount(); ++i) {
     const MotionPhase& phase = motion.phase(i);
     const double phase_end = std::min(phase.t_end, t_end);
-    if (phase.t_begin > phase_end) return;
+    if (phase.t_begin > phase_end) return kFree;
     while (next_cut < cuts.size() && cuts[next_cut] <= phase.t_begin) ++next_cut;
     double a = phase.t_begin;
     while (true) {
@@ -262,15 +261,35 @@ void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleMo
       const double t = firstContact(
           robot_, robot_radius_, inFrame(Pose2{obstacle_a.x, obstacle_a.y, heading}, phase.at(a)),
           a, inFrame(Pose2{obstacle_b.x, obstacle_b.y, heading}, phase.at(b)), b, shape, sweep_);
-      if (!std::isnan(t)) {
-        record(result, t, obstacle.name);
-        return;
-      }
+      if (!std::isnan(t)) return t;
       if (!at_cut) break;
       ++next_cut;
       a = b;
     }
   }
+  return kFree;
+}
+
+void MotionChecker::checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
+                                CheckResult& result) const {
+  const Trajectory& trajectory = *obstacle.trajectory;
+  const double t_end =
+      result.collides ? std::min(result.time_of_contact, motion.t1()) : motion.t1();
+  const double obstacle_radius = obstacle.footprint.circumradius();
+  thread_local std::vector<double> cuts;
+  cuts.clear();
+  trajectory.breakpoints(motion.t0(), t_end, cuts);
+
+  // Quick rejection: bounds of everything the robot sweeps against bounds of the obstacle's
+  // positions (piecewise linear between breakpoints) grown by its radius.
+  if (!sweptBounds(motion).overlaps(
+          positionBounds(trajectory, motion.t0(), cuts, t_end).grown(obstacle_radius))) {
+    return;
+  }
+  const double at_turn = contactAtTurns(motion, trajectory, cuts, obstacle_radius);
+  if (!std::isnan(at_turn)) record(result, at_turn, obstacle.name);
+  const double moving = contactInPieces(motion, trajectory, cuts, t_end, obstacle.footprint);
+  if (!std::isnan(moving)) record(result, moving, obstacle.name);
 }
 
 }  // namespace rrt_replanner

@@ -95,6 +95,18 @@ class MotionChecker {
   void checkStatic(const EdgeMotion& motion, CheckResult& result) const;
   void checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
                    CheckResult& result) const;
+  // Bounds of everything the robot sweeps in the motion.
+  Box2 sweptBounds(const EdgeMotion& motion) const;
+  // At a corner of its path the obstacle turns on the spot, instantly: at that instant it may be
+  // anywhere in the disk it turns in. The first corner (of `cuts`, the trajectory's breakpoints)
+  // at which the robot's footprint meets that disk; NaN: none.
+  double contactAtTurns(const EdgeMotion& motion, const Trajectory& trajectory,
+                        const std::vector<double>& cuts, double obstacle_radius) const;
+  // The motion walked in pieces where both the robot and the obstacle (footprint `shape`) move
+  // linearly, the robot's phases cut at the obstacle's breakpoints, up to t_end: the first
+  // contact; NaN: none.
+  double contactInPieces(const EdgeMotion& motion, const Trajectory& trajectory,
+                         const std::vector<double>& cuts, double t_end, const Box2& shape) const;
   void checkArena(const EdgeMotion& motion, CheckResult& result) const;
 
   std::shared_ptr<const StaticScene> scene_;
