@@ -16,7 +16,7 @@ using Polygon = std::vector<Point2>;  // convex, counter-clockwise
 // The box grown by `radius` with rounded corners, as a convex polygon inside or outside the arcs.
 Polygon inflatedBox(const OrientedBox& box, const double radius, const ArcApproximation arcs) {
   const double hx = 0.5 * box.size_x, hy = 0.5 * box.size_y;
-  const double c = std::cos(box.center.yaw), s = std::sin(box.center.yaw);
+  const Transform2 placement(box.center);
   const Point2 corners[4] = {{hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}};
   Polygon polygon;
   for (int k = 0; k < 4; ++k) {
@@ -31,8 +31,8 @@ Polygon inflatedBox(const OrientedBox& box, const double radius, const ArcApprox
         angle = first + (i + 0.5) * (M_PI / 2) / kArcSegments;
         r = radius / std::cos(M_PI / 4 / kArcSegments);
       }
-      const double lx = corners[k].x + r * std::cos(angle), ly = corners[k].y + r * std::sin(angle);
-      polygon.push_back(Point2{box.center.x + c * lx - s * ly, box.center.y + s * lx + c * ly});
+      polygon.push_back(placement.apply(
+          Point2{corners[k].x + r * std::cos(angle), corners[k].y + r * std::sin(angle)}));
     }
   }
   return polygon;
