@@ -183,7 +183,6 @@ if(CATKIN_ENABLE_TESTING)
     test/fuzz/text_mutator.cpp
     test/fuzz/xml_edits.cpp
     test/fuzz/yaml_edits.cpp
-    test/test_angles.cpp
     test/test_footprint.cpp
     test/test_geometry.cpp
     test/test_input_resolution.cpp

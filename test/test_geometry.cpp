@@ -4,6 +4,7 @@
 #include <random>
 
 #include "rrt_replanner/world/geometry.h"
+#include "rrt_replanner/world/world.h"
 
 namespace rrt_replanner {
 namespace {
@@ -20,6 +21,27 @@ Pose2 randomPose(std::mt19937_64& rng) {
   const double x = coordinate(rng);
   const double y = coordinate(rng);
   return Pose2{x, y, angle(rng)};
+}
+
+TEST(Angles, WrapIntoHalfOpenInterval) {
+  EXPECT_DOUBLE_EQ(wrapAngle(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(wrapAngle(M_PI), -M_PI);
+  EXPECT_DOUBLE_EQ(wrapAngle(-M_PI), -M_PI);
+  EXPECT_NEAR(wrapAngle(3.0 * M_PI / 2.0), -M_PI / 2.0, 1e-12);
+  EXPECT_NEAR(wrapAngle(-7.0 * M_PI / 2.0), M_PI / 2.0, 1e-12);
+  for (double a = -20.0; a < 20.0; a += 0.37) {
+    const double w = wrapAngle(a);
+    EXPECT_GE(w, -M_PI);
+    EXPECT_LT(w, M_PI);
+    EXPECT_NEAR(std::cos(w), std::cos(a), 1e-12);
+    EXPECT_NEAR(std::sin(w), std::sin(a), 1e-12);
+  }
+}
+
+TEST(Angles, ShortestRotationTakesTheShortWayRound) {
+  EXPECT_NEAR(shortestRotation(0.1, -0.1), -0.2, 1e-12);
+  EXPECT_NEAR(shortestRotation(3.0, -3.0), 2.0 * M_PI - 6.0, 1e-12);
+  EXPECT_NEAR(shortestRotation(-3.0, 3.0), 6.0 - 2.0 * M_PI, 1e-12);
 }
 
 TEST(Rotation2, QuarterTurnAndBack) {
@@ -137,6 +159,21 @@ TEST(Box2, RadiiAboutTheOrigin) {
   EXPECT_DOUBLE_EQ(footprint.inscribedRadius(), 0.2);
   EXPECT_DOUBLE_EQ((Box2{0.1, 0.4, -0.3, 0.3}).inscribedRadius(), 0.0);  // origin outside
   EXPECT_DOUBLE_EQ(Box2::centered(6.0, 8.0).circumradius(), 5.0);
+}
+
+TEST(OrientedBox, BoundsAndContainsFollowTheYaw) {
+  const OrientedBox box{"b", Pose2{1.0, 2.0, M_PI / 2.0}, 4.0, 2.0, 1.0};  // long along +y
+  const Box2 bounds = box.bounds();
+  EXPECT_NEAR(bounds.min_x, 0.0, 1e-12);
+  EXPECT_NEAR(bounds.max_x, 2.0, 1e-12);
+  EXPECT_NEAR(bounds.min_y, 0.0, 1e-12);
+  EXPECT_NEAR(bounds.max_y, 4.0, 1e-12);
+  EXPECT_TRUE(box.contains(Point2{1.0, 3.9}));
+  EXPECT_FALSE(box.contains(Point2{2.5, 2.0}));
+  const OrientedBox diamond{"d", Pose2{0.0, 0.0, M_PI / 4.0}, 2.0, 2.0, 1.0};
+  EXPECT_NEAR(diamond.bounds().max_x, std::sqrt(2.0), 1e-12);
+  EXPECT_FALSE(diamond.contains(Point2{0.9, 0.9}));  // inside the bounds, outside the box
+  EXPECT_TRUE(diamond.contains(Point2{1.4, 0.0}));
 }
 
 }  // namespace
