@@ -14,11 +14,7 @@ namespace rrt_replanner {
 namespace {
 
 double distanceToBox(const OrientedBox& box, const Point2& p) {
-  const double c = std::cos(box.center.yaw), s = std::sin(box.center.yaw);
-  const double dx = p.x - box.center.x, dy = p.y - box.center.y;
-  const double lx = std::abs(c * dx + s * dy) - 0.5 * box.size_x;
-  const double ly = std::abs(-s * dx + c * dy) - 0.5 * box.size_y;
-  return norm(std::max(lx, 0.0), std::max(ly, 0.0));
+  return Box2::centered(box.size_x, box.size_y).distanceTo(inFrame(box.center, p));
 }
 
 // A track's covariance when only its position is known, with variance r.
@@ -187,13 +183,13 @@ bool ObstacleTracker::isStatic(const Point2& p) const {
 std::vector<size_t> ObstacleTracker::findDynamicPoints(const LaserScanData& scan) {
   dynamic_points_.clear();
   std::vector<size_t> rays;
-  const double c = std::cos(scan.sensor.yaw), s = std::sin(scan.sensor.yaw);
+  const Rotation2 sensor_yaw(scan.sensor.yaw);
   for (size_t i = 0; i < scan.ranges.size(); ++i) {
     const double r = scan.ranges[i];
     if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
     const double a = scan.angle_min + i * scan.angle_increment;
-    const Point2 p{scan.sensor.x + r * (c * std::cos(a) - s * std::sin(a)),
-                   scan.sensor.y + r * (s * std::cos(a) + c * std::sin(a))};
+    const Point2 ray = sensor_yaw.rotate(Point2{std::cos(a), std::sin(a)});  // unit, in the map
+    const Point2 p{scan.sensor.x + r * ray.x, scan.sensor.y + r * ray.y};
     if (isStatic(p)) continue;
     dynamic_points_.push_back(p);
     rays.push_back(i);
