@@ -217,6 +217,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_planners.cpp
   )
   target_compile_options(test_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
+  target_include_directories(test_planning PRIVATE test)
   target_compile_definitions(test_planning PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(test_planning rrt_replanner_planning rrt_replanner_collision

@@ -6,38 +6,14 @@
 #include <cmath>
 #include <set>
 
+#include "planning_worlds.h"
 #include "rrt_replanner/collision/motion_checker.h"
 #include "rrt_replanner/planning/dynamic_rrt.h"
 #include "rrt_replanner/planning/path_check.h"
-#include "rrt_replanner/world/constant_velocity_trajectory.h"
-#include "rrt_replanner/world/world_loader.h"
 
 using namespace rrt_replanner;
 
 namespace {
-
-World emptyWorld() {
-  return parseWorld(
-      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
-      "robot: {urdf: husky.urdf, start: [-8.0, 0.0, 0.0], goal: [8.0, 0.0, 0.0]}\n",
-      "t.yaml");
-}
-
-const Footprint kRobot = Footprint::centered(1.0, 0.7);
-
-// An obstacle of `size` standing at (x, y), or driving with `velocity` from there at t = 0.
-MovingObstacleModel obstacle(const std::string& name, const double x, const double y,
-                             const double size, const Point2& velocity = {0.0, 0.0}) {
-  return MovingObstacleModel{
-      name, Footprint::centered(size, size),
-      std::make_shared<const ConstantVelocityTrajectory>(Point2{x, y}, velocity, 0.0)};
-}
-
-std::shared_ptr<const MotionChecker> checkerWith(const World& world,
-                                                 std::vector<MovingObstacleModel> moving) {
-  return std::make_shared<const MotionChecker>(std::make_shared<const StaticScene>(world), kRobot,
-                                               std::move(moving), CheckerParams{});
-}
 
 // A goal-rooted tree by hand: root 0 at the goal (8, 0); a chain 0 <- 1 <- 2 <- 3 <- 4 along
 // y = 0 towards x = 0, a branch 2 <- 5 <- 6 going up to y = 4, and 0 <- 7 <- 8 along y = -4.
