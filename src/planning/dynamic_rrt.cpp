@@ -1,7 +1,6 @@
 #include "rrt_replanner/planning/dynamic_rrt.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "rrt_replanner/collision/edges_from_pose.h"
@@ -387,20 +386,14 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
       pruneLeaves(static_cast<int>(kMaxTreeSize * budget.iterations - samples));
     }
   }
-  const auto begin = std::chrono::steady_clock::now();
-  for (long i = 0; i < samples; ++i) {
-    if (std::isfinite(budget.seconds) &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
-            budget.seconds) {
-      break;
-    }
+  const bool connected = iterateWithin(Termination{samples, budget.seconds}, [&] {
     ++report_.iterations;
     const int added = grow(repairing);
-    if (repairing && added >= 0 &&
-        planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius && connect(added)) {
-      return PlannerStatus::kSolved;
-    }
-  }
+    return repairing && added >= 0 &&
+           planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius &&
+           connect(added);
+  });
+  if (connected) return PlannerStatus::kSolved;
   return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
 }
 

@@ -1,6 +1,7 @@
 #include "rrt_replanner/planning/planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -56,6 +57,19 @@ double shrinkingRadius(const PlannerParams& params, const double measure, const 
   const double gamma = params.rewire_factor * std::sqrt(3.0) * std::sqrt(measure / M_PI);
   const double count = n + 1.0;
   return std::min(params.search_radius, gamma * std::sqrt(std::log(count) / count));
+}
+
+bool iterateWithin(const Termination& termination, const std::function<bool()>& iteration) {
+  const auto begin = std::chrono::steady_clock::now();
+  for (long i = 0; i < termination.iterations; ++i) {
+    if (std::isfinite(termination.seconds) &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
+            termination.seconds) {
+      return false;
+    }
+    if (iteration()) return true;
+  }
+  return false;
 }
 
 void PlannerParams::validate() const {

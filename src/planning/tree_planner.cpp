@@ -1,6 +1,5 @@
 #include "rrt_replanner/planning/tree_planner.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -28,16 +27,11 @@ PlannerStatus TreePlanner::solve(const Termination& termination) {
     tree_.addRoot(problem_.start, problem_.start_time);
     noteNode(0);
   }
-  const auto begin = std::chrono::steady_clock::now();
-  for (long i = 0; i < termination.iterations; ++i) {
-    if (std::isfinite(termination.seconds) &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >=
-            termination.seconds) {
-      break;
-    }
+  iterateWithin(termination, [this] {
     ++iterations_;
     iterate();
-  }
+    return false;
+  });
   return best_node_ >= 0 ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
 }
 

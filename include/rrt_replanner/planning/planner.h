@@ -4,7 +4,7 @@
 // starts over. A planner never touches the map, only the checker.
 #pragma once
 
-#include <chrono>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <random>
@@ -73,6 +73,11 @@ struct Termination {
   long iterations{std::numeric_limits<long>::max()};
   double seconds{std::numeric_limits<double>::infinity()};
 };
+
+// The budget loop of every planner: calls `iteration` until `termination` ends it (the clock is
+// read before each iteration, and only when `seconds` is finite) or until an iteration returns
+// true (done early). Returns whether one did.
+bool iterateWithin(const Termination& termination, const std::function<bool()>& iteration);
 
 class Planner {
  public:
