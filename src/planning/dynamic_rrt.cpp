@@ -164,7 +164,7 @@ Point2 DynamicRrt::sampleTarget(const bool repairing) {
   return sampler_->sample(rng_);
 }
 
-int DynamicRrt::grow(const bool repairing) {
+int DynamicRrt::extend(const bool repairing) {
   const Point2 target = sampleTarget(repairing);
   const int nearest = tree_.nearest(target);
   const Pose2& from = tree_.node(nearest).pose;
@@ -234,6 +234,27 @@ int DynamicRrt::grow(const bool repairing) {
   return added;
 }
 
+bool DynamicRrt::grow(const Termination& budget, const bool repairing) {
+  // A first plan grows for the whole budget. A repair grows a share of it per call: while the
+  // robot is boxed in no path exists whatever the effort, and the tree keeps what grew for the next
+  // call. A tree grown large through failed repairs loses its leaves farthest from the robot, so
+  // that the cost of a call stays bounded and there is room to grow where the robot is.
+  long samples = budget.iterations;
+  if (repairing) {
+    samples = std::max(1L, static_cast<long>(kRepairShare * budget.iterations));
+    if (tree_.size() / kMaxTreeSize >= budget.iterations) {
+      pruneLeaves(static_cast<int>(kMaxTreeSize * budget.iterations - samples));
+    }
+  }
+  return iterateWithin(Termination{samples, budget.seconds}, [&] {
+    ++report_.iterations;
+    const int added = extend(repairing);
+    return repairing && added >= 0 &&
+           planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius &&
+           connect(added);
+  });
+}
+
 bool DynamicRrt::connect(const int only) {
   // Within one replan the robot's pose, the time and the predictions stay: every connection
   // attempt shares what the earlier ones learned about the edges from the robot and the moves.
@@ -271,24 +292,10 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& ed
   // Connections may trim the tree, which renumbers it: start over after each trim, a bounded
   // number of times (each trim removes at least one node).
   for (int attempt = 0; attempt < 16; ++attempt) {
+    if (only >= 0 && attempt > 0) return false;  // the node may be gone
     const GoalTreeChecks check = checks();
-    std::vector<std::pair<double, int>> candidates;
-    const auto consider = [&](const int n) {
-      const Pose2 to = check.driveTarget(n, heading(from, tree_.node(n).pose));
-      candidates.emplace_back(checker_->edgeDuration(from, to) + tree_.node(n).time, n);
-    };
-    if (only >= 0) {
-      if (attempt > 0) return false;  // the node may be gone
-      consider(only);
-    } else {
-      tree_.near(Point2{from.x, from.y}, params_.search_radius, near_);
-      if (near_.empty()) near_.push_back(tree_.nearest(Point2{from.x, from.y}));
-      for (const int n : near_) consider(n);
-      std::sort(candidates.begin(), candidates.end());
-      if (candidates.size() > max_candidates) candidates.resize(max_candidates);
-    }
     bool trimmed = false;
-    for (const auto& [time, s] : candidates) {
+    for (const auto& [time, s] : connectionCandidates(check, from, only, max_candidates)) {
       ++report_.connections;
       // Onto the tree: to the node and the turn onto its edge, which is only a turn when the robot
       // stands on the node (a repair samples the robot's own position). The tree's edges are free
@@ -297,15 +304,7 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& ed
       if (tree_.node(s).parent < 0 && planarDistance(from, to) <= 1e-9) to = from;  // at the goal
       if (edges.check(to).collides) continue;
       any_edge_free = true;
-      // The robot's path: the prefix, then up the tree from s to the root.
-      std::vector<int> nodes;
-      for (int n = s; n >= 0; n = tree_.node(n).parent) nodes.push_back(n);
-      std::vector<Pose2> path = prefix;
-      for (const int n : nodes) {
-        const Pose2& p = tree_.node(n).pose;
-        if (planarDistance(path.back(), p) <= 1e-9) continue;
-        path.push_back(Pose2{p.x, p.y, heading(path.back(), p)});
-      }
+      std::vector<Pose2> path = pathUpTree(prefix, s);
       // The prefix and the edge onto the tree were just checked against everything, the tree's
       // edges against walls and blocks when they were added: what is left is the traffic.
       const PathContact contact =
@@ -315,20 +314,58 @@ bool DynamicRrt::connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& ed
         waypoints_ = path_;
         return true;
       }
-      // A tree edge failed the exact check: that node's edge goes, with all below it.
-      const Pose2& a = path[contact.waypoint - 1];
-      const auto edge_start = std::find_if(nodes.begin(), nodes.end(), [&](const int n) {
-        return planarDistance(tree_.node(n).pose, a) <= 1e-9;
-      });
-      if (contact.waypoint > static_cast<int>(prefix.size()) && edge_start != nodes.end() &&
-          *edge_start != 0) {
-        ++report_.invalidated;
-        trim({*edge_start});
+      if (trimContact(path, prefix.size(), contact.waypoint, s)) {
         trimmed = true;
         break;
       }
     }
     if (!trimmed) return false;
+  }
+  return false;
+}
+
+std::vector<std::pair<double, int>> DynamicRrt::connectionCandidates(const GoalTreeChecks& check,
+                                                                     const Pose2& from,
+                                                                     const int only,
+                                                                     const size_t max_candidates) {
+  std::vector<std::pair<double, int>> candidates;
+  const auto consider = [&](const int n) {
+    const Pose2 to = check.driveTarget(n, heading(from, tree_.node(n).pose));
+    candidates.emplace_back(checker_->edgeDuration(from, to) + tree_.node(n).time, n);
+  };
+  if (only >= 0) {
+    consider(only);
+    return candidates;
+  }
+  tree_.near(Point2{from.x, from.y}, params_.search_radius, near_);
+  if (near_.empty()) near_.push_back(tree_.nearest(Point2{from.x, from.y}));
+  for (const int n : near_) consider(n);
+  std::sort(candidates.begin(), candidates.end());
+  if (candidates.size() > max_candidates) candidates.resize(max_candidates);
+  return candidates;
+}
+
+std::vector<Pose2> DynamicRrt::pathUpTree(const std::vector<Pose2>& prefix, const int s) const {
+  std::vector<Pose2> path = prefix;
+  for (int n = s; n >= 0; n = tree_.node(n).parent) {
+    const Pose2& p = tree_.node(n).pose;
+    if (planarDistance(path.back(), p) <= 1e-9) continue;
+    path.push_back(Pose2{p.x, p.y, heading(path.back(), p)});
+  }
+  return path;
+}
+
+bool DynamicRrt::trimContact(const std::vector<Pose2>& path, const size_t prefix_size,
+                             const int waypoint, const int s) {
+  if (waypoint <= static_cast<int>(prefix_size)) return false;  // on the way onto the tree
+  // The edge ends at path[waypoint]: it is that of the node at path[waypoint - 1], which goes
+  // with all below it.
+  const Pose2& a = path[waypoint - 1];
+  for (int n = s; n > 0; n = tree_.node(n).parent) {
+    if (planarDistance(tree_.node(n).pose, a) > 1e-9) continue;
+    ++report_.invalidated;
+    trim({n});
+    return true;
   }
   return false;
 }
@@ -344,8 +381,19 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   checker_ = std::move(checker);
   robot_ = problem.start;
   now_ = problem.start_time;
+  prepareTree(problem.goal);
+  const std::vector<int> invalid = checks().collidingEdges();
+  report_.invalidated += static_cast<int>(invalid.size());
+  trim(invalid);
+  const bool repairing = !report_.rebuilt;
+  if (repairing && connect()) return PlannerStatus::kSolved;
+  if (grow(budget, repairing)) return PlannerStatus::kSolved;
+  return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+}
+
+void DynamicRrt::prepareTree(const Point2& goal) {
   const double margin = checker_->params().margin;
-  const bool new_goal = tree_.empty() || goal_.x != problem.goal.x || goal_.y != problem.goal.y;
+  const bool new_goal = tree_.empty() || goal_.x != goal.x || goal_.y != goal.y;
   if (margin > tree_margin_ && !new_goal) {
     // The full margin is back after a tight spot: what grew without it goes (static checks are
     // cheap next to growing a new tree).
@@ -356,11 +404,11 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   }
   if (new_goal) {
     tree_.setTiming(checker_->params().timing);
-    tree_.addRoot(Pose2{problem.goal.x, problem.goal.y, 0.0});
-    goal_ = problem.goal;
+    tree_.addRoot(Pose2{goal.x, goal.y, 0.0});
+    goal_ = goal;
     tree_margin_ = margin;
     waypoints_.clear();
-    sampler_.emplace(samplingBounds(checker_->scene().arena()), problem.goal, params_.goal_bias);
+    sampler_.emplace(samplingBounds(checker_->scene().arena()), goal, params_.goal_bias);
     report_.rebuilt = true;
   }
   sampler_->setGoal(Point2{robot_.x, robot_.y});
@@ -368,33 +416,6 @@ PlannerStatus DynamicRrt::replan(const PlanningProblem& problem,
   // of a tight spot) keeps the tree, and what grows now makes it a tree of that margin, checked
   // again once the full margin is back.
   tree_margin_ = std::min(tree_margin_, margin);
-
-  const std::vector<int> invalid = checks().collidingEdges();
-  report_.invalidated += static_cast<int>(invalid.size());
-  trim(invalid);
-  const bool repairing = !report_.rebuilt;
-  if (repairing && connect()) return PlannerStatus::kSolved;
-
-  // A first plan grows for the whole budget. A repair grows a share of it per call: while the
-  // robot is boxed in no path exists whatever the effort, and the tree keeps what grew for the next
-  // call. A tree grown large through failed repairs loses its leaves farthest from the robot, so
-  // that the cost of a call stays bounded and there is room to grow where the robot is.
-  long samples = budget.iterations;
-  if (repairing) {
-    samples = std::max(1L, static_cast<long>(kRepairShare * budget.iterations));
-    if (tree_.size() / kMaxTreeSize >= budget.iterations) {
-      pruneLeaves(static_cast<int>(kMaxTreeSize * budget.iterations - samples));
-    }
-  }
-  const bool connected = iterateWithin(Termination{samples, budget.seconds}, [&] {
-    ++report_.iterations;
-    const int added = grow(repairing);
-    return repairing && added >= 0 &&
-           planarDistance(tree_.node(added).pose, robot_) <= params_.search_radius &&
-           connect(added);
-  });
-  if (connected) return PlannerStatus::kSolved;
-  return connect() ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
 }
 
 }  // namespace rrt_replanner

@@ -114,12 +114,18 @@ class DynamicRrt : public ReplanningPlanner {
 
  private:
   GoalTreeChecks checks() const;
+  // Keeps the tree for the same goal (trimming what a larger margin makes collide), or roots a new
+  // one at a new goal.
+  void prepareTree(const Point2& goal);
   void trim(const std::vector<int>& invalid);
   // Removes leaves, farthest from the robot first, until the tree has `size` nodes or no leaves
   // are left to remove in one pass.
   void pruneLeaves(int size);
+  // Grows the tree within `budget` (a repair: a share of it, and only until the robot is reached).
+  // Returns whether it connected the robot.
+  bool grow(const Termination& budget, bool repairing);
   // One sample: a node added (RRT* chooseParent and rewire), or -1.
-  int grow(bool repairing);
+  int extend(bool repairing);
   Point2 sampleTarget(bool repairing);
   // Connects the robot to the tree through the best free edge whose whole path is free over
   // the horizon, or, when no edge from the robot is free, through one short move first; trims
@@ -129,6 +135,15 @@ class DynamicRrt : public ReplanningPlanner {
   // most `max_candidates` nodes; any_edge_free: whether some edge from there was free.
   bool connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& edges, int only,
                    size_t max_candidates, bool& any_edge_free);
+  // The nodes to try connecting `from` to, by the time from there to the goal, fastest first.
+  std::vector<std::pair<double, int>> connectionCandidates(const GoalTreeChecks& check,
+                                                           const Pose2& from, int only,
+                                                           size_t max_candidates);
+  // `prefix`, then up the tree from node s to the root.
+  std::vector<Pose2> pathUpTree(const std::vector<Pose2>& prefix, int s) const;
+  // `path` (pathUpTree(prefix, s)) meets the traffic on its edge into path[waypoint]: if that is
+  // a tree edge, trims it with all below it. Returns whether it did.
+  bool trimContact(const std::vector<Pose2>& path, size_t prefix_size, int waypoint, int s);
 
   PlannerParams params_;
   double horizon_;
