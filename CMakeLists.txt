@@ -91,8 +91,10 @@ add_library(rrt_replanner_planning
   src/planning/replanning_planner.cpp
   src/planning/rrt.cpp
   src/planning/rrt_star.cpp
+  src/planning/rrt_star_step.cpp
   src/planning/sampler.cpp
   src/planning/tree.cpp
+  src/planning/tree_checks.cpp
   src/planning/tree_planner.cpp
 )
 target_compile_options(rrt_replanner_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
@@ -215,6 +217,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_optimum.cpp
     test/test_dynamic_rrt.cpp
     test/test_planners.cpp
+    test/test_rrt_star_step.cpp
   )
   target_compile_options(test_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_include_directories(test_planning PRIVATE test)

@@ -2,114 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "rrt_replanner/collision/edges_from_pose.h"
 #include "rrt_replanner/planning/path_check.h"
 
 namespace rrt_replanner {
-namespace {
-
-double circumradius(const Box2& r) {
-  return norm(std::max(std::abs(r.min_x), std::abs(r.max_x)),
-              std::max(std::abs(r.min_y), std::abs(r.max_y)));
-}
-
-double circumradius(const Footprint& f) {
-  return norm(std::max(std::abs(f.min_x), std::abs(f.max_x)),
-              std::max(std::abs(f.min_y), std::abs(f.max_y)));
-}
-
-bool overlap(const Box2& a, const Box2& b) {
-  return a.min_x <= b.max_x && b.min_x <= a.max_x && a.min_y <= b.max_y && b.min_y <= a.max_y;
-}
-
-Box2 grown(const Box2& box, const double by) {
-  return Box2{box.min_x - by, box.max_x + by, box.min_y - by, box.max_y + by};
-}
-
-double heading(const Pose2& from, const Pose2& to) {
-  return std::atan2(to.y - from.y, to.x - from.x);
-}
-
-}  // namespace
-
-GoalTreeChecks::GoalTreeChecks(const Tree& tree, const MotionChecker& checker, const Point2& robot,
-                               const double now, const double horizon)
-    : tree_(tree), checker_(checker), robot_(robot), now_(now), horizon_(horizon) {}
-
-Pose2 GoalTreeChecks::driveTarget(const int n, const double yaw) const {
-  const TreeNode& node = tree_.node(n);
-  return node.parent < 0 ? Pose2{node.pose.x, node.pose.y, yaw} : node.pose;
-}
-
-double GoalTreeChecks::earliestTime(const Point2& p) const {
-  return now_ + norm(p.x - robot_.x, p.y - robot_.y) / checker_.params().timing.linear_speed;
-}
-
-bool GoalTreeChecks::edgeFree(const Pose2& from, const int n) const {
-  const Pose2 to = driveTarget(n, from.yaw);
-  const double t = earliestTime(Point2{from.x, from.y});
-  if (checker_.movingObstacles().empty() || t > now_ + horizon_) {
-    return !checker_.checkStaticEdge(from, to).collides;
-  }
-  return !checker_.checkEdge(from, to, t).collides;
-}
-
-bool GoalTreeChecks::blockedAt(const Point2& p) const {
-  const double t = earliestTime(p);
-  const bool with_moving = !checker_.movingObstacles().empty() && t <= now_ + horizon_;
-  return checker_.collidesAtEveryYaw(p, t, with_moving ? Against::kEverything : Against::kStatic);
-}
-
-std::vector<int> GoalTreeChecks::collidingEdges() const {
-  std::vector<int> colliding;
-  if (checker_.movingObstacles().empty()) return colliding;
-  // Where each obstacle may be over the horizon, grown by what the robot covers around an edge.
-  const double robot_radius = circumradius(checker_.robotRect());
-  std::vector<Box2> sweeps;
-  std::vector<double> times;
-  for (const MovingObstacleModel& obstacle : checker_.movingObstacles()) {
-    times = {now_, now_ + horizon_};
-    obstacle.trajectory->breakpoints(now_, now_ + horizon_, times);
-    const Pose2 first = obstacle.trajectory->pose(now_);
-    Box2 box{first.x, first.x, first.y, first.y};
-    for (const double t : times) {
-      const Pose2 p = obstacle.trajectory->pose(t);
-      box = Box2{std::min(box.min_x, p.x), std::max(box.max_x, p.x), std::min(box.min_y, p.y),
-                 std::max(box.max_y, p.y)};
-    }
-    sweeps.push_back(grown(box, circumradius(obstacle.footprint) + robot_radius));
-  }
-  for (int n = 1; n < tree_.size(); ++n) {
-    const TreeNode& node = tree_.node(n);
-    const Pose2& parent = tree_.node(node.parent).pose;
-    if (earliestTime(Point2{node.pose.x, node.pose.y}) > now_ + horizon_) continue;
-    const Box2 edge{std::min(node.pose.x, parent.x), std::max(node.pose.x, parent.x),
-                    std::min(node.pose.y, parent.y), std::max(node.pose.y, parent.y)};
-    const bool near = std::any_of(sweeps.begin(), sweeps.end(),
-                                  [&](const Box2& sweep) { return overlap(edge, sweep); });
-    if (!near) continue;
-    // Walls and blocks were checked when the edge was added (and again when the margin grew).
-    const Pose2 to = driveTarget(node.parent, node.pose.yaw);
-    const double t = earliestTime(Point2{node.pose.x, node.pose.y});
-    if (checker_.checkMovingEdge(node.pose, to, t).collides) colliding.push_back(n);
-  }
-  return colliding;
-}
-
-std::vector<int> GoalTreeChecks::staticallyCollidingEdges() const {
-  std::vector<int> colliding;
-  for (int n = 1; n < tree_.size(); ++n) {
-    const TreeNode& node = tree_.node(n);
-    if (checker_.checkStaticEdge(node.pose, driveTarget(node.parent, node.pose.yaw)).collides) {
-      colliding.push_back(n);
-    }
-  }
-  return colliding;
-}
 
 DynamicRrt::DynamicRrt(const PlannerParams& params, const double horizon, std::mt19937_64& rng)
-    : params_(params), horizon_(horizon), rng_(rng), tree_(EdgeTiming{}, TreeDirection::kToRoot) {
+    : params_(params),
+      horizon_(horizon),
+      rng_(rng),
+      tree_(EdgeTiming{}, TreeDirection::kToRoot),
+      step_(params.step_length, NearestRule::kAnyNeighbour) {
   params_.validate();
   if (!(std::isfinite(horizon) && horizon > 0.0)) {
     throw std::invalid_argument("horizon must be positive and finite");
@@ -166,72 +71,10 @@ Point2 DynamicRrt::sampleTarget(const bool repairing) {
 
 int DynamicRrt::extend(const bool repairing) {
   const Point2 target = sampleTarget(repairing);
-  const int nearest = tree_.nearest(target);
-  const Pose2& from = tree_.node(nearest).pose;
-  const double distance = norm(target.x - from.x, target.y - from.y);
-  if (distance <= 1e-9) return -1;
-  const double f = std::min(1.0, params_.step_length / distance);
-  const Point2 q{from.x + f * (target.x - from.x), from.y + f * (target.y - from.y)};
-  if (!checker_->scene().arena().contains(q)) return -1;
-  // Most samples that find no parent lie where the robot meets a block or a predicted obstacle
-  // whatever its heading (a repair samples around the robot, where the traffic is): one distance
-  // per obstacle says so, instead of a swept check for each of the dozen neighbours' edges.
-  const GoalTreeChecks check = checks();
-  if (check.blockedAt(q)) return -1;
-
-  // chooseParent: the neighbour that gives q the shortest way to the goal through a free edge,
-  // cheapest first (the first free one wins).
   // A first plan is the report's RRT* (fixed radius); a repair works in a tree grown dense.
   const double radius = repairing ? shrinkingRadius(params_, sampler_->measure(), tree_.size())
                                   : params_.search_radius;
-  tree_.near(q, radius, near_);
-  if (std::find(near_.begin(), near_.end(), nearest) == near_.end()) near_.push_back(nearest);
-  // Cheapest first by taking the minimum each time, not sorting: the first candidate usually wins,
-  // and when the robot is boxed in and none does, every one is checked anyway (same order, same
-  // answer).
-  std::vector<std::pair<double, int>>& candidates = candidates_;
-  candidates.clear();
-  for (const int n : near_) {
-    const TreeNode& node = tree_.node(n);
-    candidates.emplace_back(node.cost + norm(node.pose.x - q.x, node.pose.y - q.y), n);
-  }
-  int parent = -1;
-  Pose2 pose;
-  while (!candidates.empty()) {
-    const auto best = std::min_element(candidates.begin(), candidates.end());
-    const int n = best->second;
-    *best = candidates.back();
-    candidates.pop_back();
-    const Pose2& p = tree_.node(n).pose;
-    pose = Pose2{q.x, q.y, std::atan2(p.y - q.y, p.x - q.x)};
-    if (check.edgeFree(pose, n)) {
-      parent = n;
-      break;
-    }
-  }
-  if (parent < 0) return -1;
-  const int added = tree_.addNode(pose, parent);
-
-  // Rewire: a neighbour with a shorter way to the goal through q drives to q instead. Its edge
-  // then leaves with a new heading, so its children's turns onto it are checked again.
-  for (const int m : near_) {
-    if (m == parent || m == 0) continue;
-    const TreeNode& neighbour = tree_.node(m);
-    const double through = tree_.node(added).cost + planarDistance(neighbour.pose, pose);
-    if (!(through < neighbour.cost)) continue;
-    const Pose2 turned{neighbour.pose.x, neighbour.pose.y, heading(neighbour.pose, pose)};
-    if (!check.edgeFree(turned, added)) continue;
-    bool turns_free = true;
-    for (const int c : neighbour.children) {
-      const Pose2& child = tree_.node(c).pose;
-      if (checker_->checkStaticEdge(Pose2{turned.x, turned.y, child.yaw}, turned).collides) {
-        turns_free = false;
-        break;
-      }
-    }
-    if (turns_free) tree_.reparent(m, added, turned.yaw);
-  }
-  return added;
+  return step_.extend(tree_, target, radius, checks());
 }
 
 bool DynamicRrt::grow(const Termination& budget, const bool repairing) {

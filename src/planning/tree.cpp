@@ -43,6 +43,14 @@ int Tree::addNode(const Pose2& pose, const int parent) {
   return id;
 }
 
+Pose2 Tree::poseUnder(const Point2& at, const int parent) const {
+  const Pose2& p = nodes_[parent].pose;
+  if (direction_ == TreeDirection::kFromRoot) {
+    return Pose2{at.x, at.y, std::atan2(at.y - p.y, at.x - p.x)};
+  }
+  return Pose2{at.x, at.y, std::atan2(p.y - at.y, p.x - at.x)};
+}
+
 void Tree::reparent(const int node, const int new_parent, const double new_yaw) {
   TreeNode& n = nodes_[node];
   std::vector<int>& siblings = nodes_[n.parent].children;
@@ -111,6 +119,15 @@ std::vector<Pose2> Tree::pathTo(int node) const {
   for (; node >= 0; node = nodes_[node].parent) path.push_back(nodes_[node].pose);
   std::reverse(path.begin(), path.end());
   return path;
+}
+
+Pose2 steer(const Pose2& from, const Point2& target, const double step_length) {
+  const double dx = target.x - from.x, dy = target.y - from.y;
+  const double distance = norm(dx, dy);
+  const double yaw = std::atan2(dy, dx);
+  if (distance <= step_length) return Pose2{target.x, target.y, yaw};
+  const double f = step_length / distance;
+  return Pose2{from.x + f * dx, from.y + f * dy, yaw};
 }
 
 }  // namespace rrt_replanner

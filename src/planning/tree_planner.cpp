@@ -1,10 +1,9 @@
 #include "rrt_replanner/planning/tree_planner.h"
 
-#include <cmath>
 #include <limits>
-#include <stdexcept>
 
 namespace rrt_replanner {
+
 TreePlanner::TreePlanner(std::shared_ptr<const MotionChecker> checker,
                          const PlanningProblem& problem, const PlannerParams& params,
                          std::mt19937_64& rng)
@@ -42,35 +41,6 @@ void TreePlanner::clear() {
   iterations_ = 0;
   sampler_.setInformed(Point2{problem_.start.x, problem_.start.y},
                        std::numeric_limits<double>::infinity());
-}
-
-bool TreePlanner::sampleAndSteer(int& nearest, Pose2& steered) {
-  const Point2 target = sample();
-  nearest = tree_.nearest(target);
-  steered = steer(tree_.node(nearest).pose, target);
-  return planarDistance(tree_.node(nearest).pose, steered) > 1e-9;
-}
-
-Pose2 TreePlanner::steer(const Pose2& from, const Point2& target) const {
-  const double dx = target.x - from.x, dy = target.y - from.y;
-  const double distance = norm(dx, dy);
-  const double heading = std::atan2(dy, dx);
-  if (distance <= params_.step_length) return Pose2{target.x, target.y, heading};
-  const double f = params_.step_length / distance;
-  return Pose2{from.x + f * dx, from.y + f * dy, heading};
-}
-
-bool TreePlanner::edgeFreeAt(const Pose2& from, const double t, const Pose2& to) const {
-  const double heading = std::atan2(to.y - from.y, to.x - from.x);
-  return !checker_->checkEdge(from, Pose2{to.x, to.y, heading}, t).collides;
-}
-
-bool TreePlanner::edgeFree(const int from, const Pose2& to) const {
-  return edgeFreeAt(tree_.node(from).pose, tree_.node(from).time, to);
-}
-
-bool TreePlanner::rotationFree(const Pose2& at, const double t, const double yaw) const {
-  return !checker_->checkEdge(at, Pose2{at.x, at.y, yaw}, t).collides;
 }
 
 void TreePlanner::noteNode(const int node) {

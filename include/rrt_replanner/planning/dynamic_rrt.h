@@ -15,8 +15,8 @@
 // the tree was grown with): invalidation and the path check of a repair look at the traffic alone,
 // and the one edge they do not cover, from the robot onto the tree, is checked against everything.
 //
-// Growth uses RRT*'s chooseParent and rewire with costs as lengths to the goal, so the tree the
-// robot keeps reusing stays a good one; repairs use Karaman & Frazzoli's shrinking radius (a tree
+// Growth is RRT*'s step (RrtStarStep) with costs as lengths to the goal, so the tree the robot
+// keeps reusing stays a good one; repairs use Karaman & Frazzoli's shrinking radius (a tree
 // that lives long gets dense: the report's fixed 5 m would make every sample meet hundreds of
 // neighbours). The first plan grows for the whole budget with the report's fixed radius, as the
 // Modified RRT* plans do; a repair stops as soon as the robot is reached, or after a share of the
@@ -33,44 +33,11 @@
 
 #include "rrt_replanner/collision/edges_from_pose.h"
 #include "rrt_replanner/planning/replanning_planner.h"
+#include "rrt_replanner/planning/rrt_star_step.h"
 #include "rrt_replanner/planning/sampler.h"
+#include "rrt_replanner/planning/tree_checks.h"
 
 namespace rrt_replanner {
-
-// The checks of a goal-rooted tree's edges (Tree direction kToRoot) for a robot at `robot` at
-// time `now`, trusting predictions `horizon` seconds ahead.
-class GoalTreeChecks {
- public:
-  GoalTreeChecks(const Tree& tree, const MotionChecker& checker, const Point2& robot, double now,
-                 double horizon);
-
-  // The pose a robot drives to when it reaches node n arriving with `yaw`: the node's own (its
-  // yaw is that of its edge to the parent, so the edge ends with the turn onto it), or, at the
-  // root, where the goal's yaw is free, no turn.
-  Pose2 driveTarget(int n, double yaw) const;
-  // The earliest the robot can be at p: now plus the straight line at the timing speed.
-  double earliestTime(const Point2& p) const;
-  // Whether driving from `from` to node n is free: statically, and against the predictions at
-  // earliestTime(from) when that is within the horizon.
-  bool edgeFree(const Pose2& from, int n) const;
-  // Whether every edge from p fails edgeFree, whatever node it goes to, because the robot meets
-  // something at p at every yaw (MotionChecker::collidesAtEveryYaw, under the same rule for the
-  // predictions as edgeFree). False says nothing.
-  bool blockedAt(const Point2& p) const;
-  // The nodes whose edge to their parent the predictions make collide (the root has no edge),
-  // against the moving obstacles alone. Only edges near the obstacles' predicted sweep over the
-  // horizon are checked.
-  std::vector<int> collidingEdges() const;
-  // The nodes whose edge to their parent meets a wall or a block (a larger margin than before).
-  std::vector<int> staticallyCollidingEdges() const;
-
- private:
-  const Tree& tree_;
-  const MotionChecker& checker_;
-  Point2 robot_;
-  double now_;
-  double horizon_;
-};
 
 // What one replan did.
 struct RepairReport {
@@ -124,7 +91,7 @@ class DynamicRrt : public ReplanningPlanner {
   // Grows the tree within `budget` (a repair: a share of it, and only until the robot is reached).
   // Returns whether it connected the robot.
   bool grow(const Termination& budget, bool repairing);
-  // One sample: a node added (RRT* chooseParent and rewire), or -1.
+  // One sample: a node added (the RRT* step), or -1.
   int extend(bool repairing);
   Point2 sampleTarget(bool repairing);
   // Connects the robot to the tree through the best free edge whose whole path is free over
@@ -149,6 +116,7 @@ class DynamicRrt : public ReplanningPlanner {
   double horizon_;
   std::mt19937_64& rng_;
   Tree tree_;
+  RrtStarStep step_;
   std::optional<Sampler> sampler_;
   // This replan's inputs.
   std::shared_ptr<const MotionChecker> checker_;
@@ -162,8 +130,7 @@ class DynamicRrt : public ReplanningPlanner {
   // This replan's edges from the robot and from the end of each short first move (connect()).
   std::optional<EdgesFromPose> from_robot_;
   std::vector<std::optional<EdgesFromPose>> from_bridge_;
-  std::vector<int> near_;                           // scratch
-  std::vector<std::pair<double, int>> candidates_;  // scratch
+  std::vector<int> near_;  // scratch
 };
 
 }  // namespace rrt_replanner

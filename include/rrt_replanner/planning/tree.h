@@ -5,6 +5,7 @@
 // (Dynamic RRT) towards it. The direction decides what a node's yaw, cost and time mean.
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -45,6 +46,9 @@ class Tree {
   // Adds a node joined to `parent`; its cost is the parent's plus the planar distance, its time
   // the parent's plus the edge's duration at the timing speeds (driven in the tree's direction).
   int addNode(const Pose2& pose, int parent);
+  // The pose of a node at `at` joined to `parent`: its yaw is the heading of the edge between them
+  // as the robot drives it, away from the root or towards it (see TreeDirection).
+  Pose2 poseUnder(const Point2& at, int parent) const;
   // Moves `node` under `new_parent`, with the yaw of the new edge, and propagates the change of
   // cost and time to every descendant (RRT*'s rewire).
   void reparent(int node, int new_parent, double new_yaw);
@@ -82,5 +86,12 @@ class Tree {
 };
 
 inline double planarDistance(const Pose2& a, const Pose2& b) { return norm(b.x - a.x, b.y - a.y); }
+
+// The direction of travel from a to b.
+inline double heading(const Pose2& a, const Pose2& b) { return std::atan2(b.y - a.y, b.x - a.x); }
+
+// How a tree grows towards a sample: the pose at most `step_length` from `from` towards `target`
+// (the target itself when it is that close), facing the direction of travel.
+Pose2 steer(const Pose2& from, const Point2& target, double step_length);
 
 }  // namespace rrt_replanner

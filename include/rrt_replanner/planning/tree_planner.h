@@ -1,6 +1,6 @@
-// What RRT and RRT* share: the problem checks before the first iteration, sampling, steering,
-// edge checks through the MotionChecker, the tree, the goal region and the best solution.
-// Subclasses implement one iteration (one sample).
+// What RRT and RRT* share: the problem checks before the first iteration, the budget, sampling,
+// the start-rooted tree and its edge checks, the goal region and the best solution. Subclasses
+// implement one iteration (one sample).
 #pragma once
 
 #include <memory>
@@ -9,6 +9,7 @@
 
 #include "rrt_replanner/planning/planner.h"
 #include "rrt_replanner/planning/sampler.h"
+#include "rrt_replanner/planning/tree_checks.h"
 
 namespace rrt_replanner {
 
@@ -30,28 +31,20 @@ class TreePlanner : public Planner {
   Point2 sample() { return sampler_.sample(rng_); }
   // Area of the region samples currently come from (shrinks once informed sampling starts).
   double samplingMeasure() const { return sampler_.measure(); }
-  // One sample, its nearest node and the pose steered from it towards the sample. False when the
-  // sample is a node already (nothing to add).
-  bool sampleAndSteer(int& nearest, Pose2& steered);
-  // The pose at most step_length from `from` towards `target`, facing the direction of travel.
-  Pose2 steer(const Pose2& from, const Point2& target) const;
-  // The edge from node `from` to (to.x, to.y), arriving with the edge's heading, leaving at the
-  // node's time (what moving obstacles are checked at).
-  bool edgeFree(int from, const Pose2& to) const;
-  // The same leaving `from` (a pose, not a node) at time t.
-  bool edgeFreeAt(const Pose2& from, double t, const Pose2& to) const;
-  // Whether turning in place at `at` from its yaw to `yaw`, from time t, is free.
-  bool rotationFree(const Pose2& at, double t, double yaw) const;
-  // Records `node` if it lies in the goal region, and refreshes the best solution.
+  // The edge checks of this start-rooted tree (StartTreeChecks; `screen_poses`: see there).
+  StartTreeChecks edgeChecks(bool screen_poses) const {
+    return StartTreeChecks(tree_, *checker_, screen_poses);
+  }
+  // Records `node` if it lies in the goal region, and refreshes the best solution (costs may have
+  // fallen since the last node: rewiring).
   void noteNode(int node);
-  // Refreshes the best solution after costs changed (rewiring).
-  void updateBest();
 
   const PlannerParams& params() const { return params_; }
-  const MotionChecker& checker() const { return *checker_; }
   Tree tree_;
 
  private:
+  void updateBest();
+
   std::shared_ptr<const MotionChecker> checker_;
   PlanningProblem problem_;
   PlannerParams params_;

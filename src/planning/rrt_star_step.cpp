@@ -1,0 +1,74 @@
+#include "rrt_replanner/planning/rrt_star_step.h"
+
+#include <algorithm>
+
+namespace rrt_replanner {
+
+int RrtStarStep::extend(Tree& tree, const Point2& target, const double radius,
+                        const EdgeChecks& checks) {
+  const int nearest = tree.nearest(target);
+  const Pose2 steered = steer(tree.node(nearest).pose, target, step_length_);
+  if (planarDistance(tree.node(nearest).pose, steered) <= 1e-9) return -1;  // a node already
+  if (!checks.admits(steered, nearest)) return -1;
+  const Point2 at{steered.x, steered.y};
+  if (rule_ == NearestRule::kCheckedFirst &&
+      !checks.edgeFreeUnder(nearest, tree.poseUnder(at, nearest))) {
+    return -1;
+  }
+  tree.near(at, radius, near_);
+  if (rule_ == NearestRule::kAnyNeighbour &&
+      std::find(near_.begin(), near_.end(), nearest) == near_.end()) {
+    near_.push_back(nearest);
+  }
+  const int parent = chooseParent(tree, at, nearest, checks);
+  if (parent < 0) return -1;
+  const int added = tree.addNode(tree.poseUnder(at, parent), parent);
+  rewire(tree, added, checks);
+  return added;
+}
+
+int RrtStarStep::chooseParent(const Tree& tree, const Point2& at, const int nearest,
+                              const EdgeChecks& checks) {
+  const auto cost_through = [&](const int n) {
+    const TreeNode& node = tree.node(n);
+    return node.cost + norm(at.x - node.pose.x, at.y - node.pose.y);
+  };
+  // Candidates are taken cheapest first (ties by index) and the first with a free edge wins, so
+  // only as many edges are checked as needed. Picking the minimum each time beats sorting: the
+  // first candidate usually wins, and when none does every one is checked anyway.
+  candidates_.clear();
+  const double nearest_cost = cost_through(nearest);
+  candidates_.emplace_back(nearest_cost, nearest);
+  for (const int n : near_) {
+    if (n == nearest) continue;
+    const double cost = cost_through(n);
+    if (rule_ == NearestRule::kAnyNeighbour || cost < nearest_cost)
+      candidates_.emplace_back(cost, n);
+  }
+  const bool nearest_checked = rule_ == NearestRule::kCheckedFirst;
+  while (!candidates_.empty()) {
+    const auto best = std::min_element(candidates_.begin(), candidates_.end());
+    const int n = best->second;
+    *best = candidates_.back();
+    candidates_.pop_back();
+    if ((n == nearest && nearest_checked) || checks.edgeFreeUnder(n, tree.poseUnder(at, n))) {
+      return n;
+    }
+  }
+  return -1;
+}
+
+void RrtStarStep::rewire(Tree& tree, const int added, const EdgeChecks& checks) const {
+  const Pose2 x_new = tree.node(added).pose;
+  const double cost_new = tree.node(added).cost;
+  const int parent = tree.node(added).parent;
+  for (const int n : near_) {
+    if (n == parent || n == 0) continue;  // the root has no edge to move
+    const TreeNode& neighbour = tree.node(n);
+    if (!(cost_new + planarDistance(x_new, neighbour.pose) < neighbour.cost)) continue;
+    const Pose2 moved = tree.poseUnder(Point2{neighbour.pose.x, neighbour.pose.y}, added);
+    if (checks.reparentFree(n, added, moved)) tree.reparent(n, added, moved.yaw);
+  }
+}
+
+}  // namespace rrt_replanner
