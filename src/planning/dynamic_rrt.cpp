@@ -118,7 +118,7 @@ bool DynamicRrt::connect(const int only) {
       const int side = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2, ...
       const double yaw = wrapAngle(robot_.yaw + side * 2.0 * M_PI / kBridgeDirections);
       const double d = fraction * params_.step_length;
-      const Pose2 via{robot_.x + d * std::cos(yaw), robot_.y + d * std::sin(yaw), yaw};
+      const Pose2 via = ahead(Pose2{robot_.x, robot_.y, yaw}, d);
       if (from_robot.check(via).collides) continue;
       std::optional<EdgesFromPose>& from_via = from_bridge_[(half - 1) * kBridgeDirections + k];
       if (!from_via) from_via.emplace(*checker_, via, now_ + checker_->edgeDuration(robot_, via));

@@ -5,28 +5,6 @@
 #include <tuple>
 
 namespace rrt_replanner {
-namespace {
-
-double circumradius(const Box2& r) {
-  return norm(std::max(std::abs(r.min_x), std::abs(r.max_x)),
-              std::max(std::abs(r.min_y), std::abs(r.max_y)));
-}
-
-double circumradius(const Footprint& f) {
-  return norm(std::max(std::abs(f.min_x), std::abs(f.max_x)),
-              std::max(std::abs(f.min_y), std::abs(f.max_y)));
-}
-
-bool overlap(const Box2& a, const Box2& b) {
-  return a.min_x <= b.max_x && b.min_x <= a.max_x && a.min_y <= b.max_y && b.min_y <= a.max_y;
-}
-
-Box2 grown(const Box2& box, const double by) {
-  return Box2{box.min_x - by, box.max_x + by, box.min_y - by, box.max_y + by};
-}
-
-}  // namespace
-
 StartTreeChecks::StartTreeChecks(const Tree& tree, const MotionChecker& checker,
                                  const bool screen_poses)
     : tree_(tree), checker_(checker), screen_poses_(screen_poses) {}
@@ -117,29 +95,28 @@ std::vector<int> GoalTreeChecks::collidingEdges() const {
   std::vector<int> colliding;
   if (checker_.movingObstacles().empty()) return colliding;
   // Where each obstacle may be over the horizon, grown by what the robot covers around an edge.
-  const double robot_radius = circumradius(checker_.robotRect());
+  const double robot_radius = checker_.robotRect().circumradius();
   std::vector<Box2> sweeps;
   std::vector<double> times;
   for (const MovingObstacleModel& obstacle : checker_.movingObstacles()) {
     times = {now_, now_ + horizon_};
     obstacle.trajectory->breakpoints(now_, now_ + horizon_, times);
     const Pose2 first = obstacle.trajectory->pose(now_);
-    Box2 box{first.x, first.x, first.y, first.y};
+    Box2 box = Box2::around(Point2{first.x, first.y});
     for (const double t : times) {
       const Pose2 p = obstacle.trajectory->pose(t);
-      box = Box2{std::min(box.min_x, p.x), std::max(box.max_x, p.x), std::min(box.min_y, p.y),
-                 std::max(box.max_y, p.y)};
+      box = box.including(Point2{p.x, p.y});
     }
-    sweeps.push_back(grown(box, circumradius(obstacle.footprint) + robot_radius));
+    sweeps.push_back(box.grown(obstacle.footprint.circumradius() + robot_radius));
   }
   for (int n = 1; n < tree_.size(); ++n) {
     const TreeNode& node = tree_.node(n);
     const Pose2& parent = tree_.node(node.parent).pose;
     if (earliestTime(Point2{node.pose.x, node.pose.y}) > now_ + horizon_) continue;
-    const Box2 edge{std::min(node.pose.x, parent.x), std::max(node.pose.x, parent.x),
-                    std::min(node.pose.y, parent.y), std::max(node.pose.y, parent.y)};
+    const Box2 edge =
+        Box2::around(Point2{node.pose.x, node.pose.y}).including(Point2{parent.x, parent.y});
     const bool near = std::any_of(sweeps.begin(), sweeps.end(),
-                                  [&](const Box2& sweep) { return overlap(edge, sweep); });
+                                  [&](const Box2& sweep) { return sweep.overlaps(edge); });
     if (!near) continue;
     // Walls and blocks were checked when the edge was added (and again when the margin grew).
     const Pose2 to = driveTarget(node.parent, node.pose.yaw);
