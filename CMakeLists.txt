@@ -104,6 +104,9 @@ target_link_libraries(rrt_replanner_planning rrt_replanner_collision rrt_replann
 pkg_check_modules(ODE REQUIRED ode)
 add_library(rrt_replanner_sim
   src/sim/clearance_stats.cpp
+  src/sim/contact_model.cpp
+  src/sim/laser.cpp
+  src/sim/obstacle_driver.cpp
   src/sim/ode_handles.cpp
   src/sim/simulation.cpp
   src/sim/skid_steer.cpp
@@ -226,7 +229,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_planning rrt_replanner_planning rrt_replanner_collision
     rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
-  catkin_add_gtest(test_simulation test/test_simulation.cpp)
+  catkin_add_gtest(test_simulation test/test_sim_parts.cpp test/test_simulation.cpp)
   target_compile_options(test_simulation PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_simulation PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -37,7 +37,7 @@ dGeomID addShape(dSpaceID space, dBodyID body, const UrdfShape& shape,
   dMatrix3 r;
   toOde(pose_in_body.linear(), r);
   dGeomSetOffsetRotation(geom, r);
-  dGeomSetData(geom, const_cast<GeomTag*>(tag));
+  setTag(geom, tag);
   return geom;
 }
 

@@ -9,19 +9,12 @@
 #include <Eigen/Geometry>
 #include <array>
 
+#include "rrt_replanner/sim/geom_tag.h"
 #include "rrt_replanner/sim/skid_steer.h"
 #include "rrt_replanner/sim/vehicle_model.h"
 #include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
-
-// What a geom belongs to: collision filtering, contact events and laser self-exclusion read it.
-struct GeomTag {
-  int owner{-1};  // vehicle index, -1 for the static world
-  std::string name;
-  bool ground{false};
-  bool wheel{false};
-};
 
 struct PlanarTwist {
   double vx{0.0};  // world frame, m/s

@@ -1,0 +1,53 @@
+#include "rrt_replanner/sim/obstacle_driver.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rrt_replanner {
+
+KinematicDriver::KinematicDriver(Vehicle& vehicle, const Trajectory& trajectory)
+    : vehicle_(vehicle), trajectory_(trajectory) {}
+
+void KinematicDriver::drive(const double time, const double dt) {
+  const Pose2 now = trajectory_.pose(time);
+  const Pose2 next = trajectory_.pose(time + dt);
+  // Heading jumps at the path's corners happen between steps: no spin in the velocity.
+  vehicle_.setKinematic(now, PlanarTwist{(next.x - now.x) / dt, (next.y - now.y) / dt, 0.0});
+}
+
+WheelDriver::WheelDriver(Vehicle& vehicle, const Trajectory& trajectory, const DriveLimits& limits,
+                         const double motor_torque, const TrackingGains& gains)
+    : vehicle_(vehicle),
+      trajectory_(trajectory),
+      drive_(vehicle.model().track(), vehicle.model().wheels[0].radius, limits),
+      motor_torque_(motor_torque),
+      gains_(gains) {}
+
+void WheelDriver::drive(const double time, const double dt) {
+  // No speed while the heading is off by more than 90 degrees: at a corner the obstacle turns on
+  // the spot first, then catches up.
+  const Pose2 now = trajectory_.pose(time);
+  const Pose2 next = trajectory_.pose(time + dt);
+  const Pose2 q = vehicle_.pose();
+  const Pose2 error = inFrame(q, now);  // along-track x, cross-track y
+  const double heading_error = shortestRotation(q.yaw, now.yaw);
+  const double vx = (next.x - now.x) / dt, vy = (next.y - now.y) / dt;
+  const double along = std::cos(q.yaw) * vx + std::sin(q.yaw) * vy;  // < 0 on a patrol's way back
+  const double direction = along >= 0.0 ? 1.0 : -1.0;
+  const double alignment = std::max(0.0, std::cos(heading_error));
+  const double linear = alignment * (along + gains_.along * error.x);
+  const double angular = gains_.heading * heading_error + gains_.cross * direction * error.y;
+  drive_.command(linear, angular, time);
+  vehicle_.applyWheelSpeeds(drive_.update(time, dt), motor_torque_);
+}
+
+std::unique_ptr<ObstacleDriver> makeObstacleDriver(const MovingObstacle& obstacle, Vehicle& vehicle,
+                                                   const DriveLimits& limits,
+                                                   const double motor_torque) {
+  if (obstacle.drive == DriveMode::kWheels) {
+    return std::make_unique<WheelDriver>(vehicle, *obstacle.trajectory, limits, motor_torque);
+  }
+  return std::make_unique<KinematicDriver>(vehicle, *obstacle.trajectory);
+}
+
+}  // namespace rrt_replanner
