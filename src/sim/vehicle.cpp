@@ -41,6 +41,23 @@ dGeomID addShape(dSpaceID space, dBodyID body, const UrdfShape& shape,
   return geom;
 }
 
+dMass massOf(const double mass, const Eigen::Matrix3d& inertia) {
+  dMass m;
+  dMassSetParameters(&m, mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1),
+                     inertia(0, 2), inertia(1, 2));
+  return m;
+}
+
+// The wheel's tyre: a cylinder about the wheel's axis, y (URDF's and ODE's cylinders lie along
+// their own z), at `center`.
+UrdfShape tyre(const WheelSpec& wheel, const Eigen::Vector3d& center) {
+  UrdfShape shape;
+  shape.type = UrdfShape::Type::kCylinder;
+  shape.size = Eigen::Vector3d(wheel.radius, wheel.width, 0.0);
+  shape.pose = Eigen::Translation3d(center) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+  return shape;
+}
+
 }  // namespace
 
 Vehicle::Vehicle(dWorldID world, dSpaceID space, const VehicleModel& model, const Pose2& start,
@@ -49,10 +66,7 @@ Vehicle::Vehicle(dWorldID world, dSpaceID space, const VehicleModel& model, cons
   // The chassis body sits at the centre of mass (dBodySetMass requires it), its axes those of
   // base_link; geoms are offset by their pose relative to the centre of mass.
   chassis_ = dBodyCreate(world);
-  dMass mass;
-  const Eigen::Matrix3d& i = model.chassis_inertia;
-  dMassSetParameters(&mass, model.chassis_mass, 0, 0, 0, i(0, 0), i(1, 1), i(2, 2), i(0, 1),
-                     i(0, 2), i(1, 2));
+  const dMass mass = massOf(model.chassis_mass, model.chassis_inertia);
   dBodySetMass(chassis_, &mass);
   const Eigen::Isometry3d base_in_body(Eigen::Translation3d(-model.chassis_com));
   for (const UrdfShape& shape : model.chassis_shapes) {
@@ -62,34 +76,26 @@ Vehicle::Vehicle(dWorldID world, dSpaceID space, const VehicleModel& model, cons
     dBodySetKinematic(chassis_);
     // The wheels ride along as shapes of the one kinematic body.
     for (const WheelSpec& wheel : model.wheels) {
-      UrdfShape shape;
-      shape.type = UrdfShape::Type::kCylinder;
-      shape.size = Eigen::Vector3d(wheel.radius, wheel.width, 0.0);
-      shape.pose = Eigen::Translation3d(wheel.center) *
-                   Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());  // axis along y
+      const UrdfShape shape = tyre(wheel, wheel.center);
       addShape(space, chassis_, shape, base_in_body * shape.pose, chassis_tag);
     }
   } else {
-    for (size_t k = 0; k < 4; ++k) {
-      const WheelSpec& wheel = model.wheels[k];
-      wheels_[k] = dBodyCreate(world);
-      dMass wheel_mass;
-      const Eigen::Matrix3d& w = wheel.inertia;
-      dMassSetParameters(&wheel_mass, wheel.mass, 0, 0, 0, w(0, 0), w(1, 1), w(2, 2), w(0, 1),
-                         w(0, 2), w(1, 2));
-      dBodySetMass(wheels_[k], &wheel_mass);
-      UrdfShape shape;
-      shape.type = UrdfShape::Type::kCylinder;
-      shape.size = Eigen::Vector3d(wheel.radius, wheel.width, 0.0);
-      addShape(space, wheels_[k], shape,
-               Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())), wheel_tag);
-      // Attached as (wheel, chassis): the hinge rate is the wheel's relative to the chassis,
-      // positive about the URDF axis (doc/design.md, "Simulator").
-      hinges_[k] = dJointCreateHinge(world, nullptr);
-      dJointAttach(hinges_[k], wheels_[k], chassis_);
-    }
+    for (size_t k = 0; k < 4; ++k) addWheel(world, space, k, wheel_tag);
   }
   place(start);
+}
+
+void Vehicle::addWheel(dWorldID world, dSpaceID space, const size_t k, const GeomTag* tag) {
+  const WheelSpec& wheel = model_.wheels[k];
+  wheels_[k] = dBodyCreate(world);
+  const dMass mass = massOf(wheel.mass, wheel.inertia);
+  dBodySetMass(wheels_[k], &mass);
+  const UrdfShape shape = tyre(wheel, Eigen::Vector3d::Zero());
+  addShape(space, wheels_[k], shape, shape.pose, tag);
+  // Attached as (wheel, chassis): the hinge rate is the wheel's relative to the chassis, positive
+  // about the URDF axis (doc/design.md, "Simulator").
+  hinges_[k] = dJointCreateHinge(world, nullptr);
+  dJointAttach(hinges_[k], wheels_[k], chassis_);
 }
 
 void Vehicle::place(const Pose2& pose) {

@@ -47,6 +47,7 @@ class Vehicle {
   const VehicleModel& model() const { return model_; }
 
  private:
+  void addWheel(dWorldID world, dSpaceID space, size_t k, const GeomTag* tag);
   void place(const Pose2& pose);
 
   VehicleModel model_;

@@ -14,6 +14,7 @@
 namespace rrt_replanner {
 
 struct WheelSpec {
+  std::string link;
   std::string joint;
   Eigen::Vector3d center{0, 0, 0};  // in base_link
   Eigen::Vector3d axis{0, 1, 0};    // joint axis in base_link
