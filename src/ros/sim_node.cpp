@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   Schedule clearance{rrt_replanner::ClearanceStatsParams{}.period};  // as an episode samples it
   bool warned_unhealthy = false;
   auto wall_start = std::chrono::steady_clock::now();
-  double paced_from = sim->time();
+  double paced_from = offset + sim->time();  // ROS time, as the target below
   while (ros::ok()) {
     if (paused && step_request == 0) {
       publisher.publishClock(ros::Time(offset + sim->time()));
