@@ -108,6 +108,7 @@ add_library(rrt_replanner_sim
   src/sim/laser.cpp
   src/sim/obstacle_driver.cpp
   src/sim/ode_handles.cpp
+  src/sim/sim_clock.cpp
   src/sim/simulation.cpp
   src/sim/skid_steer.cpp
   src/sim/vehicle.cpp
@@ -229,7 +230,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_planning rrt_replanner_planning rrt_replanner_collision
     rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
-  catkin_add_gtest(test_simulation test/test_sim_parts.cpp test/test_simulation.cpp)
+  catkin_add_gtest(test_simulation test/test_sim_clock.cpp test/test_sim_parts.cpp
+    test/test_simulation.cpp)
   target_compile_options(test_simulation PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_simulation PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,8 @@
-// sim_node: the ODE Husky simulator as a ROS node. A thin translator: parameters into SimParams,
-// /cmd_vel into Simulation::command, the core's state into messages (SimPublisher). It drives
-// the clock: /use_sim_time nodes follow /clock.
+// sim_node: the ODE Husky simulator as a ROS node. A translator: parameters into SimParams and
+// SimLoopParams, /cmd_vel into Simulation::command, the services into SimClock, the core's state
+// into messages (SimPublisher). SimClock decides what goes out before each physics step, when
+// to wait for a lockstep controller, when the run is paused and how long to sleep; the node
+// publishes, waits and sleeps. It drives the clock: /use_sim_time nodes follow /clock.
 //
 // Private parameters (defaults are the core's): world (file, required), physics_rate (1000 Hz),
 // real_time_factor (1.0; 0 = as fast as possible), laser_rays (720), laser_fov (4.712 rad),
@@ -12,8 +14,7 @@
 // has published lockstep/cmd_vel for that long).
 // Commands: cmd_vel (geometry_msgs/Twist), or in lockstep lockstep/cmd_vel
 // (geometry_msgs/TwistStamped, the handshake of lockstep_server.h at every lockstep_period).
-// ROS time is sim time plus kClockStart: /clock is never 0 (a zero time means "no time yet" to
-// ROS), and the first period, at sim time 0, is stamped like every other.
+// ROS time is sim time plus SimClock::kStart, and goes on across resets (sim_clock.h).
 // Services: ~reset (std_srvs/Empty), ~pause (std_srvs/SetBool), ~step (std_srvs/Trigger: one
 // laser period while paused).
 #include <geometry_msgs/Twist.h>
@@ -23,184 +24,201 @@
 #include <std_srvs/Trigger.h>
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "lockstep_server.h"
 #include "node_params.h"
-#include "rrt_replanner/sim/clearance_stats.h"
+#include "rrt_replanner/sim/sim_clock.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "sim_publisher.h"
 
+namespace rrt_replanner {
 namespace {
 
-using rrt_replanner::param;
-using rrt_replanner::Simulation;
-
-constexpr double kClockStart = 1.0;  // s: ROS time at sim time 0
-
-// Publishing schedule in ROS time: each stream at its own period.
-struct Schedule {
-  double period;
-  double next{kClockStart};
-  bool due(const double now) {
-    if (now + 1e-9 < next) return false;
-    next = std::max(next + period, now);
-    return true;
-  }
+struct NodeSettings {
+  std::string world_file;
+  SimParams sim;
+  SimLoopParams loop;
+  double lockstep_timeout{1.0};  // s of wall time
 };
 
+// The private parameters, or nothing after a ROS_FATAL naming what is wrong.
+std::optional<NodeSettings> readSettings(const ros::NodeHandle& pnh) {
+  NodeSettings s;
+  if (!worldParam(pnh, "sim_node", "", s.world_file)) return std::nullopt;
+  s.sim.physics_rate = param(pnh, "physics_rate", s.sim.physics_rate);
+  s.sim.laser.rays = param(pnh, "laser_rays", s.sim.laser.rays);
+  s.sim.laser.fov = param(pnh, "laser_fov", s.sim.laser.fov);
+  s.sim.laser.range_max = param(pnh, "laser_range_max", s.sim.laser.range_max);
+  s.sim.laser.rate = param(pnh, "laser_rate", s.sim.laser.rate);
+  s.sim.seed = static_cast<unsigned long>(param(pnh, "seed", 0));
+  s.loop.real_time_factor = param(pnh, "real_time_factor", s.loop.real_time_factor);
+  s.loop.state_rate = param(pnh, "state_rate", s.loop.state_rate);
+  s.loop.joint_state_rate = param(pnh, "joint_state_rate", s.loop.joint_state_rate);
+  s.loop.obstacle_rate = param(pnh, "obstacle_rate", s.loop.obstacle_rate);
+  s.loop.paused = param(pnh, "paused", s.loop.paused);
+  s.loop.lockstep = param(pnh, "lockstep", s.loop.lockstep);
+  s.loop.lockstep_period = param(pnh, "lockstep_period", s.loop.lockstep_period);
+  s.lockstep_timeout = param(pnh, "lockstep_timeout", s.lockstep_timeout);
+  try {
+    s.sim.validate();
+    s.loop.validate();
+    if (s.loop.lockstep && !(s.lockstep_timeout > 0.0)) {
+      throw std::invalid_argument("lockstep_timeout must be > 0");
+    }
+  } catch (const std::invalid_argument& error) {
+    ROS_FATAL("sim_node: %s", error.what());
+    return std::nullopt;
+  }
+  return s;
+}
+
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+class SimNode {
+ public:
+  // Throws what Simulation's constructor throws.
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSettings& settings);
+  void run();
+
+ private:
+  void turn();
+  void publish(const Due& due, const ros::Time& stamp);
+  void awaitController(const ros::Time& stamp);
+  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  bool onReset(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  bool onStep(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+
+  Simulation sim_;
+  SimClock clock_;
+  SimPublisher publisher_;
+  std::unique_ptr<LockstepServer> lockstep_;  // in lockstep only
+  ros::Subscriber cmd_vel_;                   // otherwise
+  ros::ServiceServer reset_, pause_, step_;
+  ros::Time last_scan_;  // zero: none yet
+  bool warned_unhealthy_{false};
+};
+
+SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSettings& settings)
+    : sim_(loadWorld(settings.world_file), settings.sim),
+      clock_(settings.loop, settings.sim),
+      publisher_(nh, sim_),
+      reset_(pnh.advertiseService("reset", &SimNode::onReset, this)),
+      pause_(pnh.advertiseService("pause", &SimNode::onPause, this)),
+      step_(pnh.advertiseService("step", &SimNode::onStep, this)) {
+  if (settings.loop.lockstep) {
+    lockstep_ = std::make_unique<LockstepServer>(nh, sim_, settings.lockstep_timeout);
+  } else {
+    cmd_vel_ = nh.subscribe("/cmd_vel", 10, &SimNode::onCmdVel, this);
+  }
+}
+
+void SimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+  if (!sim_.command(msg->linear.x, msg->angular.z)) {
+    ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
+  }
+}
+
+bool SimNode::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  clock_.reset(sim_.time());
+  sim_.reset();
+  return true;
+}
+
+bool SimNode::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+  clock_.setPaused(req.data);
+  res.success = true;
+  return true;
+}
+
+bool SimNode::onStep(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  clock_.requestStep();
+  res.success = true;
+  return true;
+}
+
+void SimNode::run() {
+  publisher_.publishStaticMarkers(sim_);
+  if (lockstep_) lockstep_->awaitStatePublisher(publisher_.jointStates());
+  while (ros::ok()) turn();
+  if (lockstep_ && lockstep_->periods() > 0) {
+    // After shutdown rosconsole may be gone: plain stderr.
+    std::fprintf(stderr,
+                 "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods (%ld "
+                 "timed out)\n",
+                 lockstep_->waitedSeconds(), lockstep_->periods(), lockstep_->timeouts());
+  }
+}
+
+void SimNode::turn() {
+  const std::optional<Due> due = clock_.turn(sim_.time(), wallNow());
+  if (!due) {  // paused
+    publisher_.publishClock(ros::Time(clock_.rosTime(sim_.time())));
+    ros::WallDuration(SimClock::kIdle).sleep();
+    ros::spinOnce();
+    return;
+  }
+  const ros::Time stamp(clock_.rosTime(sim_.time()));
+  if (due->clock) publisher_.publishClock(stamp);
+  if (due->await_controller) awaitController(stamp);
+  publish(*due, stamp);
+  if (due->callbacks) ros::spinOnce();
+  // Everything due now is out; the controller answers it with a command.
+  if (due->lockstep) lockstep_->awaitCommand(stamp, last_scan_);
+  if (!sim_.healthy() && !warned_unhealthy_) {
+    ROS_ERROR("sim_node: the simulation produced a non-finite state; it is frozen");
+    warned_unhealthy_ = true;
+  }
+  sim_.step();
+  const double delay = clock_.delayAfterStep(sim_.time(), wallNow());
+  if (delay > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+}
+
+// The controller waits for a clock, robot_state_publisher for joint states: both again and
+// again, for nodes whose subscriptions were not connected yet the first time.
+void SimNode::awaitController(const ros::Time& stamp) {
+  lockstep_->awaitController(publisher_.publishers(), [&] {
+    publisher_.publishClock(stamp);
+    publisher_.publishJoints(sim_, stamp);
+  });
+}
+
+// What is due but the clock, which goes out before a wait for the controller.
+void SimNode::publish(const Due& due, const ros::Time& stamp) {
+  if (due.state) publisher_.publishState(sim_, stamp);
+  if (due.joints) publisher_.publishJoints(sim_, stamp);
+  if (due.scan) {
+    publisher_.publishScan(sim_.scan(), sim_, stamp);
+    last_scan_ = stamp;
+  }
+  if (due.obstacles) publisher_.publishObstacles(sim_, stamp);
+  if (due.clearance) publisher_.publishClearance(sim_, stamp);
+  publisher_.publishCollisions(sim_.takeCollisionEvents(), clock_.offset());
+}
+
 }  // namespace
+}  // namespace rrt_replanner
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-
-  std::string world_file;
-  if (!rrt_replanner::worldParam(pnh, "sim_node", "", world_file)) return 2;
-  rrt_replanner::SimParams params;
-  params.physics_rate = param(pnh, "physics_rate", params.physics_rate);
-  params.laser.rays = param(pnh, "laser_rays", params.laser.rays);
-  params.laser.fov = param(pnh, "laser_fov", params.laser.fov);
-  params.laser.range_max = param(pnh, "laser_range_max", params.laser.range_max);
-  params.laser.rate = param(pnh, "laser_rate", params.laser.rate);
-  params.seed = static_cast<unsigned long>(param(pnh, "seed", 0));
-  const double real_time_factor = param(pnh, "real_time_factor", 1.0);
-  const double state_rate = param(pnh, "state_rate", 50.0);
-  const double obstacle_rate = param(pnh, "obstacle_rate", 10.0);
-  const double joint_state_rate = param(pnh, "joint_state_rate", 10.0);
-  bool paused = param(pnh, "paused", false);
-  const bool lockstep = param(pnh, "lockstep", false);
-  const double lockstep_period = param(pnh, "lockstep_period", 0.05);
-  const double lockstep_timeout = param(pnh, "lockstep_timeout", 1.0);
-  if (lockstep && (!(lockstep_period > 0.0) || !(lockstep_timeout > 0.0))) {
-    ROS_FATAL("sim_node: lockstep_period and lockstep_timeout must be > 0");
-    return 2;
-  }
-  if (!(real_time_factor >= 0.0) || !(state_rate > 0.0) || !(obstacle_rate > 0.0) ||
-      !(joint_state_rate > 0.0)) {
-    ROS_FATAL(
-        "sim_node: real_time_factor must be >= 0, state_rate, joint_state_rate and obstacle_rate "
-        "> 0");
-    return 2;
-  }
-
-  std::unique_ptr<Simulation> sim;
+  const std::optional<rrt_replanner::NodeSettings> settings = rrt_replanner::readSettings(pnh);
+  if (!settings) return 2;
+  std::unique_ptr<rrt_replanner::SimNode> node;
   try {
-    sim = std::make_unique<Simulation>(rrt_replanner::loadWorld(world_file), params);
+    node = std::make_unique<rrt_replanner::SimNode>(nh, pnh, *settings);
   } catch (const std::exception& error) {
     ROS_FATAL("sim_node: %s", error.what());
     return 2;
   }
-  rrt_replanner::SimPublisher publisher(nh, *sim);
-
-  std::unique_ptr<rrt_replanner::LockstepServer> lock;
-  ros::Subscriber cmd_vel;
-  if (lockstep) {
-    lock = std::make_unique<rrt_replanner::LockstepServer>(nh, *sim, lockstep_timeout);
-  } else {
-    cmd_vel = nh.subscribe<geometry_msgs::Twist>(
-        "/cmd_vel", 10, [&sim](const geometry_msgs::Twist::ConstPtr& msg) {
-          if (!sim->command(msg->linear.x, msg->angular.z)) {
-            ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
-          }
-        });
-  }
-  long step_request = 0;
-  // ROS time never runs backwards: a reset restarts the simulation at 0, the clock goes on.
-  double offset = kClockStart;
-  const ros::ServiceServer reset =
-      pnh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
-          "reset", [&sim, &offset](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
-            offset += sim->time();
-            sim->reset();
-            return true;
-          });
-  const ros::ServiceServer pause =
-      pnh.advertiseService<std_srvs::SetBool::Request, std_srvs::SetBool::Response>(
-          "pause", [&paused](std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
-            paused = req.data;
-            res.success = true;
-            return true;
-          });
-  const ros::ServiceServer step =
-      pnh.advertiseService<std_srvs::Trigger::Request, std_srvs::Trigger::Response>(
-          "step", [&](std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-            step_request += std::max(1L, std::lround(params.physics_rate / params.laser.rate));
-            res.success = true;
-            return true;
-          });
-
-  publisher.publishStaticMarkers(*sim);
-  if (lock) lock->awaitStatePublisher(publisher.jointStates());
-  Schedule clock{0.01}, state{1.0 / state_rate}, joints{1.0 / joint_state_rate},
-      scan{1.0 / params.laser.rate}, obstacles{1.0 / obstacle_rate}, callbacks{0.005},
-      step_lock{lockstep_period};
-  ros::Time last_scan;                                               // zero: none yet
-  Schedule clearance{rrt_replanner::ClearanceStatsParams{}.period};  // as an episode samples it
-  bool warned_unhealthy = false;
-  auto wall_start = std::chrono::steady_clock::now();
-  double paced_from = offset + sim->time();  // ROS time, as the target below
-  while (ros::ok()) {
-    if (paused && step_request == 0) {
-      publisher.publishClock(ros::Time(offset + sim->time()));
-      ros::WallDuration(0.01).sleep();
-      ros::spinOnce();
-      wall_start = std::chrono::steady_clock::now();  // pace from where the pause ended
-      paced_from = offset + sim->time();
-      continue;
-    }
-    if (step_request > 0) --step_request;
-    const double now = offset + sim->time();
-    const ros::Time stamp(now);
-    if (clock.due(now)) publisher.publishClock(stamp);
-    // In lockstep the state goes out at every wait too: the command then answers the pose of
-    // this very moment, as in `experiment episode` (with odometry at 50 Hz it was up to 40 ms old).
-    const bool lock_due = lockstep && step_lock.due(now);
-    if (lock_due && lock->periods() == 0) {
-      // The controller waits for a clock, robot_state_publisher for joint states: both again and
-      // again, for nodes whose subscriptions were not connected yet the first time.
-      lock->awaitController(publisher.publishers(), [&] {
-        publisher.publishClock(stamp);
-        publisher.publishJoints(*sim, stamp);
-      });
-    }
-    if (state.due(now) || lock_due) publisher.publishState(*sim, stamp);
-    if (joints.due(now)) publisher.publishJoints(*sim, stamp);
-    if (scan.due(now)) {
-      publisher.publishScan(sim->scan(), *sim, stamp);
-      last_scan = stamp;
-    }
-    if (obstacles.due(now)) publisher.publishObstacles(*sim, stamp);
-    if (clearance.due(now)) publisher.publishClearance(*sim, stamp);
-    publisher.publishCollisions(sim->takeCollisionEvents(), offset);
-    if (callbacks.due(now)) ros::spinOnce();
-    // Everything due now is out; the controller answers it with a command.
-    if (lock_due) lock->awaitCommand(stamp, last_scan);
-    if (!sim->healthy() && !warned_unhealthy) {
-      ROS_ERROR("sim_node: the simulation produced a non-finite state; it is frozen");
-      warned_unhealthy = true;
-    }
-    sim->step();
-    if (real_time_factor > 0.0) {
-      // Keep sim time at real_time_factor times the wall time since the start.
-      const double target = (offset + sim->time() - paced_from) / real_time_factor;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      if (target > elapsed)
-        std::this_thread::sleep_for(std::chrono::duration<double>(target - elapsed));
-    }
-  }
-  if (lock && lock->periods() > 0) {
-    // After shutdown rosconsole may be gone: plain stderr.
-    std::fprintf(stderr,
-                 "sim_node: lockstep: waited %.3f s of wall time for commands in %ld periods (%ld "
-                 "timed out)\n",
-                 lock->waitedSeconds(), lock->periods(), lock->timeouts());
-  }
+  node->run();
   return 0;
 }
