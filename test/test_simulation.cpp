@@ -218,6 +218,34 @@ TEST(Simulation, WheelDrivenObstacleTracksItsPath) {
   EXPECT_LT(worst, 0.3) << "tracking error";
 }
 
+TEST(Simulation, ResetPutsEveryVehicleBackAsAtTheStart) {
+  const World world = parseWorld(
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [-8.0, -8.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: w, urdf: husky.urdf, path: [[-5.0, 3.0], [5.0, 3.0]], mode: patrol, speed: 0.5, "
+      "drive: wheels}\n"
+      "  - {name: k, urdf: husky.urdf, path: [[-5.0, -3.0], [5.0, -3.0]], mode: patrol, "
+      "speed: 0.5, drive: kinematic}\n",
+      "t.yaml");
+  Simulation fresh(world, SimParams{}), reset(world, SimParams{});
+  drive(reset, 0.8, 0.5, 5.0);
+  reset.reset();
+  EXPECT_EQ(reset.time(), 0.0);
+  for (size_t i = 0; i < 2; ++i) {
+    const Pose2 start = world.moving_obstacles[i].trajectory->pose(0.0);
+    EXPECT_NEAR(reset.obstacles()[i].pose.x, start.x, 1e-9) << reset.obstacles()[i].name;
+  }
+  drive(fresh, 0.5, 0.0, 3.0);
+  drive(reset, 0.5, 0.0, 3.0);
+  EXPECT_NEAR(reset.robotPose().x, fresh.robotPose().x, 1e-3);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(reset.obstacles()[i].pose.x, fresh.obstacles()[i].pose.x, 1e-3)
+        << fresh.obstacles()[i].name;
+    EXPECT_NEAR(reset.obstacles()[i].pose.y, fresh.obstacles()[i].pose.y, 1e-3);
+  }
+}
+
 TEST(Simulation, LaserSeesAnotherHusky) {
   // A kinematic Husky 3.5 m ahead, side on (heading +y): the ray along the robot's x axis passes
   // between its wheels and meets its chassis side, 0.285 m from its centre.

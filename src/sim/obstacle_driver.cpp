@@ -15,6 +15,8 @@ void KinematicDriver::drive(const double time, const double dt) {
   vehicle_.setKinematic(now, PlanarTwist{(next.x - now.x) / dt, (next.y - now.y) / dt, 0.0});
 }
 
+void KinematicDriver::reset() { vehicle_.reset(trajectory_.pose(0.0)); }
+
 WheelDriver::WheelDriver(Vehicle& vehicle, const Trajectory& trajectory, const DriveLimits& limits,
                          const double motor_torque, const TrackingGains& gains)
     : vehicle_(vehicle),
@@ -39,6 +41,13 @@ void WheelDriver::drive(const double time, const double dt) {
   const double angular = gains_.heading * heading_error + gains_.cross * direction * error.y;
   drive_.command(linear, angular, time);
   vehicle_.applyWheelSpeeds(drive_.update(time, dt), motor_torque_);
+}
+
+void WheelDriver::reset() {
+  vehicle_.reset(trajectory_.pose(0.0));
+  vehicle_.applyWheelSpeeds(WheelSpeeds{}, motor_torque_);
+  drive_.stop();
+  drive_.update(0.0, 1e9);  // ramps back to zero at once
 }
 
 std::unique_ptr<ObstacleDriver> makeObstacleDriver(const MovingObstacle& obstacle, Vehicle& vehicle,

@@ -131,6 +131,7 @@ void Simulation::reset() {
   contacts_.collisions().reset();
   vehicles_[kRobot]->reset(world_.robot.start);
   vehicles_[kRobot]->applyWheelSpeeds(WheelSpeeds{}, params_.motor_torque);
+  for (const auto& driver : drivers_) driver->reset();
   driveObstacles(stepSize());
   dRandSetSeed(params_.seed);
 }

@@ -20,6 +20,8 @@ class ObstacleDriver {
   virtual ~ObstacleDriver() = default;
   // Drives the obstacle over the step from sim time `time` to `time + dt`.
   virtual void drive(double time, double dt) = 0;
+  // Puts the obstacle back at pose(0), at rest, as at the start.
+  virtual void reset() = 0;
 };
 
 class KinematicDriver final : public ObstacleDriver {
@@ -27,6 +29,7 @@ class KinematicDriver final : public ObstacleDriver {
   // `vehicle` must be kinematic; both must outlive the driver.
   KinematicDriver(Vehicle& vehicle, const Trajectory& trajectory);
   void drive(double time, double dt) override;
+  void reset() override;
 
  private:
   Vehicle& vehicle_;
@@ -48,6 +51,7 @@ class WheelDriver final : public ObstacleDriver {
   WheelDriver(Vehicle& vehicle, const Trajectory& trajectory, const DriveLimits& limits,
               double motor_torque, const TrackingGains& gains = {});
   void drive(double time, double dt) override;
+  void reset() override;
 
  private:
   Vehicle& vehicle_;
