@@ -30,11 +30,13 @@ void WheelDriver::drive(const double time, const double dt) {
   // the spot first, then catches up.
   const Pose2 now = trajectory_.pose(time);
   const Pose2 next = trajectory_.pose(time + dt);
-  const Pose2 q = vehicle_.pose();
-  const Pose2 error = inFrame(q, now);  // along-track x, cross-track y
-  const double heading_error = shortestRotation(q.yaw, now.yaw);
-  const double vx = (next.x - now.x) / dt, vy = (next.y - now.y) / dt;
-  const double along = std::cos(q.yaw) * vx + std::sin(q.yaw) * vy;  // < 0 on a patrol's way back
+  const Pose2 at = vehicle_.pose();
+  const Transform2 obstacle(at);
+  // In the obstacle's frame: the error along the track (x) and across it (y), and the path's speed.
+  const Point2 error = obstacle.applyInverse(Point2{now.x, now.y});
+  const Point2 velocity{(next.x - now.x) / dt, (next.y - now.y) / dt};
+  const double along = obstacle.rotation.unrotate(velocity).x;  // < 0 on a patrol's way back
+  const double heading_error = shortestRotation(at.yaw, now.yaw);
   const double direction = along >= 0.0 ? 1.0 : -1.0;
   const double alignment = std::max(0.0, std::cos(heading_error));
   const double linear = alignment * (along + gains_.along * error.x);
