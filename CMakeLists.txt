@@ -7,7 +7,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# ROS is for the nodes only: the cores (world/, collision/, planning/, sim/) include no ROS header.
+# ROS is for the nodes only: the cores (world/, collision/, planning/, navigation/, sim/) include no
+# ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
   roscpp rosbag_storage rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
   visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
@@ -33,7 +34,8 @@ pkg_check_modules(CAIRO REQUIRED cairo)  # experiment's pictures
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning rrt_replanner_sim
+  LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
+    rrt_replanner_navigation rrt_replanner_sim
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs
 )
 
@@ -77,7 +79,7 @@ target_compile_options(rrt_replanner_collision PRIVATE ${RRT_REPLANNER_WARNINGS}
 target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
 
 # --- planning/: the RRT family and the optimum reference; perception/: the obstacle tracker;
-# control/: the path follower; the replanner that runs them each control cycle -----------------
+# control/: the path follower -------------------------------------------------------------------
 add_library(rrt_replanner_planning
   src/control/path_follower.cpp
   src/perception/obstacle_tracker.cpp
@@ -87,7 +89,6 @@ add_library(rrt_replanner_planning
   src/planning/optimum.cpp
   src/planning/path_check.cpp
   src/planning/planner.cpp
-  src/planning/replanner.cpp
   src/planning/replanning_planner.cpp
   src/planning/rrt.cpp
   src/planning/rrt_star.cpp
@@ -99,6 +100,22 @@ add_library(rrt_replanner_planning
 )
 target_compile_options(rrt_replanner_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(rrt_replanner_planning rrt_replanner_collision rrt_replanner_world)
+
+# --- navigation/: the supervisor that runs planning, perception and control each cycle, and its
+# recovery behaviours ---------------------------------------------------------------------------
+add_library(rrt_replanner_navigation
+  src/navigation/cycle_context.cpp
+  src/navigation/status.cpp
+  src/navigation/supervisor.cpp
+  src/navigation/recovery/back_off.cpp
+  src/navigation/recovery/escape.cpp
+  src/navigation/recovery/go_on.cpp
+  src/navigation/recovery/recovery_behavior.cpp
+  src/navigation/recovery/unstick.cpp
+)
+target_compile_options(rrt_replanner_navigation PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(rrt_replanner_navigation rrt_replanner_planning rrt_replanner_collision
+  rrt_replanner_world)
 
 # --- sim/: the ODE simulation core --------------------------------------------------------------
 pkg_check_modules(ODE REQUIRED ode)
@@ -127,13 +144,13 @@ target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
 
-# The replanner fed with ROS messages: planner_node's and `experiment replay`'s translator.
+# The supervisor fed with ROS messages: planner_node's and `experiment replay`'s translator.
 add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
   src/ros/pose_messages.cpp src/ros/ros_replanner.cpp)
 target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
-  rrt_replanner_world ${catkin_LIBRARIES})
+target_link_libraries(rrt_replanner_ros rrt_replanner_navigation rrt_replanner_planning
+  rrt_replanner_collision rrt_replanner_world ${catkin_LIBRARIES})
 
 add_executable(planner_node src/ros/connections.cpp src/ros/planner_node.cpp)
 target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
@@ -163,8 +180,8 @@ target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(experiment SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 # replay: planner_node's translator on a bag (rosbag_storage reads it; no node, no master).
 add_dependencies(experiment ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(experiment rrt_replanner_ros rrt_replanner_planning rrt_replanner_collision
-  rrt_replanner_sim rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES} ${catkin_LIBRARIES})
+target_link_libraries(experiment rrt_replanner_ros rrt_replanner_navigation rrt_replanner_planning
+  rrt_replanner_collision rrt_replanner_sim rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES} ${catkin_LIBRARIES})
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
@@ -173,7 +190,7 @@ target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${P
 target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
 
 install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-  rrt_replanner_sim rrt_replanner_ros sim_node planner_node experiment
+  rrt_replanner_navigation rrt_replanner_sim rrt_replanner_ros sim_node planner_node experiment
   check_benchmark
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -253,17 +270,18 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 
   # One target per layer above the checker: perception (the tracker), control (the follower),
-  # navigation (the replanner that runs planning, perception and control each cycle).
+  # navigation (the supervisor that runs planning, perception and control each cycle, and its
+  # recovery behaviours).
   set(layer_tests_perception test/test_obstacle_tracker.cpp)
   set(layer_tests_control test/test_path_follower.cpp)
-  set(layer_tests_navigation test/test_replanner.cpp)
+  set(layer_tests_navigation test/test_supervisor.cpp)
   foreach(layer perception control navigation)
     catkin_add_gtest(test_${layer} ${layer_tests_${layer}})
     target_compile_options(test_${layer} PRIVATE ${RRT_REPLANNER_WARNINGS})
     target_compile_definitions(test_${layer} PRIVATE
       RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_link_libraries(test_${layer} rrt_replanner_planning rrt_replanner_sim
-      rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(test_${layer} rrt_replanner_navigation rrt_replanner_planning
+      rrt_replanner_sim rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
   endforeach()
 
   # Python unit test, no master: requirements.list names a package for every import, include,

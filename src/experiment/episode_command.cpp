@@ -44,23 +44,25 @@ std::string byOutcome(const std::vector<double>& ms, const std::vector<ReplanOut
 
 // Options both verbs share into settings.
 void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
-  settings.replanner.checker.margin = arguments.number("margin", settings.replanner.checker.margin);
-  settings.replanner.horizon = arguments.number("horizon", settings.replanner.horizon);
+  settings.supervisor.checker.margin =
+      arguments.number("margin", settings.supervisor.checker.margin);
+  settings.supervisor.horizon = arguments.number("horizon", settings.supervisor.horizon);
   settings.max_sim_time = arguments.number("max-sim-time", settings.max_sim_time);
   // The knobs the trials of doc/benchmarks.md turn (defaults are the core's).
-  ReplannerParams& r = settings.replanner;
+  SupervisorParams& r = settings.supervisor;
   r.follower.max_linear = arguments.number("max-linear", r.follower.max_linear);
   r.tracker.accel_noise = arguments.number("accel-noise", r.tracker.accel_noise);
   r.tracker.manoeuvre_time = arguments.number("manoeuvre-time", r.tracker.manoeuvre_time);
   r.tracker.reversal_time = arguments.number("reversal-time", r.tracker.reversal_time);
-  r.slow_distance = arguments.number("slow-distance", r.slow_distance);
+  r.slowing.distance = arguments.number("slow-distance", r.slowing.distance);
   // What each safety piece buys, measured by turning it off (doc/benchmarks.md).
   if (arguments.flag("no-shortcut")) r.shortcut = false;
-  if (arguments.flag("no-back-off")) r.back_off_steps = 0;
-  if (arguments.flag("pursuit-only")) r.rollout_time = 0.0;
+  if (arguments.flag("no-back-off")) r.recovery.back_off.steps = 0;
+  if (arguments.flag("pursuit-only")) r.rollout.time = 0.0;
   if (!(r.follower.max_linear > 0.0)) throw UsageError("--max-linear must be positive");
-  if (!(r.slow_distance > r.slow_closest)) {
-    throw UsageError("--slow-distance must be more than " + std::to_string(r.slow_closest) + " m");
+  if (!(r.slowing.distance > r.slowing.closest)) {
+    throw UsageError("--slow-distance must be more than " + std::to_string(r.slowing.closest) +
+                     " m");
   }
   if (!(r.tracker.accel_noise > 0.0)) throw UsageError("--accel-noise must be positive");
   if (!(r.tracker.manoeuvre_time >= 0.0) || !(r.tracker.reversal_time >= 0.0)) {
@@ -138,7 +140,8 @@ int runEpisode(const std::vector<std::string>& args) {
   EpisodeSettings settings;
   setAlgorithm(settings,
                arguments.has("algorithm") ? arguments.text("algorithm") : "modified_rrt_star");
-  settings.replanner.iterations = positiveCount(arguments.number("iterations", 1000), "iterations");
+  settings.supervisor.iterations =
+      positiveCount(arguments.number("iterations", 1000), "iterations");
   settings.seed = static_cast<unsigned long>(arguments.number("seed", 0));
   readCommon(arguments, settings);
 
@@ -159,9 +162,9 @@ int runEpisode(const std::vector<std::string>& args) {
                        "replan_ms",
                        quantilesJson(r.replan_ms, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}}))
                    .addRaw("replans_by_outcome", byOutcome(r.replan_ms, r.replan_outcomes))
-                   .add("algorithm", settings.replanner.algorithm)
+                   .add("algorithm", settings.supervisor.algorithm)
                    .add("seed", static_cast<long>(settings.seed))
-                   .add("last_replan_reason", r.last_reason)
+                   .add("last_replan_reason", r.last_reason.toString())
                    .str()
             << std::endl;
   return 0;
@@ -182,7 +185,7 @@ int runTable2(const std::vector<std::string>& args) {
   for (const std::string& algorithm : algorithms) {
     setAlgorithm(settings, algorithm);
     for (const long budget : budgets) {
-      settings.replanner.iterations = budget;
+      settings.supervisor.iterations = budget;
       const std::string what = "table2: " + algorithm + " " + std::to_string(budget);
       std::cout << table2Row(world.name, algorithm, budget, seeds,
                              runEpisodes(world, settings, seeds, what))

@@ -11,7 +11,7 @@
 #include "commands.h"
 #include "episode_runner.h"
 #include "json_writer.h"
-#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/navigation/supervisor.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/input_resolution.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -27,7 +27,7 @@ void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm) {
     for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
     throw UsageError("unknown episode algorithm '" + algorithm + "' (" + known + ")");
   }
-  settings.replanner.algorithm = algorithm;
+  settings.supervisor.algorithm = algorithm;
 }
 
 namespace {
@@ -43,8 +43,8 @@ void countCollisions(Simulation& sim, const bool log, EpisodeResult& result) {
   }
 }
 
-// What the replanner's searches came to.
-void takeStats(const ReplannerStats& stats, EpisodeResult& result) {
+// What the supervisor's searches came to.
+void takeStats(const SupervisorStats& stats, EpisodeResult& result) {
   result.replans = stats.replans;
   result.first_plan_ms = stats.first_plan_ms;
   result.replan_ms = stats.replan_ms;
@@ -59,8 +59,8 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   sim_params.seed = settings.seed;
   Simulation sim(world, sim_params);
   std::mt19937_64 rng(settings.seed);
-  Replanner replanner(world, world.robot.footprint, settings.replanner, rng);
-  replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+  Supervisor supervisor(world, world.robot.footprint, settings.supervisor, rng);
+  supervisor.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
 
   const double control_period = 0.05, scan_period = 1.0 / sim.laser().rate;
   double next_scan = 0.0;
@@ -78,12 +78,12 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   const auto wall_begin = std::chrono::steady_clock::now();
   while (sim.time() < settings.max_sim_time && sim.healthy()) {
     if (sim.time() + 1e-9 >= next_scan) {
-      replanner.onScan(scanFromSimulation(sim));
+      supervisor.onScan(scanFromSimulation(sim));
       next_scan += scan_period;
     }
     const auto begin = std::chrono::steady_clock::now();
     const FollowerCommand command =
-        replanner.control(atInputResolution(sim.robotPose()), atStampResolution(sim.time()));
+        supervisor.control(atInputResolution(sim.robotPose()), atStampResolution(sim.time()));
     const double cost =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (command.reached) {
@@ -103,7 +103,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_begin).count();
   result.sim_time = sim.time();
-  takeStats(replanner.stats(), result);
+  takeStats(supervisor.stats(), result);
   return result;
 }
 

@@ -1,18 +1,18 @@
-// One closed-loop episode: the simulator core and the replanner core in one process at sim time
-// (what `experiment episode` prints and `experiment table2` sums up).
+// One closed-loop episode: the simulator core and the navigation supervisor in one process at sim
+// time (what `experiment episode` prints and `experiment table2` sums up).
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/navigation/supervisor.h"
 #include "rrt_replanner/sim/clearance_stats.h"
 #include "rrt_replanner/world/world.h"
 
 namespace rrt_replanner::experiment {
 
 struct EpisodeSettings {
-  ReplannerParams replanner;  // replanner.algorithm: replanningPlannerNames()
+  SupervisorParams supervisor;  // supervisor.algorithm: replanningPlannerNames()
   unsigned long seed{0};
   double max_sim_time{300.0};
   bool measured_latency{true};  // the world moves on while the planner thinks
@@ -29,7 +29,7 @@ struct EpisodeResult {
   double first_plan_ms{0.0};
   std::vector<double> replan_ms;
   std::vector<ReplanOutcome> replan_outcomes;  // of each replan, in the same order
-  std::string last_reason;
+  ReplanReason last_reason;
   ClearanceStats clearance;  // the safety margin over the episode
 };
 

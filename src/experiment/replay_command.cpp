@@ -99,9 +99,9 @@ double wholeNumber(const Arguments& arguments, const std::string& name, const do
 PlannerSettings replaySettings(const Recording& r, const Arguments& arguments, std::string& from) {
   PlannerSettings s = recordedSettings(r, arguments, from);
   if (arguments.has("world")) s.world = arguments.text("world");
-  if (arguments.has("algorithm")) s.replanner.algorithm = arguments.text("algorithm");
+  if (arguments.has("algorithm")) s.supervisor.algorithm = arguments.text("algorithm");
   if (arguments.has("iterations")) {
-    s.replanner.iterations =
+    s.supervisor.iterations =
         static_cast<long>(wholeNumber(arguments, "iterations", 1.0, "a positive whole number"));
   }
   if (arguments.has("seed")) {
@@ -161,7 +161,7 @@ std::string cycleJson(const ControlCycle& cycle, const RosReplanner& core,
       .add("linear", command.twist.linear.x)
       .add("angular", command.twist.angular.z)
       .add("has_pose", cycle.has_pose)
-      .add("state", toString(core.replanner().state()));
+      .add("state", toString(core.supervisor().state()));
   const auto recorded = recording.commands.find(cycle.stamp);
   if (recorded == recording.commands.end()) {
     return line.addNull("recorded_linear")
@@ -191,15 +191,15 @@ std::string cycleJson(const ControlCycle& cycle, const RosReplanner& core,
 
 // The searches the cycle made: the first for a goal, then the replans, with the reason.
 void printSearches(const ControlCycle& cycle, const RosReplanner& core, Tally& tally) {
-  const Replanner& replanner = core.replanner();
-  const ReplannerStats& stats = replanner.stats();
+  const Supervisor& supervisor = core.supervisor();
+  const SupervisorStats& stats = supervisor.stats();
   if (stats.first_plan_ms != tally.first_plan_ms && stats.first_plan_ms > 0.0) {
     std::cout << JsonObject()
                      .add("type", "plan")
                      .addRaw("stamp", stampJson(cycle.stamp))
                      .add("t", core.coreTime(cycle.stamp))
                      .add("ms", stats.first_plan_ms)
-                     .add("state", toString(replanner.state()))
+                     .add("state", toString(supervisor.state()))
                      .str()
               << '\n';
   }
@@ -215,7 +215,7 @@ void printSearches(const ControlCycle& cycle, const RosReplanner& core, Tally& t
                                          ? toString(stats.replan_outcomes[at])
                                          : "")
                      .add("ms", at < stats.replan_ms.size() ? stats.replan_ms[at] : 0.0)
-                     .add("reason", stats.last_reason)
+                     .add("reason", stats.last_reason.toString())
                      .str()
               << '\n';
   }
@@ -297,14 +297,14 @@ Unreproduced unreproduced(const Recording& recording, const Tally& tally) {
 std::string summaryJson(const std::string& bag, const std::string& settings_from,
                         const PlannerSettings& settings, const Fed& fed, const Tally& tally,
                         const Recording& recording, const Unreproduced& unreproduced,
-                        const Replanner& replanner) {
+                        const Supervisor& supervisor) {
   JsonObject summary;
   summary.add("type", "summary")
       .add("bag", bag)
       .add("settings_from", settings_from)
       .add("world", settings.world)
-      .add("algorithm", settings.replanner.algorithm)
-      .add("iterations", settings.replanner.iterations)
+      .add("algorithm", settings.supervisor.algorithm)
+      .add("iterations", settings.supervisor.iterations)
       .add("seed", static_cast<long>(settings.seed))
       .add("lockstep", settings.lockstep)
       .add("inputs", fed.inputs)
@@ -317,9 +317,9 @@ std::string summaryJson(const std::string& bag, const std::string& settings_from
       .add("recorded_after_last_cycle", unreproduced.after_end)
       .add("max_abs_diff_linear", tally.max_linear)
       .add("max_abs_diff_angular", tally.max_angular)
-      .add("replans", replanner.stats().replans)
-      .add("state", toString(replanner.state()))
-      .add("last_replan_reason", replanner.stats().last_reason);
+      .add("replans", supervisor.stats().replans)
+      .add("state", toString(supervisor.state()))
+      .add("last_replan_reason", supervisor.stats().last_reason.toString());
   if (recording.last_status) {
     summary.add("recorded_replans", static_cast<long>(recording.last_status->replans))
         .add("recorded_state", recording.last_status->state);
@@ -367,7 +367,7 @@ int runReplay(const std::vector<std::string>& all_args) {
   const Fed fed = feed(core, recording, settings.lockstep);
   const Unreproduced missed = unreproduced(recording, tally);
   std::cout << summaryJson(bag, settings_from, settings, fed, tally, recording, missed,
-                           core.replanner())
+                           core.supervisor())
             << std::endl;
   return arguments.flag("compare") ? compareStatus(tally, missed) : 0;
 }

@@ -1,10 +1,10 @@
-// planner_node: the replanning core (planning/replanner.h, the code `experiment episode` runs) as a
-// ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h); /scan
-// (with the laser's pose from tf) into the tracker; /odom and map -> odom into the robot's pose;
-// /move_base_simple/goal into a goal; the core's command, path, tree, tracked obstacles and state
-// out as /cmd_vel, /plan, /planner/tree, /planner/obstacles and /planner/status, and its settings
-// once on /planner/config (latched). It follows /clock when /use_sim_time is set (every time below
-// is ROS time).
+// planner_node: the navigation supervisor (navigation/supervisor.h, the code `experiment episode`
+// runs) as a ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h);
+// /scan (with the laser's pose from tf) into the tracker; /odom and map -> odom into the robot's
+// pose; /move_base_simple/goal into a goal; the core's command, path, tree, tracked obstacles and
+// state out as /cmd_vel, /plan, /planner/tree, /planner/obstacles and /planner/status, and its
+// settings once on /planner/config (latched). It follows /clock when /use_sim_time is set (every
+// time below is ROS time).
 //
 // Private parameters (defaults are the core's): world (file with the static map, required),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
@@ -26,7 +26,7 @@
 #include "planner_messages.h"
 #include "planner_settings.h"
 #include "ros_replanner.h"
-#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/navigation/supervisor.h"
 #include "rrt_replanner/world/world_loader.h"
 
 namespace {
@@ -36,7 +36,7 @@ using namespace rrt_replanner;
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& nh, const World& world, const PlannerSettings& settings)
-      : params_(settings.replanner), core_(world, settings) {
+      : params_(settings.supervisor), core_(world, settings) {
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("/cmd_vel", 10);
     if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);
@@ -141,7 +141,7 @@ class PlannerNode {
     publishPlanAndTree(cycle.stamp);
     if (core_.scans() != scans_shown_) {
       scans_shown_ = core_.scans();
-      obstacles_.publish(obstacleMarkers(core_.replanner().tracker().predictions(),
+      obstacles_.publish(obstacleMarkers(core_.supervisor().tracker().predictions(),
                                          core_.coreTime(cycle.stamp), params_.horizon,
                                          cycle.stamp));
     }
@@ -149,8 +149,8 @@ class PlannerNode {
   }
 
   void publishPlanAndTree(const ros::Time& now) {
-    const Replanner& replanner = core_.replanner();
-    const std::vector<Pose2>& path = replanner.path();
+    const Supervisor& supervisor = core_.supervisor();
+    const std::vector<Pose2>& path = supervisor.path();
     const bool changed = path.size() != shown_path_.size() ||
                          !std::equal(path.begin(), path.end(), shown_path_.begin(),
                                      [](const Pose2& a, const Pose2& b) {
@@ -161,17 +161,17 @@ class PlannerNode {
       plan_.publish(toPathMsg(path, now));
     }
     // The tree grows with every search: shown at most twice a second (it can be large).
-    const long searches = replanner.stats().replans + (replanner.stats().first_plan_ms > 0);
+    const long searches = supervisor.stats().replans + (supervisor.stats().first_plan_ms > 0);
     if ((changed || searches != tree_searches_) && (now - tree_stamp_).toSec() >= 0.5) {
       tree_searches_ = searches;
       tree_stamp_ = now;
-      tree_.publish(treeMarker(replanner.planner().tree(), now));
+      tree_.publish(treeMarker(supervisor.planner().tree(), now));
     }
   }
 
   void publishStatus(const ros::Time& now) {
-    const Replanner& replanner = core_.replanner();
-    const ReplannerStats& stats = replanner.stats();
+    const Supervisor& supervisor = core_.supervisor();
+    const SupervisorStats& stats = supervisor.stats();
     if (stats.replans != status_replans_) {
       status_replans_ = stats.replans;
       last_replan_time_ = now;
@@ -179,11 +179,11 @@ class PlannerNode {
     rrt_replanner::PlanningStatus status;
     status.header.stamp = now;
     status.header.frame_id = "map";
-    status.state = toString(replanner.state());
+    status.state = toString(supervisor.state());
     status.algorithm = params_.algorithm;
-    status.has_goal = replanner.hasGoal();
-    status.goal.x = replanner.goal().x;
-    status.goal.y = replanner.goal().y;
+    status.has_goal = supervisor.hasGoal();
+    status.goal.x = supervisor.goal().x;
+    status.goal.y = supervisor.goal().y;
     status.distance_to_goal = distance_to_goal_;
     status.replans = stats.replans;
     status.first_plan_ms = stats.first_plan_ms;
@@ -191,8 +191,8 @@ class PlannerNode {
     status.last_replan_ms = stats.replan_ms.empty() ? 0.0 : stats.replan_ms.back();
     status.last_replan_outcome =
         stats.replan_outcomes.empty() ? "" : toString(stats.replan_outcomes.back());
-    status.reason = stats.last_reason;
-    status.tracked_obstacles = static_cast<int>(replanner.tracker().tracks().size());
+    status.reason = stats.last_reason.toString();
+    status.tracked_obstacles = static_cast<int>(supervisor.tracker().tracks().size());
     status_.publish(status);
   }
 
@@ -200,7 +200,7 @@ class PlannerNode {
   static constexpr double kStaticWait = 3.0;   // s of wall time
   static constexpr double kConnectWait = 5.0;  // s of wall time
 
-  ReplannerParams params_;
+  SupervisorParams params_;
   RosReplanner core_;
   ros::Publisher cmd_vel_, cmd_vel_stamped_, plan_, tree_, obstacles_, status_, config_;
   ros::Subscriber tf_, tf_static_, odom_, scan_, goal_, period_, clock_;

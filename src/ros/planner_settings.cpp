@@ -18,7 +18,7 @@ void requirePositive(const double value, const char* name) {
 }  // namespace
 
 void PlannerSettings::validate() const {
-  const ReplannerParams& p = replanner;
+  const SupervisorParams& p = supervisor;
   if (p.iterations < 1) throw std::invalid_argument("~iterations must be positive");
   requirePositive(p.horizon, "horizon");
   requirePositive(p.follower.max_linear, "max_linear");
@@ -36,7 +36,7 @@ PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
   }
   // The file the node loads, wherever its reader runs (a replay, in another folder).
   if (!s.world.empty()) s.world = std::filesystem::absolute(s.world).lexically_normal().string();
-  ReplannerParams& p = s.replanner;
+  SupervisorParams& p = s.supervisor;
   p.algorithm = param(pnh, "algorithm", p.algorithm);
   p.iterations = param(pnh, "iterations", static_cast<int>(p.iterations));
   p.planning.step_length = param(pnh, "step_length", p.planning.step_length);
@@ -58,7 +58,7 @@ PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
 
 rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& s) {
   rrt_replanner::PlannerConfig msg;
-  const ReplannerParams& p = s.replanner;
+  const SupervisorParams& p = s.supervisor;
   msg.world = s.world;
   msg.algorithm = p.algorithm;
   msg.iterations = p.iterations;
@@ -78,7 +78,7 @@ rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& s) {
 
 PlannerSettings fromConfigMsg(const rrt_replanner::PlannerConfig& msg) {
   PlannerSettings s;
-  ReplannerParams& p = s.replanner;
+  SupervisorParams& p = s.supervisor;
   s.world = msg.world;
   p.algorithm = msg.algorithm;
   p.iterations = msg.iterations;

@@ -8,20 +8,21 @@
 
 #include <string>
 
-#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/navigation/supervisor.h"
 
 namespace rrt_replanner {
 
 struct PlannerSettings {
-  std::string world;          // the world file (~world), absolute
-  ReplannerParams replanner;  // the parameters planner_node reads; the core's defaults for the rest
+  std::string world;  // the world file (~world), absolute
+  // The parameters planner_node reads; the core's defaults for the rest.
+  SupervisorParams supervisor;
   unsigned long seed{0};
   double control_rate{20.0};  // Hz
   bool use_world_goal{false};
   bool lockstep{false};
 
   // Throws std::invalid_argument naming the first bad parameter (as ~name). The rest is
-  // validated by the core (PlannerParams::validate, Replanner).
+  // validated by the core (PlannerParams::validate, Supervisor).
   void validate() const;
   double controlPeriod() const { return 1.0 / control_rate; }
 };

@@ -29,8 +29,8 @@ RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings)
     : control_period_(settings.controlPeriod()),
       lockstep_(settings.lockstep),
       rng_(settings.seed),
-      replanner_(world, world.robot.footprint, settings.replanner, rng_) {
-  if (settings.use_world_goal) replanner_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+      supervisor_(world, world.robot.footprint, settings.supervisor, rng_) {
+  if (settings.use_world_goal) supervisor_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
 }
 
 void RosReplanner::onTf(const tf2_msgs::TFMessage& msg, const bool is_static) {
@@ -79,7 +79,7 @@ void RosReplanner::processScans() {
     LaserScanData data = toScanData(scan, atInputResolution(toPose2(sensor.transform)));
     startClock(scan.header.stamp);
     data.time = coreTime(scan.header.stamp);
-    replanner_.onScan(data);
+    supervisor_.onScan(data);
     last_scan_ = scan.header.stamp;
     ++scans_;
     pending_scans_.pop_front();
@@ -98,7 +98,7 @@ std::string RosReplanner::onGoal(const geometry_msgs::PoseStamped& msg) {
   const Point2 point{goal.pose.position.x, goal.pose.position.y};
   if (!std::isfinite(point.x) || !std::isfinite(point.y))
     return "a goal with a non-finite position";
-  replanner_.setGoal(point);
+  supervisor_.setGoal(point);
   return "";
 }
 
@@ -157,9 +157,9 @@ void RosReplanner::runCycle(const ros::Time& now, const std::optional<Pose2>& po
   cycle.distance_to_goal = kNaN;
   if (pose) {
     startClock(now);
-    cycle.command = replanner_.control(atInputResolution(*pose), coreTime(now));
-    if (replanner_.hasGoal()) {
-      cycle.distance_to_goal = norm(replanner_.goal().x - pose->x, replanner_.goal().y - pose->y);
+    cycle.command = supervisor_.control(atInputResolution(*pose), coreTime(now));
+    if (supervisor_.hasGoal()) {
+      cycle.distance_to_goal = norm(supervisor_.goal().x - pose->x, supervisor_.goal().y - pose->y);
     }
   }
   if (handler_) handler_(cycle);

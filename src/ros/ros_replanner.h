@@ -1,5 +1,5 @@
-// The replanning core (planning/replanner.h) fed with ROS messages: what planner_node does with
-// what it receives, and what `experiment replay` does with a bag, in one place. No ROS
+// The navigation supervisor (navigation/supervisor.h) fed with ROS messages: what planner_node
+// does with what it receives, and what `experiment replay` does with a bag, in one place. No ROS
 // communication here: planner_node subscribes and publishes, the replay reads a bag, and both
 // hand every message to this class in the order it came.
 //
@@ -27,7 +27,7 @@
 #include <string>
 
 #include "planner_settings.h"
-#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/navigation/supervisor.h"
 
 namespace rrt_replanner {
 
@@ -70,7 +70,7 @@ class RosReplanner {
   // holds an epoch's seconds to a quarter of a microsecond only; and a lockstep run's clock then
   // reads as its episode's: 0 at the first period).
   double coreTime(const ros::Time& stamp) const { return (stamp - origin_).toSec(); }
-  const Replanner& replanner() const { return replanner_; }
+  const Supervisor& supervisor() const { return supervisor_; }
   long scans() const { return scans_; }
 
  private:
@@ -84,8 +84,8 @@ class RosReplanner {
 
   const double control_period_;
   const bool lockstep_;
-  std::mt19937_64 rng_;  // the seed's; declared before the replanner that holds it
-  Replanner replanner_;
+  std::mt19937_64 rng_;  // the seed's; declared before the supervisor that holds it
+  Supervisor supervisor_;
   tf2::BufferCore tf_;
   CycleHandler handler_;
   std::deque<sensor_msgs::LaserScan> pending_scans_;

@@ -1,6 +1,6 @@
-// The closed loop in the cores: simulator, perception, replanning (Modified RRT* and Dynamic RRT)
-// and path following on the report's world with its two moving Huskies. The goal is reached
-// without a collision.
+// The navigation supervisor in the closed loop with the simulator core: perception, replanning
+// (Modified RRT* and Dynamic RRT), recoveries and path following, on the report's world with its
+// two moving Huskies and on hand-written ones. The goal is reached without a collision.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "../src/experiment/scan_from_sim.h"
-#include "rrt_replanner/planning/replanner.h"
+#include "rrt_replanner/navigation/supervisor.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/world/input_resolution.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -22,24 +22,40 @@ namespace {
 // The same glue experiment uses.
 LaserScanData scanOf(Simulation& sim) { return experiment::scanFromSimulation(sim); }
 
+// A 20 x 20 arena, the robot at the origin facing east with its goal at (8, 8), and a Husky
+// patrolling from `from` to `to` at `speed`.
+World withOneHusky(const Point2& from, const Point2& to, const double speed) {
+  const auto point = [](const Point2& p) {
+    return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + "]";
+  };
+  return parseWorld(
+      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
+      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
+      "moving_obstacles:\n"
+      "  - {name: m, urdf: husky.urdf, path: [" +
+          point(from) + ", " + point(to) + "], mode: patrol, speed: " + std::to_string(speed) +
+          ", drive: kinematic}\n",
+      "t.yaml");
+}
+
 }  // namespace
 
-TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
+TEST(Supervisor, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
   const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml");
   for (const auto& [algorithm, seed] : std::vector<std::pair<std::string, unsigned long>>{
            {"modified_rrt_star", 0}, {"modified_rrt_star", 6}, {"drrt", 0}, {"drrt", 6}}) {
     SCOPED_TRACE(algorithm + " seed " + std::to_string(seed));  // 6 met husky_obs_1 at its turn
     Simulation sim(world, SimParams{});
     std::mt19937_64 rng(seed);
-    ReplannerParams params;
+    SupervisorParams params;
     params.algorithm = algorithm;
-    Replanner replanner(world, world.robot.footprint, params, rng);
-    replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+    Supervisor supervisor(world, world.robot.footprint, params, rng);
+    supervisor.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
     long collisions = 0;
     bool reached = false;
     while (sim.time() < 120.0 && !reached) {
-      replanner.onScan(scanOf(sim));  // 20 Hz: the laser's rate and the control rate
-      const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+      supervisor.onScan(scanOf(sim));  // 20 Hz: the laser's rate and the control rate
+      const FollowerCommand command = supervisor.control(sim.robotPose(), sim.time());
       reached = command.reached;
       sim.command(command.linear, command.angular);
       sim.advance(0.05);
@@ -47,8 +63,8 @@ TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
     }
     EXPECT_TRUE(reached) << "at " << sim.robotPose().x << ", " << sim.robotPose().y;
     EXPECT_EQ(collisions, 0);
-    EXPECT_EQ(replanner.state(), ReplannerState::kReached);
-    const ReplannerStats& stats = replanner.stats();
+    EXPECT_EQ(supervisor.state(), SupervisorState::kReached);
+    const SupervisorStats& stats = supervisor.stats();
     EXPECT_GT(stats.replans, 0) << "the Huskies made it replan";
     ASSERT_EQ(stats.replan_outcomes.size(), stats.replan_ms.size());
     const long reused = std::count(stats.replan_outcomes.begin(), stats.replan_outcomes.end(),
@@ -61,7 +77,7 @@ TEST(Replanner, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
   }
 }
 
-TEST(Replanner, DoesNotSlowDownInALaneAheadOfAHusky) {
+TEST(Supervisor, DoesNotSlowDownInALaneAheadOfAHusky) {
   // Modified RRT* on report.yaml, seed 1, as `experiment episode --latency zero` runs it: the
   // robot crosses husky_obs_1's lane 1.7 m ahead of it. Its path was checked at cruise speed;
   // slowed near the Husky as it came (to 0.6 m/s), it was still in the lane when the Husky got
@@ -72,16 +88,16 @@ TEST(Replanner, DoesNotSlowDownInALaneAheadOfAHusky) {
   sim_params.seed = 1;
   Simulation sim(world, sim_params);
   std::mt19937_64 rng(1);
-  ReplannerParams params;
+  SupervisorParams params;
   params.algorithm = "modified_rrt_star";
-  Replanner replanner(world, world.robot.footprint, params, rng);
-  replanner.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+  Supervisor supervisor(world, world.robot.footprint, params, rng);
+  supervisor.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
   long collisions = 0;
   bool reached = false;
   while (sim.time() < 120.0 && !reached) {
-    replanner.onScan(scanOf(sim));
+    supervisor.onScan(scanOf(sim));
     const FollowerCommand command =
-        replanner.control(atInputResolution(sim.robotPose()), atStampResolution(sim.time()));
+        supervisor.control(atInputResolution(sim.robotPose()), atStampResolution(sim.time()));
     reached = command.reached;
     sim.command(command.linear, command.angular);
     sim.advance(0.05);
@@ -91,29 +107,23 @@ TEST(Replanner, DoesNotSlowDownInALaneAheadOfAHusky) {
   EXPECT_EQ(collisions, 0);
 }
 
-TEST(Replanner, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
+TEST(Supervisor, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
   // One iteration per plan never reaches the far goal, so the robot would stand still; a Husky
   // drives straight at it. It must get out of the way. (Head-on at 0.6 m/s the 3 s trigger comes
   // too late for a robot that turns before it drives: a known limit.)
-  const std::string text =
-      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
-      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
-      "moving_obstacles:\n"
-      "  - {name: m, urdf: husky.urdf, path: [[6.0, 0.0], [-8.0, 0.0]], mode: patrol, "
-      "speed: 0.3, drive: kinematic}\n";
-  const World world = parseWorld(text, "t.yaml");
+  const World world = withOneHusky(Point2{6.0, 0.0}, Point2{-8.0, 0.0}, 0.3);
   Simulation sim(world, SimParams{});
   std::mt19937_64 rng(1);
-  ReplannerParams params;
+  SupervisorParams params;
   params.iterations = 1;
-  Replanner replanner(world, world.robot.footprint, params, rng);
-  replanner.setGoal(Point2{8.0, 8.0});
+  Supervisor supervisor(world, world.robot.footprint, params, rng);
+  supervisor.setGoal(Point2{8.0, 8.0});
   long collisions = 0;
   bool escaped = false;
   while (sim.time() < 30.0) {
-    replanner.onScan(scanOf(sim));
-    const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
-    escaped = escaped || replanner.stats().last_reason == "escape";
+    supervisor.onScan(scanOf(sim));
+    const FollowerCommand command = supervisor.control(sim.robotPose(), sim.time());
+    escaped = escaped || supervisor.stats().last_reason.kind == ReplanReason::Kind::kEscape;
     sim.command(command.linear, command.angular);
     sim.advance(0.05);
     collisions += static_cast<long>(sim.takeCollisionEvents().size());
@@ -128,33 +138,28 @@ namespace {
 // (no candidates), while a Husky drives south at 0.6 m/s along x = lane. 20 s of it.
 struct Standoff {
   long collisions{0};
-  std::vector<std::pair<std::string, FollowerCommand>> recoveries;  // "back off", "pull away"
+  std::vector<std::pair<ReplanReason::Kind, FollowerCommand>> recoveries;  // back off, pull away
   Pose2 end;
 };
 
 Standoff standOff(const double lane, const int back_off_steps) {
-  const std::string text =
-      "format: 1\nname: t\narena: {size: [20.0, 20.0], wall_thickness: 0.5, wall_height: 1.0}\n"
-      "robot: {urdf: husky.urdf, start: [0.0, 0.0, 0.0], goal: [8.0, 8.0, 0.0]}\n"
-      "moving_obstacles:\n"
-      "  - {name: m, urdf: husky.urdf, path: [[" +
-      std::to_string(lane) + ", 7.0], [" + std::to_string(lane) +
-      ", -8.0]], mode: patrol, speed: 0.6, drive: kinematic}\n";
-  const World world = parseWorld(text, "t.yaml");
+  const World world = withOneHusky(Point2{lane, 7.0}, Point2{lane, -8.0}, 0.6);
   Simulation sim(world, SimParams{});
   std::mt19937_64 rng(1);
-  ReplannerParams params;
+  SupervisorParams params;
   params.iterations = 1;
-  params.escape_candidates = 0;
-  params.back_off_steps = back_off_steps;
-  Replanner replanner(world, world.robot.footprint, params, rng);
-  replanner.setGoal(Point2{8.0, 8.0});
+  params.recovery.escape.candidates = 0;
+  params.recovery.back_off.steps = back_off_steps;
+  Supervisor supervisor(world, world.robot.footprint, params, rng);
+  supervisor.setGoal(Point2{8.0, 8.0});
   Standoff run;
   while (sim.time() < 20.0) {
-    replanner.onScan(scanOf(sim));
-    const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
-    const std::string& reason = replanner.stats().last_reason;
-    if (reason == "back off" || reason == "pull away") run.recoveries.emplace_back(reason, command);
+    supervisor.onScan(scanOf(sim));
+    const FollowerCommand command = supervisor.control(sim.robotPose(), sim.time());
+    const ReplanReason::Kind reason = supervisor.stats().last_reason.kind;
+    if (reason == ReplanReason::Kind::kBackOff || reason == ReplanReason::Kind::kPullAway) {
+      run.recoveries.emplace_back(reason, command);
+    }
     sim.command(command.linear, command.angular);
     sim.advance(0.05);
     run.collisions += static_cast<long>(sim.takeCollisionEvents().size());
@@ -165,7 +170,7 @@ Standoff standOff(const double lane, const int back_off_steps) {
 
 }  // namespace
 
-TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
+TEST(Supervisor, BacksOffWhenAnObstacleComesAtItsNose) {
   // The Husky's lane x = 0.8 runs through the robot's nose (its front is at x = 0.5): every turn
   // on the spot sweeps the nose into the lane. Backing off is the way out; without it the Husky
   // hits.
@@ -174,7 +179,7 @@ TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
     const Standoff run = standOff(0.8, steps);
     EXPECT_EQ(run.recoveries.empty(), steps == 0);
     for (const auto& [reason, command] : run.recoveries) {
-      EXPECT_EQ(reason, "back off");
+      EXPECT_EQ(reason, ReplanReason::Kind::kBackOff);
       EXPECT_LT(command.linear, 0.0);
       EXPECT_EQ(command.angular, 0.0);
     }
@@ -188,13 +193,13 @@ TEST(Replanner, BacksOffWhenAnObstacleComesAtItsNose) {
   }
 }
 
-TEST(Replanner, PullsAwayWhenAnObstacleComesAtItsTail) {
+TEST(Supervisor, PullsAwayWhenAnObstacleComesAtItsTail) {
   // The lane through the robot's tail instead (x = -0.8; its back is at x = -0.5): backing would
   // meet the Husky, driving straight on gets the tail out of its lane.
-  const Standoff run = standOff(-0.8, ReplannerParams{}.back_off_steps);
+  const Standoff run = standOff(-0.8, SupervisorParams{}.recovery.back_off.steps);
   EXPECT_FALSE(run.recoveries.empty());
   for (const auto& [reason, command] : run.recoveries) {
-    EXPECT_EQ(reason, "pull away");
+    EXPECT_EQ(reason, ReplanReason::Kind::kPullAway);
     EXPECT_GT(command.linear, 0.0);
     EXPECT_EQ(command.angular, 0.0);
   }
@@ -203,7 +208,7 @@ TEST(Replanner, PullsAwayWhenAnObstacleComesAtItsTail) {
   EXPECT_LT(run.end.x, 2.0);
 }
 
-TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
+TEST(Supervisor, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
   // Informed RRT* ends its paths anywhere in the goal region, often at its rim: the follower must
   // still bring the robot within the goal tolerance (it once stopped short and replanned forever).
   const World world = parseWorld(
@@ -215,14 +220,14 @@ TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
     SCOPED_TRACE(algorithm);
     Simulation sim(world, SimParams{});
     std::mt19937_64 rng(2);
-    ReplannerParams params;
+    SupervisorParams params;
     params.algorithm = algorithm;
-    Replanner replanner(world, world.robot.footprint, params, rng);
-    replanner.setGoal(Point2{5.0, 1.0});
+    Supervisor supervisor(world, world.robot.footprint, params, rng);
+    supervisor.setGoal(Point2{5.0, 1.0});
     bool reached = false;
     while (sim.time() < 40.0 && !reached) {
-      replanner.onScan(scanOf(sim));
-      const FollowerCommand command = replanner.control(sim.robotPose(), sim.time());
+      supervisor.onScan(scanOf(sim));
+      const FollowerCommand command = supervisor.control(sim.robotPose(), sim.time());
       reached = command.reached;
       sim.command(command.linear, command.angular);
       sim.advance(0.05);
@@ -231,19 +236,20 @@ TEST(Replanner, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
     EXPECT_LE(std::hypot(sim.robotPose().x - 5.0, sim.robotPose().y - 1.0), params.goal_tolerance);
 
     // A goal inside the block: failed, with the reason, and the robot told to stand still.
-    replanner.setGoal(Point2{0.0, 0.5});
-    const FollowerCommand stop = replanner.control(sim.robotPose(), sim.time());
-    EXPECT_EQ(replanner.state(), ReplannerState::kFailed);
-    EXPECT_EQ(replanner.stats().last_reason, "plan: goal_in_collision");
+    supervisor.setGoal(Point2{0.0, 0.5});
+    const FollowerCommand stop = supervisor.control(sim.robotPose(), sim.time());
+    EXPECT_EQ(supervisor.state(), SupervisorState::kFailed);
+    EXPECT_EQ(supervisor.stats().last_reason.kind, ReplanReason::Kind::kPlanFailed);
+    EXPECT_EQ(supervisor.stats().last_reason.status, PlannerStatus::kGoalInCollision);
     EXPECT_EQ(stop.linear, 0.0);
     EXPECT_EQ(stop.angular, 0.0);
     // A new, good goal is taken.
-    replanner.setGoal(Point2{-5.0, 0.0});
-    replanner.control(sim.robotPose(), sim.time());
-    EXPECT_NE(replanner.state(), ReplannerState::kFailed);
+    supervisor.setGoal(Point2{-5.0, 0.0});
+    supervisor.control(sim.robotPose(), sim.time());
+    EXPECT_NE(supervisor.state(), SupervisorState::kFailed);
   }
-  ReplannerParams tight;
+  SupervisorParams tight;
   tight.goal_tolerance = 0.05;
   std::mt19937_64 rng(1);
-  EXPECT_THROW(Replanner(world, world.robot.footprint, tight, rng), std::invalid_argument);
+  EXPECT_THROW(Supervisor(world, world.robot.footprint, tight, rng), std::invalid_argument);
 }
