@@ -274,7 +274,8 @@ if(CATKIN_ENABLE_TESTING)
   # recovery behaviours).
   set(layer_tests_perception test/test_obstacle_tracker.cpp)
   set(layer_tests_control test/test_path_follower.cpp)
-  set(layer_tests_navigation test/test_supervisor.cpp)
+  set(layer_tests_navigation test/test_cycle_context.cpp test/test_recovery.cpp
+    test/test_supervisor.cpp)
   foreach(layer perception control navigation)
     catkin_add_gtest(test_${layer} ${layer_tests_${layer}})
     target_compile_options(test_${layer} PRIVATE ${RRT_REPLANNER_WARNINGS})
