@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rrt_replanner/collision/motion_checker.h"
-#include "rrt_replanner/world/pose2.h"
+#include "rrt_replanner/world/geometry.h"
 
 namespace rrt_replanner {
 

@@ -1,7 +1,5 @@
 #include "rrt_replanner/navigation/recovery/back_off.h"
 
-#include <cmath>
-
 namespace rrt_replanner {
 namespace {
 
@@ -13,9 +11,7 @@ double awayFrom(const MotionChecker& checker, const std::string& obstacle, const
   for (const MovingObstacleModel& model : checker.movingObstacles()) {
     if (model.name != obstacle) continue;
     const Pose2 there = model.trajectory->pose(now);
-    if (std::cos(pose.yaw) * (there.x - pose.x) + std::sin(pose.yaw) * (there.y - pose.y) < 0.0) {
-      away = 1.0;
-    }
+    if (inFrame(pose, Point2{there.x, there.y}).x < 0.0) away = 1.0;
   }
   return away;
 }

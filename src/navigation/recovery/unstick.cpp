@@ -11,7 +11,7 @@ std::optional<Manoeuvre> Unstick::propose(const CycleContext& context) {
   const Pose2& pose = context.pose();
   if (!checker.checkStaticPose(pose).collides) return std::nullopt;  // not touching a block: wait
   for (const double d : {-params_.distance, params_.distance}) {
-    const Pose2 to{pose.x + d * std::cos(pose.yaw), pose.y + d * std::sin(pose.yaw), pose.yaw};
+    const Pose2 to = ahead(pose, d);
     if (checker.checkPose(to, context.now() + std::abs(d) / params_.speed).collides) continue;
     return Manoeuvre::straight(ReplanReason::Kind::kUnstick, std::copysign(params_.speed, d),
                                params_.distance);
