@@ -96,7 +96,7 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
     advance(control_period);
     countCollisions(sim, settings.log_collisions, result);
     const Pose2 now = sim.robotPose();
-    result.path_length += std::hypot(now.x - last.x, now.y - last.y);
+    result.path_length += planarDistance(last, now);
     last = now;
   }
   result.clearance.sample(sim);  // the last moment, when due

@@ -61,7 +61,7 @@ class GoalDisk : public ob::GoalSampleableRegion {
   }
   double distanceGoal(const ob::State* state) const override {
     const Pose2 p = poseOf(state);
-    return std::hypot(p.x - goal_.x, p.y - goal_.y);
+    return planarDistance(goal_, p);
   }
   void sampleGoal(ob::State* state) const override {
     auto* s = state->as<ob::SE2StateSpace::StateType>();
@@ -81,7 +81,7 @@ class PlanarLength : public ob::PathLengthOptimizationObjective {
   using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
     const Pose2 a = poseOf(s1), b = poseOf(s2);
-    return ob::Cost(std::hypot(b.x - a.x, b.y - a.y));
+    return ob::Cost(planarDistance(a, b));
   }
 };
 
@@ -144,7 +144,7 @@ OmplRun runHere(const std::string& planner_name,
     const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
     for (size_t i = 1; i < path->getStateCount(); ++i) {
       const Pose2 a = poseOf(path->getState(i - 1)), b = poseOf(path->getState(i));
-      run.cost += std::hypot(b.x - a.x, b.y - a.y);
+      run.cost += planarDistance(a, b);
     }
   }
   return run;

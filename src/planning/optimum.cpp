@@ -126,7 +126,7 @@ DiskPath shortestDiskPath(const Arena& arena, const std::vector<OrientedBox>& bl
     if (u == 1) break;
     for (size_t v = 0; v < n; ++v) {
       if (done[v]) continue;
-      const double candidate = d + std::hypot(nodes[v].x - nodes[u].x, nodes[v].y - nodes[u].y);
+      const double candidate = d + planarDistance(nodes[u], nodes[v]);
       if (candidate >= distance[v] || !visible(nodes[u], nodes[v])) continue;
       distance[v] = candidate;
       previous[v] = static_cast<int>(u);

@@ -23,7 +23,7 @@ void Sampler::setInformed(const Point2& start, const double major_axis) {
 Point2 Sampler::uniform(std::mt19937_64& rng) const {
   std::uniform_real_distribution<double> x(bounds_.min_x, bounds_.max_x);
   std::uniform_real_distribution<double> y(bounds_.min_y, bounds_.max_y);
-  const double focal = std::hypot(goal_.x - focus_.x, goal_.y - focus_.y);
+  const double focal = planarDistance(focus_, goal_);
   if (!std::isfinite(major_axis_) || major_axis_ <= focal) {
     const double px = x(rng);
     return Point2{px, y(rng)};

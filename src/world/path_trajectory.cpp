@@ -38,6 +38,8 @@ PathTrajectory::PathTrajectory(std::vector<Point2> path, const PathMode mode, co
   double time = 0.0;
   for (size_t i = 0; i < legs.size(); ++i) {
     const auto& [from, to] = legs[i];
+    // std::hypot, not planarDistance: a world file's legs may be as short as 1e-300 m, whose
+    // squares underflow to zero.
     const double length = std::hypot(to.x - from.x, to.y - from.y);
     if (length <= 0.0) {
       throw std::invalid_argument("path has a zero-length segment (repeated point)");

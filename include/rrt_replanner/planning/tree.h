@@ -85,8 +85,6 @@ class Tree {
   NearestNeighbors index_;
 };
 
-inline double planarDistance(const Pose2& a, const Pose2& b) { return norm(b.x - a.x, b.y - a.y); }
-
 // The direction of travel from a to b.
 inline double heading(const Pose2& a, const Pose2& b) { return std::atan2(b.y - a.y, b.x - a.x); }
 

@@ -33,6 +33,12 @@ double shortestRotation(double from, double to);
 // our coordinates are metres, far from either, and this sits in the checker's inner loops.
 inline double norm(const double x, const double y) { return std::sqrt(x * x + y * y); }
 
+// The distance in the plane between two points or poses (any mix of Point2 and Pose2).
+template <class A, class B>
+double planarDistance(const A& a, const B& b) {
+  return norm(b.x - a.x, b.y - a.y);
+}
+
 inline bool isFinite(const Pose2& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw);
 }
