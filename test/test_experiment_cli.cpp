@@ -277,7 +277,7 @@ TEST(ExperimentCli, SafetyPiecesTurnOffOneByOne) {
 }
 
 TEST(ExperimentCli, GoingOnOutOfALaneInsteadOfStoppingInIt) {
-  // traffic.yaml seed 83 (doc/design.md, "Navigation: the replanner's control cycle"): mid-way
+  // traffic.yaml seed 83 (doc/design.md, "Navigation: the supervisor's control cycle"): mid-way
   // across husky_obs_1's lane the path turns unsafe and no plan is found; stopping there, then
   // backing off along the lane, the robot was touched (one contact event, 93 s to the goal).
   // Driving on along its path, out of the lane ahead of the Husky, it is not.
