@@ -97,7 +97,7 @@ struct FuzzTally {
   size_t inputs{0};
   size_t loaded{0};
   size_t rejected{0};
-  size_t rejected_by_parser{0};  // YAML or XML syntax, before the loader's own checks
+  size_t rejected_by_parser{0};               // YAML or XML syntax, before the loader's own checks
   std::chrono::duration<double> total{0};     // in the loader
   std::chrono::duration<double> mutating{0};  // making the inputs
   double slowest_cpu_seconds{0.0};
@@ -134,15 +134,14 @@ void runFuzz(const std::string& label, const TextMutator& mutator, const size_t 
     const std::string dump = dump_prefix + "_" + std::to_string(i) + ".txt";
     std::ofstream(dump, std::ios::binary) << input.text;
     ADD_FAILURE() << label << " input " << i << " (" << input.recipe << "), written to " << dump
-                  << ": " << (problem.empty() ? "took " + std::to_string(cpu) + " s of CPU"
-                                              : problem);
+                  << ": "
+                  << (problem.empty() ? "took " + std::to_string(cpu) + " s of CPU" : problem);
   }
   std::ofstream(dump_prefix + "_slowest.txt", std::ios::binary) << tally.slowest_text;
-  std::cout << label << ": " << tally.inputs << " inputs in " << tally.total.count()
-            << " s (and " << tally.mutating.count() << " s to make them), "
-            << tally.loaded << " loaded, " << tally.rejected << " rejected ("
-            << tally.rejected_by_parser << " by the parser), slowest "
-            << 1e3 * tally.slowest_cpu_seconds << " ms of CPU ("
+  std::cout << label << ": " << tally.inputs << " inputs in " << tally.total.count() << " s (and "
+            << tally.mutating.count() << " s to make them), " << tally.loaded << " loaded, "
+            << tally.rejected << " rejected (" << tally.rejected_by_parser
+            << " by the parser), slowest " << 1e3 * tally.slowest_cpu_seconds << " ms of CPU ("
             << tally.slowest_recipe << ")" << std::endl;
 }
 

@@ -63,8 +63,8 @@ TEST(LoaderRegressions, UrdfNestedTooDeepIsRejected) {
 TEST(LoaderRegressions, UrdfNestingWithinTheLimitLoads) {
   // 60 levels of an element urdfdom ignores, plus comments, CDATA and quoted '>' that must not
   // count as levels.
-  const std::string markup = repeated("<a x=\"/>\">", 60) + "<!-- <b><b> --><![CDATA[<c>]]>" +
-                             repeated("</a>", 60);
+  const std::string markup =
+      repeated("<a x=\"/>\">", 60) + "<!-- <b><b> --><![CDATA[<c>]]>" + repeated("</a>", 60);
   EXPECT_NO_THROW(footprintOf(parseUrdfRobot(huskyWith(markup), "ok.urdf")));
 }
 
@@ -226,9 +226,10 @@ link"/><link name="a"/><joint name="j" type="fixed"><parent link="a"/><child lin
     parseUrdfRobot(text, "two\nlines.urdf");
     FAIL() << "no error";
   } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(),
-                 "URDF 'two\\nlines.urdf': link 'a' is not connected to the root link 'base\\nlink' "
-                 "(its joints make a loop)");
+    EXPECT_STREQ(
+        error.what(),
+        "URDF 'two\\nlines.urdf': link 'a' is not connected to the root link 'base\\nlink' "
+        "(its joints make a loop)");
   }
   EXPECT_STREQ(footprintOrError("/nonexistent/two\nlines.urdf").c_str(),
                "cannot open URDF '/nonexistent/two\\nlines.urdf'");

@@ -33,7 +33,7 @@ std::string TextMutator::mutateOnce(std::string& text, Rng& rng) const {
   // An edit may find nothing to change (no number left, say): draw again, a few times.
   for (int attempt = 0; attempt < 8; ++attempt) {
     const bool structured = text.size() <= kMaxStructuredSize && uniformIndex(rng, 10) < 7;
-    const std::string name = !structured             ? genericEdit(text, rng, corpus_texts_)
+    const std::string name = !structured                ? genericEdit(text, rng, corpus_texts_)
                              : syntax_ == Syntax::kYaml ? yamlEdit(text, rng)
                                                         : xmlEdit(text, rng);
     if (!name.empty()) return name;

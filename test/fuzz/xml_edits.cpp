@@ -49,8 +49,8 @@ std::vector<Element> elements(const std::string& text) {
   for (size_t lt = text.find('<'); lt != std::string::npos; lt = text.find('<', lt + 1)) {
     if (lt + 1 >= text.size() || !std::isalpha(static_cast<unsigned char>(text[lt + 1]))) continue;
     size_t tag_end = lt + 1;
-    while (tag_end < text.size() && (std::isalnum(static_cast<unsigned char>(text[tag_end])) ||
-                                     text[tag_end] == '_')) {
+    while (tag_end < text.size() &&
+           (std::isalnum(static_cast<unsigned char>(text[tag_end])) || text[tag_end] == '_')) {
       ++tag_end;
     }
     const std::string tag = text.substr(lt + 1, tag_end - lt - 1);
@@ -82,24 +82,68 @@ std::vector<Element> elements(const std::string& text) {
   return found;
 }
 
-const std::vector<std::string> kBadNumbers{
-    "nan", "NaN", "-nan", "inf", "-inf", "infinity", "1e308", "-1e308", "1e309", "1e-320", "-1",
-    "0", "-0", "", "abc", "0x10", "1,5", "1e", "--1", "+.5", "1e30", "99999999999999999999"};
+const std::vector<std::string> kBadNumbers{"nan",   "NaN",
+                                           "-nan",  "inf",
+                                           "-inf",  "infinity",
+                                           "1e308", "-1e308",
+                                           "1e309", "1e-320",
+                                           "-1",    "0",
+                                           "-0",    "",
+                                           "abc",   "0x10",
+                                           "1,5",   "1e",
+                                           "--1",   "+.5",
+                                           "1e30",  "99999999999999999999"};
 
-const std::vector<std::string> kBadValues{
-    "", " ", "nan nan nan", "1 2", "1 2 3 4", "1e400 0 0", "0 0 0 0", "inf inf inf", "a b c",
-    "1e308 1e308 1e308", "-1 -1 -1", "0 0 0", "base_link", "base_footprint", "laser",
-    "front_left_wheel_link", "fixed", "continuous", "floating", "planar", "prismatic", "revolute",
-    "bogus", "&amp;", "&#0;", "&#x10FFFF;", "\n", "package://x.stl", "0 0 0 1"};
+const std::vector<std::string> kBadValues{"",
+                                          " ",
+                                          "nan nan nan",
+                                          "1 2",
+                                          "1 2 3 4",
+                                          "1e400 0 0",
+                                          "0 0 0 0",
+                                          "inf inf inf",
+                                          "a b c",
+                                          "1e308 1e308 1e308",
+                                          "-1 -1 -1",
+                                          "0 0 0",
+                                          "base_link",
+                                          "base_footprint",
+                                          "laser",
+                                          "front_left_wheel_link",
+                                          "fixed",
+                                          "continuous",
+                                          "floating",
+                                          "planar",
+                                          "prismatic",
+                                          "revolute",
+                                          "bogus",
+                                          "&amp;",
+                                          "&#0;",
+                                          "&#x10FFFF;",
+                                          "\n",
+                                          "package://x.stl",
+                                          "0 0 0 1"};
 
-const std::vector<std::string> kTagRenames{"box", "cylinder", "sphere", "mesh", "link", "joint",
-                                           "collision", "geometry", "origin", "robot", "visual",
-                                           "inertial", "parent", "child", "gazebo", "x"};
+const std::vector<std::string> kTagRenames{
+    "box",    "cylinder", "sphere", "mesh",     "link",   "joint", "collision", "geometry",
+    "origin", "robot",    "visual", "inertial", "parent", "child", "gazebo",    "x"};
 
 const std::vector<std::string> kOddMarkup{
-    "&amp;", "&#0;", "&#x110000;", "&bogus;", "<![CDATA[ <robot> ]]>", "<!-- -- -->",
-    "<?pi data?>", "<!DOCTYPE robot [<!ENTITY a \"aaaaaaaaaa\">]>", "\xef\xbb\xbf", "<", ">",
-    "\"", "</robot>", "<robot name=\"second\"/>", "<link name=\"base_link\"/>",
+    "&amp;",
+    "&#0;",
+    "&#x110000;",
+    "&bogus;",
+    "<![CDATA[ <robot> ]]>",
+    "<!-- -- -->",
+    "<?pi data?>",
+    "<!DOCTYPE robot [<!ENTITY a \"aaaaaaaaaa\">]>",
+    "\xef\xbb\xbf",
+    "<",
+    ">",
+    "\"",
+    "</robot>",
+    "<robot name=\"second\"/>",
+    "<link name=\"base_link\"/>",
     "<joint name=\"j\" type=\"fixed\"><parent link=\"laser\"/><child link=\"base_link\"/></joint>",
     "<link name=\"m\"><collision><geometry><mesh filename=\"m.stl\"/></geometry></collision>"
     "</link>"};
@@ -226,7 +270,9 @@ std::string xmlEdit(std::string& text, Rng& rng) {
         const Element& elem = pickOne(rng, elems);
         const size_t depth = nestingDepth(rng);
         static const std::vector<std::vector<std::string>> kNestings{
-            {"<a>", "</a>"}, {"<link name=\"n\">", "</link>"}, {"<robot>", "</robot>"},
+            {"<a>", "</a>"},
+            {"<link name=\"n\">", "</link>"},
+            {"<robot>", "</robot>"},
             {"<a>", ""}};
         const std::vector<std::string>& nesting = pickOne(rng, kNestings);
         text.insert(elem.whole.begin, nested(nesting[0], "", nesting[1], depth));

@@ -109,30 +109,78 @@ void replaceValue(std::string& text, const Entry& entry, const std::string& valu
 }
 
 const std::vector<std::string> kBadNumbers{
-    ".nan", ".NaN", "nan", ".inf", "-.inf", "inf", "-1", "-0", "0", "0.0", "1e308", "-1e308",
-    "1e309", "1e-320", "4.9e-324", "99999999999999999999999", "0x1F", "0o17", "1_000", "+1", "1e",
-    "1.2.3", "--1", "~", "null", "''", "[]", "{}", "true", "abc", "\"1\"", "1e30", "-1e30", "1e15"};
+    ".nan",  ".NaN", "nan",   ".inf",   "-.inf", "inf",    "-1",       "-0",
+    "0",     "0.0",  "1e308", "-1e308", "1e309", "1e-320", "4.9e-324", "99999999999999999999999",
+    "0x1F",  "0o17", "1_000", "+1",     "1e",    "1.2.3",  "--1",      "~",
+    "null",  "''",   "[]",    "{}",     "true",  "abc",    "\"1\"",    "1e30",
+    "-1e30", "1e15"};
 
 const std::vector<std::string> kKeys{
-    "format", "name", "arena", "size", "wall_thickness", "wall_height", "robot", "urdf", "start",
-    "goal", "blocks", "center", "height", "yaw", "moving_obstacles", "path", "mode", "speed",
-    "drive", "colour", "Name", "\"name\"", "'size'", "<<", "1", "~", "\"na\\nme\"", "\"a\\rb\"",
-    "? size", "[a, b]", "{k: v}"};
+    "format",      "name",        "arena",     "size",   "wall_thickness",
+    "wall_height", "robot",       "urdf",      "start",  "goal",
+    "blocks",      "center",      "height",    "yaw",    "moving_obstacles",
+    "path",        "mode",        "speed",     "drive",  "colour",
+    "Name",        "\"name\"",    "'size'",    "<<",     "1",
+    "~",           "\"na\\nme\"", "\"a\\rb\"", "? size", "[a, b]",
+    "{k: v}"};
 
-const std::vector<std::string> kWrongValues{
-    "[1, 2]", "[]", "{}", "{a: 1}", "hello", "''", "~", "null", "[[1, 2], [3, 4]]", "true", "1",
-    "-1", "[1, 2, 3]", "[.nan, 1]", "[1e308, 1e308]", "[1e308, -1e308, 0]", "[husky.urdf]",
-    "{size: [1, 2]}", "!!binary aGVsbG8=", "*nope", "\"a\\nb\"", "\"\\u0000\"", "[[0, 0], [0, 0]]",
-    "[[1e308, 0], [-1e308, 0]]", "[[0, 0], [1e-300, 0]]", "[[0, 0], [5e-324, 0]]", "[1, [2]]"};
+const std::vector<std::string> kWrongValues{"[1, 2]",
+                                            "[]",
+                                            "{}",
+                                            "{a: 1}",
+                                            "hello",
+                                            "''",
+                                            "~",
+                                            "null",
+                                            "[[1, 2], [3, 4]]",
+                                            "true",
+                                            "1",
+                                            "-1",
+                                            "[1, 2, 3]",
+                                            "[.nan, 1]",
+                                            "[1e308, 1e308]",
+                                            "[1e308, -1e308, 0]",
+                                            "[husky.urdf]",
+                                            "{size: [1, 2]}",
+                                            "!!binary aGVsbG8=",
+                                            "*nope",
+                                            "\"a\\nb\"",
+                                            "\"\\u0000\"",
+                                            "[[0, 0], [0, 0]]",
+                                            "[[1e308, 0], [-1e308, 0]]",
+                                            "[[0, 0], [1e-300, 0]]",
+                                            "[[0, 0], [5e-324, 0]]",
+                                            "[1, [2]]"};
 
-const std::vector<std::string> kOddStrings{
-    "\"two\\nlines\"", "|\n  two\n  lines\n", ">\n  folded\n  text\n", "\"tab\\there\"",
-    "\"nul\\0byte\"", "\"\"", "/", ".", "..", "/dev/null", "../urdf/husky.urdf", "'husky.urdf '",
-    "\"\\xff\"", "wall_north", "block_1", "husky_obs_1", "loop", "wheels", "patrol", "kinematic",
-    "\"\\u00e9\"", "husky.urdf", "/nonexistent/husky.urdf", "\"\\r\"", "'multi\n  line'"};
+const std::vector<std::string> kOddStrings{"\"two\\nlines\"",
+                                           "|\n  two\n  lines\n",
+                                           ">\n  folded\n  text\n",
+                                           "\"tab\\there\"",
+                                           "\"nul\\0byte\"",
+                                           "\"\"",
+                                           "/",
+                                           ".",
+                                           "..",
+                                           "/dev/null",
+                                           "../urdf/husky.urdf",
+                                           "'husky.urdf '",
+                                           "\"\\xff\"",
+                                           "wall_north",
+                                           "block_1",
+                                           "husky_obs_1",
+                                           "loop",
+                                           "wheels",
+                                           "patrol",
+                                           "kinematic",
+                                           "\"\\u00e9\"",
+                                           "husky.urdf",
+                                           "/nonexistent/husky.urdf",
+                                           "\"\\r\"",
+                                           "'multi\n  line'"};
 
-const std::vector<std::string> kTags{"!!str ", "!!int ", "!!float ", "!!seq ", "!!map ",
-                                     "!!binary ", "!custom ", "!<tag:yaml.org,2002:str> "};
+const std::vector<std::string> kTags{
+    "!!str ", "!!int ",    "!!float ", "!!seq ",
+    "!!map ", "!!binary ", "!custom ", "!<tag:yaml.org,2002:str> "};
 
 }  // namespace
 
