@@ -69,7 +69,7 @@ if [ "$PHASE" != sim ]; then
   rrt_start_master
   rrt_start_sim "$WORLD" _real_time_factor:=0 _seed:="$SEED" _paused:=true _lockstep:=true
   SIM_PID="$(sim_pid)"
-  rrt_start_planner "$WORLD" _algorithm:="$ALGORITHM" _seed:="$SEED"
+  rrt_start_planner "$WORLD" _algorithm:="$ALGORITHM" _seed:="$SEED" _lockstep:=true
   PLANNER_PID="${RRT_STARTED_PIDS[-1]}"
   run_driver planner --pid planner_node="$PLANNER_PID" --pid sim_node="$SIM_PID" \
     --world "$WORLD" --goals "$GOALS" --goal-limit "$GOAL_LIMIT" --seed "$SEED" \
