@@ -1,5 +1,5 @@
 // sim_node: the ODE Husky simulator as a ROS node. A translator: parameters into SimParams and
-// SimLoopParams, /cmd_vel into Simulation::command, the services into SimClock, the core's state
+// SimLoopParams, cmd_vel into Simulation::command, the services into SimClock, the core's state
 // into messages (SimPublisher). SimClock decides what goes out before each physics step, when
 // to wait for a lockstep controller, when the run is paused and how long to sleep; the node
 // publishes, waits and sleeps. It drives the clock: /use_sim_time nodes follow /clock.
@@ -11,7 +11,10 @@
 // for a parameter on every message: at 50 Hz and 12 times real time that was a quarter of a core),
 // obstacle_rate (10 Hz), paused (false), lockstep (false), lockstep_period (0.05 s),
 // lockstep_timeout (1.0 s of wall time: a period steps on without its answer only once nothing
-// has published lockstep/cmd_vel for that long).
+// has published lockstep/cmd_vel for that long); the frames: global_frame (map), odom_frame
+// (odom), robot_base_frame (base_link) and frame_prefix ("", put before the robot's frames, the
+// laser's too: the URDF's laser link), robot_frames.h.
+// Topics are relative to the node's namespace but /clock and /tf (sim_publisher.h).
 // Commands: cmd_vel (geometry_msgs/Twist), or in lockstep lockstep/cmd_vel
 // (geometry_msgs/TwistStamped, the handshake of lockstep_server.h at every lockstep_period).
 // ROS time is sim time plus SimClock::kStart, and goes on across resets (sim_clock.h).
@@ -31,8 +34,10 @@
 
 #include "lockstep_server.h"
 #include "node_params.h"
+#include "robot_frames.h"
 #include "rrt_replanner/sim/sim_clock.h"
 #include "rrt_replanner/sim/simulation.h"
+#include "rrt_replanner/sim/vehicle_model.h"
 #include "rrt_replanner/world/world_loader.h"
 #include "sim_publisher.h"
 
@@ -43,6 +48,7 @@ struct NodeSettings {
   std::string world_file;
   SimParams sim;
   SimLoopParams loop;
+  RobotFrames frames;
   double lockstep_timeout{1.0};  // s of wall time
 };
 
@@ -65,6 +71,7 @@ std::optional<NodeSettings> readSettings(const ros::NodeHandle& pnh) {
   s.loop.lockstep_period = param(pnh, "lockstep_period", s.loop.lockstep_period);
   s.lockstep_timeout = param(pnh, "lockstep_timeout", s.lockstep_timeout);
   try {
+    s.frames = readRobotFrames(pnh, kLaserLink);
     s.sim.validate();
     s.loop.validate();
     if (s.loop.lockstep && !(s.lockstep_timeout > 0.0)) {
@@ -109,20 +116,20 @@ class SimNode {
 SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSettings& settings)
     : sim_(loadWorld(settings.world_file), settings.sim),
       clock_(settings.loop, settings.sim),
-      publisher_(nh, sim_),
+      publisher_(nh, sim_, settings.frames),
       reset_(pnh.advertiseService("reset", &SimNode::onReset, this)),
       pause_(pnh.advertiseService("pause", &SimNode::onPause, this)),
       step_(pnh.advertiseService("step", &SimNode::onStep, this)) {
   if (settings.loop.lockstep) {
     lockstep_ = std::make_unique<LockstepServer>(nh, sim_, settings.lockstep_timeout);
   } else {
-    cmd_vel_ = nh.subscribe("/cmd_vel", 10, &SimNode::onCmdVel, this);
+    cmd_vel_ = nh.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this);
   }
 }
 
 void SimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
   if (!sim_.command(msg->linear.x, msg->angular.z)) {
-    ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite /cmd_vel");
+    ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite cmd_vel");
   }
 }
 

@@ -11,6 +11,8 @@
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <utility>
+
 #include "pose_messages.h"
 #include "rrt_replanner/sim/clearance_stats.h"
 
@@ -28,11 +30,12 @@ geometry_msgs::TransformStamped stamped(const Pose2& pose, const std::string& pa
   return msg;
 }
 
-visualization_msgs::Marker boxMarker(const std::string& ns, const int id, const Pose2& pose,
-                                     const double sx, const double sy, const double sz,
-                                     const double z, const float r, const float g, const float b) {
+visualization_msgs::Marker boxMarker(const std::string& frame, const std::string& ns, const int id,
+                                     const Pose2& pose, const double sx, const double sy,
+                                     const double sz, const double z, const float r, const float g,
+                                     const float b) {
   visualization_msgs::Marker m;
-  m.header.frame_id = "map";
+  m.header.frame_id = frame;
   m.ns = ns;
   m.id = id;
   m.type = visualization_msgs::Marker::CUBE;
@@ -50,16 +53,17 @@ visualization_msgs::Marker boxMarker(const std::string& ns, const int id, const 
 
 }  // namespace
 
-SimPublisher::SimPublisher(ros::NodeHandle& nh, const Simulation& /*sim*/)
-    : clock_(nh.advertise<rosgraph_msgs::Clock>("/clock", 10)),
-      odom_(nh.advertise<nav_msgs::Odometry>("/odom", 10)),
-      truth_(nh.advertise<nav_msgs::Odometry>("/ground_truth/odom", 10)),
-      joints_(nh.advertise<sensor_msgs::JointState>("/joint_states", 10)),
-      scan_(nh.advertise<sensor_msgs::LaserScan>("/scan", 10)),
-      markers_(nh.advertise<visualization_msgs::MarkerArray>("/world/markers", 10, true)),
-      obstacles_(nh.advertise<rrt_replanner::ObstacleStates>("/obstacles/ground_truth", 10)),
-      collisions_(nh.advertise<rrt_replanner::Collision>("/collisions", 100)),
-      clearance_(nh.advertise<rrt_replanner::Clearance>("/ground_truth/clearance", 100)),
+SimPublisher::SimPublisher(ros::NodeHandle& nh, const Simulation& /*sim*/, RobotFrames frames)
+    : frames_(std::move(frames)),
+      clock_(nh.advertise<rosgraph_msgs::Clock>("/clock", 10)),
+      odom_(nh.advertise<nav_msgs::Odometry>("odom", 10)),
+      truth_(nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 10)),
+      joints_(nh.advertise<sensor_msgs::JointState>("joint_states", 10)),
+      scan_(nh.advertise<sensor_msgs::LaserScan>("scan", 10)),
+      markers_(nh.advertise<visualization_msgs::MarkerArray>("world/markers", 10, true)),
+      obstacles_(nh.advertise<rrt_replanner::ObstacleStates>("obstacles/ground_truth", 10)),
+      collisions_(nh.advertise<rrt_replanner::Collision>("collisions", 100)),
+      clearance_(nh.advertise<rrt_replanner::Clearance>("ground_truth/clearance", 100)),
       tf_(nh.advertise<tf2_msgs::TFMessage>("/tf", 100)) {}
 
 std::vector<const ros::Publisher*> SimPublisher::publishers() const {
@@ -77,8 +81,8 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
   const WheelOdometry& odometry = sim.odometry();
   nav_msgs::Odometry odom;
   odom.header.stamp = now;
-  odom.header.frame_id = "odom";
-  odom.child_frame_id = "base_link";
+  odom.header.frame_id = frames_.odom;
+  odom.child_frame_id = frames_.base;
   odom.pose.pose = toPoseMsg(odometry.pose());
   odom.twist.twist.linear.x = odometry.linear();
   odom.twist.twist.angular.z = odometry.angular();
@@ -88,8 +92,8 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
   const PlanarTwist twist = sim.robotTwist();
   nav_msgs::Odometry ground;
   ground.header.stamp = now;
-  ground.header.frame_id = "map";
-  ground.child_frame_id = "base_link";
+  ground.header.frame_id = frames_.global;
+  ground.child_frame_id = frames_.base;
   ground.pose.pose = toPoseMsg(truth);
   // Twist in the child frame (REP 105 / nav_msgs convention).
   const Point2 velocity = Rotation2(truth.yaw).unrotate(Point2{twist.vx, twist.vy});
@@ -100,8 +104,9 @@ void SimPublisher::publishState(const Simulation& sim, const ros::Time& now) {
 
   // map -> odom makes map -> odom -> base_link equal the ground truth.
   tf2_msgs::TFMessage tf;
-  tf.transforms = {stamped(compose(truth, inverse(odometry.pose())), "map", "odom", now),
-                   stamped(odometry.pose(), "odom", "base_link", now)};
+  tf.transforms = {
+      stamped(compose(truth, inverse(odometry.pose())), frames_.global, frames_.odom, now),
+      stamped(odometry.pose(), frames_.odom, frames_.base, now)};
   tf_.publish(tf);
 }
 
@@ -123,7 +128,7 @@ void SimPublisher::publishScan(const std::vector<float>& ranges, const Simulatio
   const LaserParams& laser = sim.laser();
   sensor_msgs::LaserScan scan;
   scan.header.stamp = now;
-  scan.header.frame_id = "laser";
+  scan.header.frame_id = frames_.laser;
   scan.angle_min = static_cast<float>(laser.angleMin());
   scan.angle_max = static_cast<float>(laser.angleMin() + (laser.rays - 1) * laser.angleIncrement());
   scan.angle_increment = static_cast<float>(laser.angleIncrement());
@@ -138,7 +143,7 @@ void SimPublisher::publishScan(const std::vector<float>& ranges, const Simulatio
 void SimPublisher::publishObstacles(const Simulation& sim, const ros::Time& now) {
   rrt_replanner::ObstacleStates states;
   states.header.stamp = now;
-  states.header.frame_id = "map";
+  states.header.frame_id = frames_.global;
   visualization_msgs::MarkerArray markers = static_markers_;
   int id = 0;
   for (const ObstacleState& o : sim.obstacles()) {
@@ -155,8 +160,8 @@ void SimPublisher::publishObstacles(const Simulation& sim, const ros::Time& now)
     const Point2 centre =
         apply(o.pose, Point2{0.5 * (f.min_x + f.max_x), 0.5 * (f.min_y + f.max_y)});
     visualization_msgs::Marker m =
-        boxMarker("moving_obstacles", id++, Pose2{centre.x, centre.y, o.pose.yaw}, f.length(),
-                  f.width(), 0.3, 0.25, 0.9f, 0.5f, 0.1f);
+        boxMarker(frames_.global, "moving_obstacles", id++, Pose2{centre.x, centre.y, o.pose.yaw},
+                  f.length(), f.width(), 0.3, 0.25, 0.9f, 0.5f, 0.1f);
     m.header.stamp = now;
     markers.markers.push_back(m);
   }
@@ -168,7 +173,7 @@ void SimPublisher::publishClearance(const Simulation& sim, const ros::Time& now)
   const ObstacleClearance clearance = sim.clearance();
   rrt_replanner::Clearance msg;
   msg.header.stamp = now;
-  msg.header.frame_id = "map";
+  msg.header.frame_id = frames_.global;
   msg.distance = clearance.distance;
   msg.obstacle = clearance.obstacle;
   msg.period = ClearanceStatsParams{}.period;
@@ -179,13 +184,15 @@ void SimPublisher::publishStaticMarkers(const Simulation& sim) {
   visualization_msgs::MarkerArray markers;
   int id = 0;
   for (const OrientedBox& wall : sim.world().walls()) {
-    markers.markers.push_back(boxMarker("walls", id++, wall.center, wall.size_x, wall.size_y,
-                                        wall.height, 0.5 * wall.height, 0.4f, 0.4f, 0.4f));
+    markers.markers.push_back(boxMarker(frames_.global, "walls", id++, wall.center, wall.size_x,
+                                        wall.size_y, wall.height, 0.5 * wall.height, 0.4f, 0.4f,
+                                        0.4f));
   }
   id = 0;
   for (const OrientedBox& block : sim.world().blocks) {
-    markers.markers.push_back(boxMarker("blocks", id++, block.center, block.size_x, block.size_y,
-                                        block.height, 0.5 * block.height, 0.55f, 0.42f, 0.3f));
+    markers.markers.push_back(boxMarker(frames_.global, "blocks", id++, block.center, block.size_x,
+                                        block.size_y, block.height, 0.5 * block.height, 0.55f,
+                                        0.42f, 0.3f));
   }
   static_markers_ = markers;
   markers_.publish(markers);
@@ -196,7 +203,7 @@ void SimPublisher::publishCollisions(const std::vector<CollisionEvent>& events,
   for (const CollisionEvent& e : events) {
     rrt_replanner::Collision msg;
     msg.header.stamp = ros::Time(offset + e.time);
-    msg.header.frame_id = "map";
+    msg.header.frame_id = frames_.global;
     msg.obstacle = e.obstacle;
     msg.position.x = e.position.x;
     msg.position.y = e.position.y;

@@ -1,8 +1,15 @@
 // Translates the simulation core's state into standard ROS messages (doc/design.md,
-// "ROS interface"): /clock, /odom and odom -> base_link from wheel odometry, map -> odom so that
-// map -> base_link is exact, /ground_truth/odom, /joint_states, /scan, /world/markers,
-// /obstacles/ground_truth, /ground_truth/clearance, /collisions. No decisions here: the core makes
-// them.
+// "ROS interface"): /clock, odom and odom -> base_link from wheel odometry, map -> odom so that
+// map -> base_link is exact (REP 105, in the frames of RobotFrames), ground_truth/odom,
+// joint_states, scan, world/markers, obstacles/ground_truth, ground_truth/clearance, collisions.
+// No decisions here: the core makes them.
+//
+// Names. /clock and /tf are global, as ROS defines them (one clock; one tf tree, in which robots
+// are told apart by their frames' prefix). The rest is relative to the node's namespace: the
+// robot's topics (odom, scan, joint_states, ground_truth/odom, ground_truth/clearance, collisions)
+// because a robot's nodes share its namespace; the world's (world/markers, obstacles/ground_truth)
+// because a simulator simulates one world, which its namespace then names: two simulators side by
+// side keep apart, and an rviz in that namespace finds both kinds.
 #pragma once
 
 #include <ros/ros.h>
@@ -11,13 +18,15 @@
 #include <string>
 #include <vector>
 
+#include "robot_frames.h"
 #include "rrt_replanner/sim/simulation.h"
 
 namespace rrt_replanner {
 
 class SimPublisher {
  public:
-  SimPublisher(ros::NodeHandle& nh, const Simulation& sim);
+  // Topics relative to `nh`'s namespace (see above).
+  SimPublisher(ros::NodeHandle& nh, const Simulation& sim, RobotFrames frames);
 
   // The stamp of everything published now: sim time.
   void publishClock(const ros::Time& now);
@@ -36,6 +45,7 @@ class SimPublisher {
   const ros::Publisher& jointStates() const { return joints_; }
 
  private:
+  const RobotFrames frames_;
   ros::Publisher clock_, odom_, truth_, joints_, scan_, markers_, obstacles_, collisions_,
       clearance_, tf_;
   visualization_msgs::MarkerArray static_markers_;  // walls and blocks, sent with every update

@@ -61,7 +61,7 @@ void lumpChassis(const UrdfRobot& robot, const std::set<std::string>& wheel_link
     mass += link.mass;
     weighted += link.mass * link.com;
     model.chassis_shapes.insert(model.chassis_shapes.end(), link.shapes.begin(), link.shapes.end());
-    if (link.name == "laser") model.laser = link.pose;
+    if (link.name == kLaserLink) model.laser = link.pose;
   }
   if (!(mass > 0.0)) {
     throw std::runtime_error("URDF '" + robot.file + "': the chassis has no positive mass");

@@ -31,13 +31,16 @@ struct VehicleModel {
   Eigen::Matrix3d chassis_inertia{Eigen::Matrix3d::Zero()};  // about chassis_com
   std::vector<UrdfShape> chassis_shapes;                     // poses in base_link
   std::array<WheelSpec, 4> wheels;         // front_left, front_right, rear_left, rear_right
-  std::optional<Eigen::Isometry3d> laser;  // the `laser` link in base_link, if any
+  std::optional<Eigen::Isometry3d> laser;  // the kLaserLink link in base_link, if any
 
   // Height of base_link above flat ground when the wheels touch it.
   double baseHeight() const { return wheels[0].radius - wheels[0].center.z(); }
   // Distance between the left and right wheel centres.
   double track() const;
 };
+
+// The link whose frame is the laser's.
+inline constexpr char kLaserLink[] = "laser";
 
 // The joint names, in the order of VehicleModel::wheels.
 const std::array<const char*, 4>& huskyWheelJoints();
