@@ -86,6 +86,8 @@ verbs:
             [--world-goal]           instead of the bag's /planner/config (planner_node's
                                      settings; without one, planner_node's defaults, --world
                                      required)
+            [--namespace NS]         the planner's namespace in the bag (/husky_a/odom,
+                                     /husky_a/planner/config...; default the root)
             [--compare]              exit 1 unless every recorded command was reproduced
                                      (within 1e-9, relative) and at least one was compared
             -> per cycle {"type": "cycle", "stamp", "t", "linear", "angular", "has_pose",

@@ -27,7 +27,8 @@ namespace {
 constexpr double kTolerance = 1e-9;
 
 const std::set<std::string> kFlags{"compare", "world-goal"};
-const std::set<std::string> kOptions{"world", "algorithm", "iterations", "seed", "control-rate"};
+const std::set<std::string> kOptions{"world", "algorithm",    "iterations",
+                                     "seed",  "control-rate", "namespace"};
 
 // An exact stamp: seconds with all nine decimals, a JSON number.
 std::string stampJson(const ros::Time& stamp) {
@@ -78,8 +79,8 @@ PlannerSettings recordedSettings(const Recording& r, const Arguments& arguments,
     from = "defaults";
     if (!arguments.has("world")) {
       throw UsageError("replay: the bag has no " + std::string(kConfig) +
-                       " (recorded before planner_node published it): give --world and the "
-                       "planner's other settings");
+                       " (recorded before planner_node published it, or from a planner in a "
+                       "namespace: --namespace NS): give --world and the planner's other settings");
     }
   }
   return s;
@@ -355,13 +356,14 @@ int runReplay(const std::vector<std::string>& all_args) {
   // rosconsole's throttled warnings ask ros::Time; no node, no master: wall time.
   ros::Time::init();
 
-  const Recording recording = readRecording(bag);
+  const Recording recording =
+      readRecording(bag, arguments.has("namespace") ? arguments.text("namespace") : "/");
   std::string settings_from;
   const PlannerSettings settings = replaySettings(recording, arguments, settings_from);
   const World world = loadWorld(settings.world);
   requireInputs(recording, settings, bag);
 
-  RosReplanner core(world, settings);
+  RosReplanner core(world, settings, recording.frames);
   Tally tally;
   core.setHandler([&](const ControlCycle& cycle) { onCycle(cycle, core, recording, tally); });
   const Fed fed = feed(core, recording, settings.lockstep);

@@ -4,6 +4,7 @@
 #include <rosbag/view.h>
 
 #include <algorithm>
+#include <cctype>
 
 #include "arguments.h"
 
@@ -48,9 +49,8 @@ ros::Time tfStamp(const tf2_msgs::TFMessage& msg, const ros::Time& fallback) {
 }
 
 // `m` as an input of planner_node, with its place in the replay's order; nothing for the topics
-// the replay only compares with.
-std::optional<Input> inputOf(const rosbag::MessageInstance& m) {
-  const std::string& topic = m.getTopic();
+// the replay only compares with. `topic`: m's, named as in the root namespace.
+std::optional<Input> inputOf(const rosbag::MessageInstance& m, const std::string& topic) {
   Input input{m.getTime(), 2, false, {}};
   if (topic == kTf || topic == kTfStatic) {
     const auto msg = m.instantiate<tf2_msgs::TFMessage>();
@@ -87,8 +87,7 @@ std::optional<Input> inputOf(const rosbag::MessageInstance& m) {
 }
 
 // What planner_node answered and said of itself: its commands, settings and status.
-void takeAnswer(const rosbag::MessageInstance& m, Recording& r) {
-  const std::string& topic = m.getTopic();
+void takeAnswer(const rosbag::MessageInstance& m, const std::string& topic, Recording& r) {
   if (topic == kCommand) {
     const auto msg = m.instantiate<geometry_msgs::TwistStamped>();
     if (!msg->header.stamp.isZero()) r.commands.emplace(msg->header.stamp, *msg);
@@ -97,6 +96,34 @@ void takeAnswer(const rosbag::MessageInstance& m, Recording& r) {
   } else if (topic == kStatus && m.isType<rrt_replanner::PlanningStatus>()) {
     r.last_status = *m.instantiate<rrt_replanner::PlanningStatus>();
   }
+}
+
+// The bag's name of each topic the replay reads, for planner_node in namespace `ns`, to the name
+// in the root namespace.
+std::map<std::string, std::string> topicsIn(const std::string& ns) {
+  std::string prefix = ns;
+  if (prefix.empty() || prefix.front() != '/') prefix.insert(0, "/");
+  if (prefix.back() != '/') prefix += '/';
+  const bool valid = std::all_of(prefix.begin(), prefix.end(), [](const char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/';
+  });
+  if (!valid || prefix.find("//") != std::string::npos) {
+    throw UsageError("replay: --namespace '" + ns + "' is not a ROS namespace");
+  }
+  std::map<std::string, std::string> names;
+  for (const char* global : {kTf, kTfStatic, kClock}) names.emplace(global, global);
+  for (const char* own : {kOdom, kScan, kGoal, kPeriod, kCommand, kConfig, kStatus}) {
+    names.emplace(prefix + (own + 1), own);
+  }
+  return names;
+}
+
+// The frames the recorded planner took its inputs in, where the recording shows them.
+void takeFrames(const Input& input, Recording& r) {
+  const auto* odom = std::get_if<nav_msgs::Odometry::ConstPtr>(&input.message);
+  if (odom == nullptr || r.counts[kOdom] != 1) return;  // the first odometry's
+  r.frames.odom = (*odom)->header.frame_id;
+  r.frames.base = (*odom)->child_frame_id;
 }
 
 // The replay's order of `inputs` (see the top of replay_recording.h).
@@ -113,27 +140,35 @@ std::vector<size_t> replayOrder(const std::vector<Input>& inputs) {
 
 }  // namespace
 
-Recording readRecording(const std::string& path) {
+Recording readRecording(const std::string& path, const std::string& ns) {
+  const std::map<std::string, std::string> names = topicsIn(ns);
   rosbag::Bag bag;
   Recording r;
   try {
     bag.open(path, rosbag::bagmode::Read);
-    const std::vector<std::string> topics{kTf,    kTfStatic, kOdom,    kScan,   kGoal,
-                                          kClock, kPeriod,   kCommand, kConfig, kStatus};
+    std::vector<std::string> topics;
+    for (const auto& [recorded, name] : names) topics.push_back(recorded);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
     for (const rosbag::ConnectionInfo* connection : view.getConnections()) {
-      requireType(*connection, path);
+      rosbag::ConnectionInfo named = *connection;
+      named.topic = names.at(connection->topic);
+      requireType(named, path);
     }
     for (const rosbag::MessageInstance& m : view) {
-      ++r.counts[m.getTopic()];
-      if (std::optional<Input> input = inputOf(m)) {
+      const std::string& topic = names.at(m.getTopic());
+      ++r.counts[topic];
+      if (std::optional<Input> input = inputOf(m, topic)) {
+        takeFrames(*input, r);
         r.inputs.push_back(std::move(*input));
       } else {
-        takeAnswer(m, r);
+        takeAnswer(m, topic, r);
       }
     }
   } catch (const rosbag::BagException& error) {
     throw UsageError("replay: cannot read bag '" + path + "': " + error.what());
+  }
+  if (r.last_status && !r.last_status->header.frame_id.empty()) {
+    r.frames.global = r.last_status->header.frame_id;
   }
   r.order = replayOrder(r.inputs);
   return r;

@@ -11,6 +11,11 @@
 // the recorder received it. In lockstep the replay is then the run, cycle for cycle. Without
 // lockstep the cycles ran on whatever had arrived by each tick of /clock, which no recording
 // keeps: the replay runs each tick on every input stamped before it.
+//
+// Names. A planner_node in a namespace (`<group ns="husky_a">`) publishes and takes its topics
+// there (/husky_a/odom, /husky_a/planner/config), /clock and tf stay global: the recording is read
+// in that namespace, and named below as in the root one. The frames the planner took its inputs
+// in are the recording's too: its status's (the global frame) and its odometry's.
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
@@ -29,9 +34,11 @@
 #include <variant>
 #include <vector>
 
+#include "../ros/robot_frames.h"
+
 namespace rrt_replanner::experiment {
 
-// planner_node's topics, as a recording of it names them.
+// planner_node's topics, as a recording of it in the root namespace names them.
 inline constexpr char kTf[] = "/tf";
 inline constexpr char kTfStatic[] = "/tf_static";
 inline constexpr char kOdom[] = "/odom";
@@ -64,9 +71,12 @@ struct Recording {
   std::map<ros::Time, geometry_msgs::TwistStamped> commands;  // lockstep/cmd_vel by stamp
   std::map<std::string, long> counts;                         // messages per topic
   std::optional<rrt_replanner::PlanningStatus> last_status;
+  RobotFrames frames;  // planner_node's defaults for those the recording does not show
 };
 
-// Throws UsageError for a file that is no bag, or one whose topics carry other types.
-Recording readRecording(const std::string& path);
+// A planner_node's in namespace `ns` ("/", "husky_a", "/husky_a/"; its node named `planner`).
+// Throws UsageError for a file that is no bag, or one whose topics carry other types, or a bad
+// namespace.
+Recording readRecording(const std::string& path, const std::string& ns = "/");
 
 }  // namespace rrt_replanner::experiment

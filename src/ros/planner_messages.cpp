@@ -12,9 +12,9 @@ geometry_msgs::Point point(const double x, const double y, const double z = 0.0)
 }
 
 visualization_msgs::Marker marker(const std::string& ns, const int id, const int type,
-                                  const ros::Time& stamp) {
+                                  const ros::Time& stamp, const std::string& frame) {
   visualization_msgs::Marker m;
-  m.header.frame_id = "map";
+  m.header.frame_id = frame;
   m.header.stamp = stamp;
   m.ns = ns;
   m.id = id;
@@ -39,9 +39,10 @@ LaserScanData toScanData(const sensor_msgs::LaserScan& scan, const Pose2& sensor
   return data;
 }
 
-nav_msgs::Path toPathMsg(const std::vector<Pose2>& path, const ros::Time& stamp) {
+nav_msgs::Path toPathMsg(const std::vector<Pose2>& path, const ros::Time& stamp,
+                         const std::string& frame) {
   nav_msgs::Path msg;
-  msg.header.frame_id = "map";
+  msg.header.frame_id = frame;
   msg.header.stamp = stamp;
   for (const Pose2& pose : path) {
     geometry_msgs::PoseStamped p;
@@ -52,8 +53,10 @@ nav_msgs::Path toPathMsg(const std::vector<Pose2>& path, const ros::Time& stamp)
   return msg;
 }
 
-visualization_msgs::Marker treeMarker(const Tree* tree, const ros::Time& stamp) {
-  visualization_msgs::Marker m = marker("tree", 0, visualization_msgs::Marker::LINE_LIST, stamp);
+visualization_msgs::Marker treeMarker(const Tree* tree, const ros::Time& stamp,
+                                      const std::string& frame) {
+  visualization_msgs::Marker m =
+      marker("tree", 0, visualization_msgs::Marker::LINE_LIST, stamp, frame);
   m.scale.x = 0.02;
   m.color.r = 0.3;
   m.color.g = 0.6;
@@ -72,10 +75,10 @@ visualization_msgs::Marker treeMarker(const Tree* tree, const ros::Time& stamp) 
 
 visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacleModel>& predictions,
                                                 const double now, const double horizon,
-                                                const ros::Time& stamp) {
+                                                const ros::Time& stamp, const std::string& frame) {
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
-  clear.header.frame_id = "map";
+  clear.header.frame_id = frame;
   clear.header.stamp = stamp;
   clear.action = visualization_msgs::Marker::DELETEALL;
   array.markers.push_back(clear);
@@ -84,7 +87,8 @@ visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacle
     const Pose2 at = model.trajectory->pose(now);
     const Pose2 later = model.trajectory->pose(now + horizon);
 
-    visualization_msgs::Marker box = marker("tracked", id, visualization_msgs::Marker::CUBE, stamp);
+    visualization_msgs::Marker box =
+        marker("tracked", id, visualization_msgs::Marker::CUBE, stamp, frame);
     box.pose = toPoseMsg(at, 0.25);
     box.scale.x = model.footprint.length();
     box.scale.y = model.footprint.width();
@@ -95,7 +99,7 @@ visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacle
     array.markers.push_back(box);
 
     visualization_msgs::Marker sweep =
-        marker("prediction", id, visualization_msgs::Marker::LINE_STRIP, stamp);
+        marker("prediction", id, visualization_msgs::Marker::LINE_STRIP, stamp, frame);
     sweep.scale.x = 0.06;
     sweep.color.r = 1.0;
     sweep.color.g = 0.3;
@@ -103,7 +107,7 @@ visualization_msgs::MarkerArray obstacleMarkers(const std::vector<MovingObstacle
     array.markers.push_back(sweep);
 
     visualization_msgs::Marker label =
-        marker("label", id, visualization_msgs::Marker::TEXT_VIEW_FACING, stamp);
+        marker("label", id, visualization_msgs::Marker::TEXT_VIEW_FACING, stamp, frame);
     label.pose.position = point(at.x, at.y, 0.9);
     label.scale.z = 0.4;
     label.color.r = label.color.g = label.color.b = 1.0;

@@ -1,17 +1,22 @@
 // planner_node: the navigation supervisor (navigation/supervisor.h, the code `experiment episode`
-// runs) as a ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h);
-// /scan (with the laser's pose from tf) into the tracker; /odom and map -> odom into the robot's
-// pose; /move_base_simple/goal into a goal; the core's command, path, tree, tracked obstacles and
-// state out as /cmd_vel, /plan, /planner/tree, /planner/obstacles and /planner/status, and its
-// settings once on /planner/config (latched). It follows /clock when /use_sim_time is set (every
+// runs) as a ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h)
+// and RobotFrames (robot_frames.h); scan (with the laser's pose from tf) into the tracker; odom
+// and map -> odom into the robot's pose; move_base_simple/goal into a goal; the core's command,
+// path, tree, tracked obstacles and state out as cmd_vel, plan, ~tree, ~obstacles and ~status,
+// and its settings once on ~config (latched). It follows /clock when /use_sim_time is set (every
 // time below is ROS time).
+// Names: the robot's topics are relative to the node's namespace (a robot's nodes share it), what
+// only this node says is private (the node is `planner` in the launch files: /planner/status),
+// /clock, /tf and /tf_static are global.
 //
 // Private parameters (defaults are the core's): world (file with the static map, required),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
 // (1000 per plan), step_length (1.0 m), search_radius (5.0 m), goal_tolerance (0.5 m), margin
 // (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (1.0 m/s), max_angular
-// (1.5 rad/s), use_world_goal (false: wait for /move_base_simple/goal), lockstep (false: cycles on
-// sim_node's lockstep/period, answered on lockstep/cmd_vel; see ros_replanner.h).
+// (1.5 rad/s), use_world_goal (false: wait for move_base_simple/goal), lockstep (false: cycles on
+// sim_node's lockstep/period, answered on lockstep/cmd_vel; see ros_replanner.h); the frames:
+// global_frame (map), odom_frame (odom), robot_base_frame (base_link), frame_prefix ("", put before
+// the robot's two).
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <ros/ros.h>
@@ -25,6 +30,7 @@
 #include "connections.h"
 #include "planner_messages.h"
 #include "planner_settings.h"
+#include "robot_frames.h"
 #include "ros_replanner.h"
 #include "rrt_replanner/navigation/supervisor.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -35,17 +41,18 @@ using namespace rrt_replanner;
 
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& nh, const World& world, const PlannerSettings& settings)
-      : params_(settings.supervisor), core_(world, settings) {
-    cmd_vel_ = nh.advertise<geometry_msgs::Twist>("/cmd_vel", 10);
+  PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& world,
+              const PlannerSettings& settings, const RobotFrames& frames)
+      : params_(settings.supervisor), core_(world, settings, frames) {
+    cmd_vel_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);
-    plan_ = nh.advertise<nav_msgs::Path>("/plan", 1, true);
-    tree_ = nh.advertise<visualization_msgs::Marker>("/planner/tree", 1, true);
-    obstacles_ = nh.advertise<visualization_msgs::MarkerArray>("/planner/obstacles", 1);
-    status_ = nh.advertise<rrt_replanner::PlanningStatus>("/planner/status", 10, true);
+    plan_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
+    tree_ = pnh.advertise<visualization_msgs::Marker>("tree", 1, true);
+    obstacles_ = pnh.advertise<visualization_msgs::MarkerArray>("obstacles", 1);
+    status_ = pnh.advertise<rrt_replanner::PlanningStatus>("status", 10, true);
     // Once, latched: a recording of the run then says how to replay it (`experiment replay`).
-    config_ = nh.advertise<rrt_replanner::PlannerConfig>("/planner/config", 1, true);
+    config_ = pnh.advertise<rrt_replanner::PlannerConfig>("config", 1, true);
     config_.publish(toConfigMsg(settings));
     core_.setHandler([this](const ControlCycle& cycle) { publish(cycle); });
     // tf comes in through the core's own buffer, so that a period's cycle runs the moment its
@@ -58,10 +65,10 @@ class PlannerNode {
           core_.onTf(*msg, true);
         });
     odom_ = nh.subscribe<nav_msgs::Odometry>(
-        "/odom", 10, [this](const nav_msgs::Odometry::ConstPtr& msg) { core_.onOdom(*msg); });
+        "odom", 10, [this](const nav_msgs::Odometry::ConstPtr& msg) { core_.onOdom(*msg); });
     scan_ = nh.subscribe<sensor_msgs::LaserScan>(
-        "/scan", 5, [this](const sensor_msgs::LaserScan::ConstPtr& msg) { core_.onScan(*msg); });
-    goal_ = nh.subscribe("/move_base_simple/goal", 5, &PlannerNode::onGoal, this);
+        "scan", 5, [this](const sensor_msgs::LaserScan::ConstPtr& msg) { core_.onScan(*msg); });
+    goal_ = nh.subscribe("move_base_simple/goal", 5, &PlannerNode::onGoal, this);
     if (settings.lockstep) {
       period_ = nh.subscribe<rrt_replanner::LockstepPeriod>(
           "lockstep/period", 10, [this](const rrt_replanner::LockstepPeriod::ConstPtr& msg) {
@@ -109,7 +116,7 @@ class PlannerNode {
     if (connected) cmd_vel_stamped_.publish(geometry_msgs::TwistStamped());
   }
 
-  // Whether everyone the master lists as a subscriber of /cmd_vel and lockstep/cmd_vel is linked,
+  // Whether everyone the master lists as a subscriber of cmd_vel and lockstep/cmd_vel is linked,
   // or some have not been for kConnectWait (a subscriber that died without unregistering).
   bool commandsConnected(const ros::WallTime& now) {
     if (subscribersConnected({&cmd_vel_, &cmd_vel_stamped_})) {
@@ -142,8 +149,8 @@ class PlannerNode {
     if (core_.scans() != scans_shown_) {
       scans_shown_ = core_.scans();
       obstacles_.publish(obstacleMarkers(core_.supervisor().tracker().predictions(),
-                                         core_.coreTime(cycle.stamp), params_.horizon,
-                                         cycle.stamp));
+                                         core_.coreTime(cycle.stamp), params_.horizon, cycle.stamp,
+                                         core_.frames().global));
     }
     publishStatus(cycle.stamp);
   }
@@ -158,14 +165,14 @@ class PlannerNode {
                                      });
     if (changed) {
       shown_path_ = path;
-      plan_.publish(toPathMsg(path, now));
+      plan_.publish(toPathMsg(path, now, core_.frames().global));
     }
     // The tree grows with every search: shown at most twice a second (it can be large).
     const long searches = supervisor.stats().replans + (supervisor.stats().first_plan_ms > 0);
     if ((changed || searches != tree_searches_) && (now - tree_stamp_).toSec() >= 0.5) {
       tree_searches_ = searches;
       tree_stamp_ = now;
-      tree_.publish(treeMarker(supervisor.planner().tree(), now));
+      tree_.publish(treeMarker(supervisor.planner().tree(), now, core_.frames().global));
     }
   }
 
@@ -178,7 +185,7 @@ class PlannerNode {
     }
     rrt_replanner::PlanningStatus status;
     status.header.stamp = now;
-    status.header.frame_id = "map";
+    status.header.frame_id = core_.frames().global;
     status.state = toString(supervisor.state());
     status.algorithm = params_.algorithm;
     status.has_goal = supervisor.hasGoal();
@@ -227,7 +234,8 @@ int main(int argc, char** argv) {
   std::unique_ptr<PlannerNode> node;
   try {
     const PlannerSettings settings = readPlannerSettings(pnh);
-    node = std::make_unique<PlannerNode>(nh, loadWorld(settings.world), settings);
+    const RobotFrames frames = readRobotFrames(pnh);
+    node = std::make_unique<PlannerNode>(nh, pnh, loadWorld(settings.world), settings, frames);
   } catch (const std::exception& error) {
     ROS_FATAL("planner_node: %s", error.what());
     return 2;

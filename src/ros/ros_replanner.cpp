@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "planner_messages.h"
 #include "rrt_replanner/world/input_resolution.h"
@@ -12,7 +13,6 @@
 namespace rrt_replanner {
 namespace {
 
-constexpr char kMapFrame[] = "map";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
@@ -25,9 +25,10 @@ geometry_msgs::TwistStamped toTwistMsg(const ControlCycle& cycle) {
   return twist;
 }
 
-RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings)
+RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames)
     : control_period_(settings.controlPeriod()),
       lockstep_(settings.lockstep),
+      frames_(std::move(frames)),
       rng_(settings.seed),
       supervisor_(world, world.robot.footprint, settings.supervisor, rng_) {
   if (settings.use_world_goal) supervisor_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
@@ -50,6 +51,14 @@ void RosReplanner::onOdom(const nav_msgs::Odometry& msg) {
     ROS_WARN_THROTTLE(5.0, "planner_node: ignored odometry with a non-finite pose");
     return;
   }
+  if (msg.header.frame_id != frames_.odom || msg.child_frame_id != frames_.base) {
+    ROS_WARN_THROTTLE(5.0,
+                      "planner_node: ignored odometry of '%s' -> '%s': ~odom_frame is '%s', "
+                      "~robot_base_frame '%s'",
+                      msg.header.frame_id.c_str(), msg.child_frame_id.c_str(), frames_.odom.c_str(),
+                      frames_.base.c_str());
+    return;
+  }
   odom_ = msg;
   tryPeriod();
 }
@@ -62,8 +71,8 @@ void RosReplanner::onScan(const sensor_msgs::LaserScan& msg) {
   }
   pending_scans_.push_back(msg);
   if (pending_scans_.size() > kScanQueue) {
-    ROS_WARN_THROTTLE(5.0, "planner_node: dropped a scan: no %s -> %s at its stamp", kMapFrame,
-                      pending_scans_.front().header.frame_id.c_str());
+    ROS_WARN_THROTTLE(5.0, "planner_node: dropped a scan: no %s -> %s at its stamp",
+                      frames_.global.c_str(), pending_scans_.front().header.frame_id.c_str());
     pending_scans_.pop_front();
   }
   processScans();
@@ -73,9 +82,9 @@ void RosReplanner::onScan(const sensor_msgs::LaserScan& msg) {
 void RosReplanner::processScans() {
   while (!pending_scans_.empty()) {
     const sensor_msgs::LaserScan& scan = pending_scans_.front();
-    if (!tf_.canTransform(kMapFrame, scan.header.frame_id, scan.header.stamp)) return;
+    if (!tf_.canTransform(frames_.global, scan.header.frame_id, scan.header.stamp)) return;
     const geometry_msgs::TransformStamped sensor =
-        tf_.lookupTransform(kMapFrame, scan.header.frame_id, scan.header.stamp);
+        tf_.lookupTransform(frames_.global, scan.header.frame_id, scan.header.stamp);
     LaserScanData data = toScanData(scan, atInputResolution(toPose2(sensor.transform)));
     startClock(scan.header.stamp);
     data.time = coreTime(scan.header.stamp);
@@ -88,9 +97,10 @@ void RosReplanner::processScans() {
 
 std::string RosReplanner::onGoal(const geometry_msgs::PoseStamped& msg) {
   geometry_msgs::PoseStamped goal = msg;
-  if (!goal.header.frame_id.empty() && goal.header.frame_id != kMapFrame) {
+  if (!goal.header.frame_id.empty() && goal.header.frame_id != frames_.global) {
     try {
-      tf2::doTransform(msg, goal, tf_.lookupTransform(kMapFrame, msg.header.frame_id, ros::Time()));
+      tf2::doTransform(msg, goal,
+                       tf_.lookupTransform(frames_.global, msg.header.frame_id, ros::Time()));
     } catch (const tf2::TransformException& error) {
       return "a goal in frame '" + msg.header.frame_id + "': " + error.what();
     }
@@ -128,7 +138,7 @@ void RosReplanner::tryPeriod() {
   if (!period_ || !odom_) return;
   const ros::Time stamp = period_->header.stamp;
   if (odom_->header.stamp != stamp || last_scan_ < period_->last_scan) return;
-  if (!tf_.canTransform(kMapFrame, odom_->header.frame_id, stamp)) return;
+  if (!tf_.canTransform(frames_.global, frames_.odom, stamp)) return;
   period_.reset();
   runCycle(stamp, robotPose(stamp));
 }
@@ -136,12 +146,12 @@ void RosReplanner::tryPeriod() {
 std::optional<Pose2> RosReplanner::robotPose(const ros::Time& stamp) const {
   try {
     const Pose2 pose =
-        compose(toPose2(tf_.lookupTransform(kMapFrame, odom_->header.frame_id, stamp).transform),
+        compose(toPose2(tf_.lookupTransform(frames_.global, frames_.odom, stamp).transform),
                 toPose2(odom_->pose.pose));
     if (isFinite(pose)) return pose;
   } catch (const tf2::TransformException& error) {
-    ROS_WARN_THROTTLE(5.0, "planner_node: no %s -> %s yet: %s", kMapFrame,
-                      odom_->header.frame_id.c_str(), error.what());
+    ROS_WARN_THROTTLE(5.0, "planner_node: no %s -> %s yet: %s", frames_.global.c_str(),
+                      frames_.odom.c_str(), error.what());
   }
   return std::nullopt;
 }

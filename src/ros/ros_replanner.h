@@ -8,7 +8,11 @@
 //   on a wall-clock timer (cycle): the latest pose and scans, whatever has arrived;
 // - in lockstep, once everything of a period announced on lockstep/period is in: the odometry
 //   stamped with the period, tf's map -> odom at that stamp, and the latest scan the simulator
-//   published. The cycle then sees exactly what `experiment episode --latency zero` sees, in
+//   published.
+// Frames (REP 105, robot_frames.h): the robot's pose is the global frame's -> odom frame's
+// transform from tf composed with the odometry (odom frame -> base frame: other odometry is
+// ignored); each scan's frame is its header's, placed in the global frame by tf at its stamp. The
+// cycle then sees exactly what `experiment episode --latency zero` sees, in
 //   whatever order the messages came.
 #pragma once
 
@@ -27,6 +31,7 @@
 #include <string>
 
 #include "planner_settings.h"
+#include "robot_frames.h"
 #include "rrt_replanner/navigation/supervisor.h"
 
 namespace rrt_replanner {
@@ -50,7 +55,7 @@ class RosReplanner {
   static constexpr std::size_t kScanQueue = 10;  // scans waiting for tf, as tf2's MessageFilter
 
   // With the world's goal when settings.use_world_goal (else the first goal message's).
-  RosReplanner(const World& world, const PlannerSettings& settings);
+  RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames);
 
   void setHandler(CycleHandler handler) { handler_ = std::move(handler); }
 
@@ -66,6 +71,7 @@ class RosReplanner {
   void cycle(const ros::Time& now);  // one control cycle now, on the latest pose
 
   bool lockstep() const { return lockstep_; }
+  const RobotFrames& frames() const { return frames_; }
   // The core's time for a stamp: seconds since the first stamp the core was given (a double
   // holds an epoch's seconds to a quarter of a microsecond only; and a lockstep run's clock then
   // reads as its episode's: 0 at the first period).
@@ -84,6 +90,7 @@ class RosReplanner {
 
   const double control_period_;
   const bool lockstep_;
+  const RobotFrames frames_;
   std::mt19937_64 rng_;  // the seed's; declared before the supervisor that holds it
   Supervisor supervisor_;
   tf2::BufferCore tf_;
