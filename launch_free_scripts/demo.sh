@@ -7,11 +7,13 @@
 # (2 at once when a node exits, its reason on stderr). Ctrl-C stops all and leaves a readable bag.
 #   launch_free_scripts/demo.sh [--world FILE] [--algorithm drrt|modified_rrt_star|rrt_star|rrt]
 #       [--iterations N] [--seed S] [--time-limit SIM_S] [--speed FACTOR] [--no-lockstep]
-#       [--rviz] [--bag FILE]
+#       [--rviz] [--bag FILE] [--namespace NS] [--frame-prefix PREFIX]
 # --speed: most sim time per wall second (headless 0: as fast as it goes; 1 with --rviz).
 # The simulation waits for the planner's command every 0.05 s of sim time (lockstep), so planning
 # takes no sim time, as in `experiment episode --latency zero`; --no-lockstep lets the world move
 # on while the planner thinks (then the speed multiplies the planner's latency).
+# --namespace, --frame-prefix: the robot's nodes and topics in NS (NS/odom, NS/planner/status...),
+# its frames PREFIXodom, PREFIXbase_link... (demo.launch's ns and frame_prefix).
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
@@ -23,6 +25,7 @@ SPEED=""
 RVIZ=0
 BAG=""
 LOCKSTEP=true
+NAMESPACE=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --world) WORLD="$(realpath "$2")"; shift 2 ;;
@@ -34,6 +37,8 @@ while [ $# -gt 0 ]; do
     --rviz) RVIZ=1; shift ;;
     --no-lockstep) LOCKSTEP=false; shift ;;
     --bag) BAG="$(realpath -m "$2")"; shift 2 ;;
+    --namespace) NAMESPACE="$2"; shift 2 ;;
+    --frame-prefix) export RRT_FRAME_PREFIX="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^[^#]/{/^#/p}' "$0"; exit 0 ;;
     *) echo "demo.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
   esac
@@ -48,6 +53,8 @@ trap 'rrt_say "interrupted: stopping"; exit 130' INT TERM HUP
 
 rrt_say "world $WORLD, algorithm $ALGORITHM, $ITERATIONS iterations, seed $SEED, speed ${SPEED}x, lockstep $LOCKSTEP"
 rrt_start_master
+# The robot's nodes in its namespace (the master's own rosout stays in the root).
+[ -z "$NAMESPACE" ] || export ROS_NAMESPACE="$NAMESPACE"
 # The simulation starts paused; the monitor starts it once the planner is up.
 rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:=true \
   _lockstep:="$LOCKSTEP"

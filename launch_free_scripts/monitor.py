@@ -5,7 +5,10 @@ Waits until planner_node and robot_state_publisher are up, unpauses sim_node (so
 the same sim time for every machine and process start-up order), prints progress on stderr (sim
 time, distance to the goal, state, replans), and when the planner reports `reached` or `failed`,
 or the time limit passes, prints one JSON line on stdout and exits: 0 when the goal was reached
-with no message on /collisions, 1 otherwise, 2 when the nodes never came up.
+with no message on collisions, 1 otherwise, 2 when the nodes never came up.
+Its topics and services are the robot's (relative names: run it in the robot's namespace, as
+demo.launch does, or with ROS_NAMESPACE): planner/status, collisions, ground_truth/odom,
+ground_truth/clearance, sim/pause.
 
     monitor.py [--time-limit SIM_SECONDS] [--wall-limit SECONDS] [--progress SIM_SECONDS] [--bag]
 """
@@ -45,11 +48,11 @@ class Monitor:
         self.replans_seen = 0
         self.path_length = 0.0
         self.last_xy = None
-        rospy.Subscriber("/planner/status", PlanningStatus, self.on_status, queue_size=100)
-        rospy.Subscriber("/collisions", Collision, self.on_collision, queue_size=100)
-        rospy.Subscriber("/ground_truth/odom", Odometry, self.on_truth, queue_size=100)
+        rospy.Subscriber("planner/status", PlanningStatus, self.on_status, queue_size=100)
+        rospy.Subscriber("collisions", Collision, self.on_collision, queue_size=100)
+        rospy.Subscriber("ground_truth/odom", Odometry, self.on_truth, queue_size=100)
         self.clearances = []  # (stamp, distance, obstacle, period) samples
-        rospy.Subscriber("/ground_truth/clearance", Clearance, self.on_clearance, queue_size=1000)
+        rospy.Subscriber("ground_truth/clearance", Clearance, self.on_clearance, queue_size=1000)
 
     @staticmethod
     def paused_clock(wall_seconds):
@@ -103,6 +106,8 @@ def finite(value):
 
 
 def published(topic):
+    """True when someone publishes `topic` (a relative name: the monitor's namespace's)."""
+    topic = rospy.resolve_name(topic)
     try:
         topics = rosgraph.Master("/monitor").getPublishedTopics("")
     except Exception:  # the master is going away: not up
@@ -111,12 +116,14 @@ def published(topic):
 
 
 def recording(topic):
-    """True when a rosbag recorder subscribes to `topic`."""
+    """True when a rosbag recorder (a node named record*, in any namespace) subscribes to
+    `topic`."""
+    topic = rospy.resolve_name(topic)
     try:
         _, subscribers, _ = rosgraph.Master("/monitor").getSystemState()
     except Exception:
         return False
-    return any(name == topic and any(n.startswith("/record") for n in nodes)
+    return any(name == topic and any(n.rsplit("/", 1)[-1].startswith("record") for n in nodes)
                for name, nodes in subscribers)
 
 
@@ -131,8 +138,8 @@ def main():
     rospy.init_node("monitor", anonymous=True, disable_signals=False)
     monitor = Monitor()
     wall_begin = time.monotonic()
-    while not (published("/planner/status") and published("/tf_static") and
-               (not args.bag or recording("/planner/status"))):
+    while not (published("planner/status") and published("/tf_static") and
+               (not args.bag or recording("planner/status"))):
         if rospy.is_shutdown():
             return 2  # stopped (Ctrl-C, or the script saw a node exit and said why)
         if time.monotonic() - wall_begin > 60.0:
@@ -141,9 +148,9 @@ def main():
             return 2
         time.sleep(0.1)
     try:
-        rospy.wait_for_service("/sim/pause", timeout=60.0)
+        rospy.wait_for_service("sim/pause", timeout=60.0)
         start = monitor.paused_clock(60.0)
-        rospy.ServiceProxy("/sim/pause", SetBool)(False)
+        rospy.ServiceProxy("sim/pause", SetBool)(False)
     except (rospy.ROSException, rospy.ServiceException) as error:
         print("monitor: cannot unpause sim_node: %s" % error, file=sys.stderr)
         return 2

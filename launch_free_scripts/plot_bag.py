@@ -6,7 +6,10 @@ The picture: walls and blocks (from /world/markers), the moving obstacles' track
 over time), the robot's driven trajectory (/ground_truth/odom), the first plan (/plan), where
 the planner replanned (/planner/status), and contacts (/collisions).
 
-    plot_bag.py BAG [-o OUT.png] [--title TEXT]
+The robot's topics are read in --namespace NS (default the root: /ground_truth/odom; with
+husky_a: /husky_a/ground_truth/odom), as recorded from a robot in that namespace.
+
+    plot_bag.py BAG [-o OUT.png] [--title TEXT] [--namespace NS]
 """
 import argparse
 import json
@@ -36,13 +39,17 @@ def box(ax, marker, **style):
     ax.add_patch(patches.Rectangle((x, y), lx, ly, angle=math.degrees(yaw), **style))
 
 
-def read(bag_file):
+TOPICS = ["world/markers", "ground_truth/odom", "plan", "planner/status", "collisions"]
+
+
+def read(bag_file, namespace="/"):
     run = {"static": {}, "tracks": {}, "trajectory": [], "plans": [], "replans": [],
            "collisions": [], "status": None, "reached_at": None}
+    prefix = "/" + namespace.strip("/") + "/" if namespace.strip("/") else "/"
+    names = {prefix + name: "/" + name for name in TOPICS}  # as recorded: as in the root
     with rosbag.Bag(bag_file) as bag:
-        for topic, msg, _ in bag.read_messages(
-                topics=["/world/markers", "/ground_truth/odom", "/plan", "/planner/status",
-                        "/collisions"]):
+        for recorded, msg, _ in bag.read_messages(topics=list(names)):
+            topic = names[recorded]
             if topic == "/world/markers":
                 for m in msg.markers:
                     if m.ns in ("walls", "blocks"):
@@ -128,14 +135,16 @@ def main():
     parser.add_argument("bag")
     parser.add_argument("-o", "--output", help="PNG file (default: BAG with .png)")
     parser.add_argument("--title")
+    parser.add_argument("--namespace", default="/", help="the robot's (default: the root)")
     args = parser.parse_args()
     try:
-        run = read(args.bag)
+        run = read(args.bag, args.namespace)
     except (OSError, rosbag.ROSBagException) as error:
         print("plot_bag.py: cannot read %s: %s" % (args.bag, error), file=sys.stderr)
         return 2
     if not run["trajectory"]:
-        print("plot_bag.py: %s has no /ground_truth/odom" % args.bag, file=sys.stderr)
+        print("plot_bag.py: %s has no ground_truth/odom in namespace %s"
+              % (args.bag, args.namespace), file=sys.stderr)
         return 2
     figures = summary(run)
     out = args.output or (args.bag[:-4] if args.bag.endswith(".bag") else args.bag) + ".png"

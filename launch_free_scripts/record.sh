@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Recording: rosbag record of the closed loop's topics (/clock /tf /tf_static /odom
-# /ground_truth/odom /scan /cmd_vel /plan /planner/status /planner/obstacles /world/markers
-# /collisions /planner/config /move_base_simple/goal /lockstep/period /lockstep/cmd_vel) from the
-# master at ROS_MASTER_URI into FILE, until Ctrl-C closes the bag. `experiment replay FILE` runs
-# the planner again on it; a lockstep run replays from its start when the recording started
-# before the simulation was unpaused (demo.sh --bag waits for it).
+# Recording: rosbag record of the closed loop's topics (/clock /tf /tf_static, and the robot's in
+# ROS_NAMESPACE, default the root: odom ground_truth/odom scan cmd_vel plan planner/status
+# planner/obstacles world/markers collisions planner/config move_base_simple/goal lockstep/period
+# lockstep/cmd_vel) from the master at ROS_MASTER_URI into FILE, until Ctrl-C closes the bag.
+# `experiment replay FILE` (with --namespace NS for a robot's namespace) runs the planner again on
+# it; a lockstep run replays from its start when the recording started before the simulation was
+# unpaused (demo.sh --bag waits for it).
 #   launch_free_scripts/record.sh FILE.bag
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"

@@ -4,6 +4,9 @@
 # its log: a node that exits ends the script at once (rrt_wait) with the reason from its log.
 #   source "$REPO/launch_free_scripts/ros_lib.sh"; rrt_script NAME
 # It sources env.sh (set-up, ROS's and the workspace's environment) first.
+# Names: the nodes, the robot_description and the topics the helpers wait for are in
+# ROS_NAMESPACE (unset: the root), as ROS resolves relative names; RRT_FRAME_PREFIX (unset: none)
+# goes before the robot's frames (sim.launch's frame_prefix).
 
 # shellcheck source=env.sh
 source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/env.sh"
@@ -126,28 +129,36 @@ PY
 rrt_start_sim() {
   local world="$1"
   shift
-  local urdf
+  local urdf prefix="${RRT_FRAME_PREFIX:-}"
   urdf="$(rrt_robot_urdf "$world")" || { rrt_say "cannot read the robot of $world"; return 1; }
   rosparam set /use_sim_time true
-  rosparam set --textfile "$urdf" /robot_description
+  if [ -z "$prefix" ]; then
+    rosparam set --textfile "$urdf" robot_description
+  else
+    rosparam set robot_description "$("$REPO/launch_free_scripts/prefix_urdf.py" "$urdf" "$prefix")"
+  fi
   # robot_state_publisher first, and up before the simulation's clock starts: it sends the robot's
   # fixed transforms on a one-shot timer of ROS time, which fires at the first clock only if it
   # was set before there was one (else it waits for the clock to move, and a lockstep run's first
   # period to time out).
   rosrun robot_state_publisher robot_state_publisher >"$RRT_LOG_DIR/robot_state_publisher.log" 2>&1 &
   rrt_started $! "$RRT_LOG_DIR/robot_state_publisher.log"
-  rrt_wait_for_subscriber /joint_states 30 || { rrt_say "robot_state_publisher did not come up"; return 1; }
-  rosrun rrt_replanner sim_node __name:=sim _world:="$world" "$@" \
+  rrt_wait_for_subscriber joint_states 30 ||
+    { rrt_say "robot_state_publisher did not come up"; return 1; }
+  rosrun rrt_replanner sim_node __name:=sim _world:="$world" _frame_prefix:="$prefix" "$@" \
     >"$RRT_LOG_DIR/sim_node.log" 2>&1 &
   rrt_started $! "$RRT_LOG_DIR/sim_node.log"
 }
 
-# Waits up to $2 s until some node subscribes to topic $1; true if one did.
+# Waits up to $2 s until some node subscribes to topic $1 (relative: in ROS_NAMESPACE); true if
+# one did.
 rrt_wait_for_subscriber() {
   /usr/bin/python3 - "$1" "$2" <<'PY'
 import sys, time
 import rosgraph
-topic, deadline = sys.argv[1], time.monotonic() + float(sys.argv[2])
+import rosgraph.names
+topic = rosgraph.names.script_resolve_name("rrt_wait", sys.argv[1])
+deadline = time.monotonic() + float(sys.argv[2])
 while time.monotonic() < deadline:
     try:
         _, subscribers, _ = rosgraph.Master("/rrt_wait").getSystemState()
@@ -165,20 +176,33 @@ rrt_start_planner() {
   local world="$1"
   shift
   rosparam set /use_sim_time true
-  rosrun rrt_replanner planner_node __name:=planner _world:="$world" "$@" \
+  rosrun rrt_replanner planner_node __name:=planner _world:="$world" \
+    _frame_prefix:="${RRT_FRAME_PREFIX:-}" "$@" \
     >"$RRT_LOG_DIR/planner_node.log" 2>&1 &
   rrt_started $! "$RRT_LOG_DIR/planner_node.log"
 }
 
 # The closed loop's topics, into FILE: what plot_bag.py draws, and everything planner_node takes
 # in (its settings, goals and lockstep periods too), with the commands it answered them with, so
-# that `experiment replay FILE` can run the planner again on the recording.
-RRT_BAG_TOPICS=(/clock /tf /tf_static /odom /ground_truth/odom /scan /cmd_vel /plan
-  /planner/status /planner/obstacles /world/markers /collisions /planner/config
-  /move_base_simple/goal /lockstep/period /lockstep/cmd_vel)
+# that `experiment replay FILE` can run the planner again on the recording. The robot's topics
+# are relative (in ROS_NAMESPACE; `experiment replay --namespace`), the clock and tf global.
+RRT_BAG_TOPICS=(/clock /tf /tf_static odom ground_truth/odom scan cmd_vel plan
+  planner/status planner/obstacles world/markers collisions planner/config
+  move_base_simple/goal lockstep/period lockstep/cmd_vel)
 rrt_start_bag() {
+  # Resolved here: rosbag record subscribes in its namespace but names a topic in the bag as it
+  # was given, and a bag's names must be absolute (/odom, /husky_a/odom) for its readers.
+  local ns="/${ROS_NAMESPACE:-}" topic topics=()
+  ns="/${ns#"${ns%%[!/]*}"}"
+  ns="${ns%/}/"
+  for topic in "${RRT_BAG_TOPICS[@]}"; do
+    case "$topic" in
+      /*) topics+=("$topic") ;;
+      *) topics+=("$ns$topic") ;;
+    esac
+  done
   # rosrun execs the recorder itself (the rosbag wrapper would not pass a SIGINT on to it).
-  rosrun rosbag record -O "$1" "${RRT_BAG_TOPICS[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
+  rosrun rosbag record -O "$1" "${topics[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
   RRT_BAG_PID=$!
   rrt_started $! "$RRT_LOG_DIR/rosbag.log"
 }

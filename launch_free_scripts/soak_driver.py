@@ -9,7 +9,8 @@ prints one JSON line on stdout.
            after --goal-limit sim seconds without either (then it counts as stuck).
 
 Both phases sample the resident memory (VmRSS in /proc/PID/status) of the nodes given with --pid
-NAME=PID and check that /clock never goes backwards.
+NAME=PID and check that /clock never goes backwards. The robot's names are relative: the driver
+works in ROS_NAMESPACE (unset: the root), the robot's namespace.
 
     soak_driver.py sim --pid sim_node=PID [--sim-seconds S] [--seed N]
     soak_driver.py planner --pid planner_node=PID --world FILE [--goals N] [--goal-limit S]
@@ -154,11 +155,11 @@ def run_sim(args, pids):
     rng = random.Random(args.seed)
     clock = ClockWatch()
     memory = MemorySampler(pids, args.sample_every)
-    cmd_vel = rospy.Publisher("/cmd_vel", Twist, queue_size=10)
-    rospy.wait_for_service("/sim/reset", timeout=30.0)
-    rospy.wait_for_service("/sim/pause", timeout=30.0)
-    reset = rospy.ServiceProxy("/sim/reset", Empty, persistent=True)
-    pause = rospy.ServiceProxy("/sim/pause", SetBool, persistent=True)
+    cmd_vel = rospy.Publisher("cmd_vel", Twist, queue_size=10)
+    rospy.wait_for_service("sim/reset", timeout=30.0)
+    rospy.wait_for_service("sim/pause", timeout=30.0)
+    reset = rospy.ServiceProxy("sim/reset", Empty, persistent=True)
+    pause = rospy.ServiceProxy("sim/pause", SetBool, persistent=True)
     clock.wait_first(30.0)
     start_wall = time.monotonic()
     start = clock.time()
@@ -254,8 +255,8 @@ class StatusWatch:
         self.lock = threading.Lock()
         self.status = None
         self.collisions = []
-        rospy.Subscriber("/planner/status", PlanningStatus, self.on_status, queue_size=100)
-        rospy.Subscriber("/collisions", Collision, self.on_collision, queue_size=100)
+        rospy.Subscriber("planner/status", PlanningStatus, self.on_status, queue_size=100)
+        rospy.Subscriber("collisions", Collision, self.on_collision, queue_size=100)
 
     def on_status(self, msg):
         with self.lock:
@@ -313,8 +314,8 @@ def run_planner(args, pids):
     clock = ClockWatch()
     watch = StatusWatch()
     memory = MemorySampler(pids, args.sample_every)
-    goals = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
-    rospy.wait_for_service("/sim/pause", timeout=30.0)
+    goals = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1, latch=True)
+    rospy.wait_for_service("sim/pause", timeout=30.0)
     clock.wait_first(30.0)
     end = time.monotonic() + 60.0
     while watch.latest()[0] is None:  # planner_node is up
@@ -323,7 +324,7 @@ def run_planner(args, pids):
         time.sleep(0.1)
     while goals.get_num_connections() == 0:
         time.sleep(0.05)
-    rospy.ServiceProxy("/sim/pause", SetBool)(False)
+    rospy.ServiceProxy("sim/pause", SetBool)(False)
     start_wall = time.monotonic()
     start = clock.time()
     memory.sample(start, force=True)
