@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """rostest: sim_node (lockstep, faster than real time) and planner_node drive the Husky to the
-world's goal with no message on /collisions (planner_closed_loop_*.test)."""
+world's goal with no message on collisions (planner_closed_loop_*.test), in the namespace the test
+runs in (planner_namespace.test: a robot's)."""
 import sys
 import time
 import unittest
@@ -15,7 +16,7 @@ from ros_test_helpers import StatusWatcher, start_simulation
 class ClosedLoop(unittest.TestCase):
     def test_reaches_the_goal_without_collision(self):
         collisions = []
-        rospy.Subscriber("/collisions", Collision, collisions.append, queue_size=100)
+        rospy.Subscriber("collisions", Collision, collisions.append, queue_size=100)
         watcher = StatusWatcher()
         start = start_simulation(watcher)
         wall_begin = time.monotonic()

@@ -28,8 +28,8 @@ def goal_message(x, y):
 class Goals(unittest.TestCase):
     def setUp(self):
         self.truth = None
-        rospy.Subscriber("/ground_truth/odom", Odometry, self._on_truth, queue_size=10)
-        self.goals = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=10)
+        rospy.Subscriber("ground_truth/odom", Odometry, self._on_truth, queue_size=10)
+        self.goals = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=10)
         self.watcher = StatusWatcher()
         start_simulation(self.watcher)
         deadline = time.monotonic() + 30.0

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """rostest: `experiment replay` on a bag that demo.sh --bag recorded (lockstep,
 short_crossing.yaml): the replay, with the settings the bag carries, reproduces every command the
-planner sent, from the first period on; a bag without the planner's inputs is refused in one
+planner sent, from the first period on, and so does the replay of a robot in a namespace with
+its frames prefixed, read with --namespace; a bag without the planner's inputs is refused in one
 line."""
 import json
 import os
@@ -42,6 +43,12 @@ class ReplayBag(unittest.TestCase):
                               capture_output=True, text=True, timeout=240)
         cls.demo_err = demo.stderr[-2000:]
         cls.demo_summary = json.loads(demo.stdout.strip().splitlines()[-1])
+        cls.robot_bag = os.path.join(cls.folder, "husky_a.bag")
+        robot = subprocess.run(["bash", DEMO, "--world", WORLD, "--time-limit", "30", "--speed",
+                                "4", "--namespace", "husky_a", "--frame-prefix", "husky_a/",
+                                "--bag", cls.robot_bag], capture_output=True, text=True,
+                               timeout=240)
+        cls.robot_err = robot.stderr[-2000:]
 
     def test_the_replay_reproduces_every_recorded_command(self):
         run = replay([self.bag, "--compare"])
@@ -71,6 +78,22 @@ class ReplayBag(unittest.TestCase):
         replans = [line for line in lines if line["type"] == "replan"]
         self.assertEqual(len(replans), summary["replans"])
         self.assertTrue(all(line["reason"] for line in replans), replans)
+
+    def test_a_robot_in_a_namespace_replays_with_its_namespace(self):
+        with rosbag.Bag(self.robot_bag) as b:
+            topics = b.get_type_and_topic_info().topics
+        self.assertIn("/husky_a/planner/config", topics)
+        self.assertNotIn("/odom", topics)
+        run = replay([self.robot_bag, "--namespace", "husky_a", "--compare"])
+        self.assertEqual(run.returncode, 0, run.stderr + self.robot_err)
+        summary = json.loads(run.stdout.splitlines()[-1])
+        self.assertGreater(summary["cycles_compared"], 100)
+        self.assertEqual(summary["mismatches"], 0)
+        self.assertEqual(summary["state"], "reached")
+        # Read in the root namespace, the bag has none of the planner's topics.
+        run = replay([self.robot_bag, "--compare"])
+        self.assertEqual(run.returncode, 2)
+        self.assertIn("--namespace", run.stderr)
 
     def test_flags_override_the_recorded_settings(self):
         run = replay([self.bag, "--seed", "7", "--iterations", "200"])

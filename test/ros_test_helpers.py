@@ -1,5 +1,6 @@
 """Shared by the Python rostests: start a paused lockstep simulation once planner_node is up, and
-wait for planner states."""
+wait for planner states. Names are relative: a test in a robot's namespace (<group ns="...">)
+watches that robot."""
 import threading
 import time
 
@@ -10,13 +11,13 @@ from rrt_replanner.msg import PlanningStatus
 
 
 class StatusWatcher:
-    """Every /planner/status, the latest, and a wait for the first that meets a condition."""
+    """Every planner/status, the latest, and a wait for the first that meets a condition."""
 
     def __init__(self):
         self.latest = None
         self._history = []
         self._lock = threading.Lock()
-        rospy.Subscriber("/planner/status", PlanningStatus, self._on_status, queue_size=100)
+        rospy.Subscriber("planner/status", PlanningStatus, self._on_status, queue_size=100)
 
     def _on_status(self, msg):
         with self._lock:
@@ -55,8 +56,9 @@ def start_simulation(watcher, wall_seconds=60.0):
     """Waits for planner_node's first status, then unpauses sim_node; returns the sim time the
     run started at."""
     if not watcher.wait(lambda s: True, wall_seconds):
-        raise AssertionError("planner_node published no /planner/status in %.0f s" % wall_seconds)
-    rospy.wait_for_service("/sim/pause", wall_seconds)
+        raise AssertionError("planner_node published no %s in %.0f s"
+                             % (rospy.resolve_name("planner/status"), wall_seconds))
+    rospy.wait_for_service("sim/pause", wall_seconds)
     start = paused_clock(wall_seconds)
-    rospy.ServiceProxy("/sim/pause", SetBool)(False)
+    rospy.ServiceProxy("sim/pause", SetBool)(False)
     return start
