@@ -42,4 +42,5 @@
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roswtf</test_depend>
 </package>
