@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
     const Edge& e = edges[i];
     const bool collides = checker.checkEdge(e.from, e.to, e.t0).collides;
     const oracle::Result truth =
-        oracle::check(oracle::Edge{e.from, e.to, e.t0}, world.robot.footprint, 0.0, obstacles,
+        oracle::check(oracle::Edge{e.from, e.to, e.t0}, world.robot().footprint, 0.0, obstacles,
                       world.arena, 0.001);
     if (!truth.collides) {
       ++free_edges;

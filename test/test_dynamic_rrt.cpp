@@ -227,10 +227,11 @@ TEST(DynamicRrt, EveryRepairedPathIsFreeFromTheRobotsOwnPose) {
   const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml");
   std::mt19937_64 rng(5);
   DynamicRrt drrt(PlannerParams{}, 8.0, rng);
-  const Point2 goal{world.robot.goal.x, world.robot.goal.y};
+  const Point2 goal{world.robot().goal.x, world.robot().goal.y};
   const auto traffic = checkerWith(world, {obstacle("far", 12.0, -12.0, 1.0)});
-  ASSERT_EQ(drrt.replan(PlanningProblem{world.robot.start, goal, 0.0}, traffic, Termination{1000}),
-            PlannerStatus::kSolved);
+  ASSERT_EQ(
+      drrt.replan(PlanningProblem{world.robot().start, goal, 0.0}, traffic, Termination{1000}),
+      PlannerStatus::kSolved);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int repaired = 0;
   for (int i = 0; i < 300; ++i) {

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <typeinfo>
 
@@ -150,8 +151,17 @@ std::string checkWorld(const std::string& text, FuzzTally& tally) {
     const World world = parseWorld(text, "fuzz.yaml");
     ++tally.loaded;
     if (!(world.arena.size_x > 0.0 && world.arena.size_y > 0.0)) return "loaded an empty arena";
-    const std::string robot = footprintProblem(world.robot.footprint);
-    if (!robot.empty()) return "loaded a robot footprint that is " + robot;
+    if (world.robots.empty()) return "loaded a world without a robot";
+    std::set<std::string> namespaces;
+    for (const RobotSpec& robot : world.robots) {
+      const std::string problem = footprintProblem(robot.footprint);
+      if (!problem.empty()) return "loaded a robot footprint that is " + problem;
+      if (robot.name.empty()) return "loaded a robot without a name";
+      if (!namespaces.insert(robot.ns).second) return "loaded two robots in one namespace";
+      if (!finite({robot.start.x, robot.start.y, robot.start.yaw, robot.goal.x, robot.goal.y})) {
+        return "loaded a robot with a non-finite start or goal";
+      }
+    }
     for (const MovingObstacle& obstacle : world.moving_obstacles) {
       const std::string problem = footprintProblem(obstacle.footprint);
       if (!problem.empty()) return "loaded an obstacle footprint that is " + problem;

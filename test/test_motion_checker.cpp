@@ -223,7 +223,7 @@ Tally compareWithOracle(const World& world, const std::vector<RandomCase>& cases
     const CheckResult r = e.t1 >= 0 ? checker.checkEdge(e.from, e.to, e.t0, e.t1)
                                     : checker.checkEdge(e.from, e.to, e.t0);
     const oracle::Result truth =
-        oracle::check(e, world.robot.footprint, c.margin, obstacles, world.arena, 0.005);
+        oracle::check(e, world.robot().footprint, c.margin, obstacles, world.arena, 0.005);
     ++tally.total;
     tally.colliding += truth.collides;
     if (truth.collides && !r.collides) {
@@ -238,7 +238,7 @@ Tally compareWithOracle(const World& world, const std::vector<RandomCase>& cases
     } else if (!truth.collides && r.collides) {
       // Grazing within a centimetre is the conservative side; more is a real false alarm.
       const oracle::Result grown =
-          oracle::check(e, world.robot.footprint, c.margin, obstacles, world.arena, 0.005, 0.01);
+          oracle::check(e, world.robot().footprint, c.margin, obstacles, world.arena, 0.005, 0.01);
       tally.false_alarms += !grown.collides;
     }
   }

@@ -64,8 +64,8 @@ TEST(Optimum, UnreachableGoalIsProven) {
   const World world = loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/narrow_gap.yaml");
   const Point2 start{-7, 0}, goal{7, 0};
   // The 1 m gap: a Husky with 0.1 m margins (0.885 m wide) passes, with 0.2 m (1.085 m) it cannot.
-  EXPECT_FALSE(goalProvablyUnreachable(world, world.robot.footprint.inflated(0.1), start, goal));
-  EXPECT_TRUE(goalProvablyUnreachable(world, world.robot.footprint.inflated(0.2), start, goal));
+  EXPECT_FALSE(goalProvablyUnreachable(world, world.robot().footprint.inflated(0.1), start, goal));
+  EXPECT_TRUE(goalProvablyUnreachable(world, world.robot().footprint.inflated(0.2), start, goal));
 }
 
 TEST(Optimum, RotatedBlockIsHonoured) {
@@ -87,7 +87,7 @@ TEST(Optimum, RotatedBlockIsHonoured) {
 TEST(Optimum, ReportWorldBracketsAndSubtractsTheGoalRegion) {
   const World world =
       loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report_static.yaml");
-  const Footprint f = world.robot.footprint.inflated(0.1);
+  const Footprint f = world.robot().footprint.inflated(0.1);
   const OptimumReference ref = optimumReference(world, f, Point2{-12, 12}, Point2{12, 12}, 0.5);
   ASSERT_TRUE(std::isfinite(ref.lower_bound));
   ASSERT_TRUE(std::isfinite(ref.achievable));

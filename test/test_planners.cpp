@@ -22,7 +22,8 @@ struct StaticWorld {
   explicit StaticWorld(const std::string& file) : world(loadWorld(kWorlds + file)) {
     checker = std::make_shared<const MotionChecker>(
         makeWorldChecker(world, CheckerParams{}, WorldObstacles::kStaticOnly));
-    problem = PlanningProblem{world.robot.start, Point2{world.robot.goal.x, world.robot.goal.y}};
+    problem =
+        PlanningProblem{world.robot().start, Point2{world.robot().goal.x, world.robot().goal.y}};
   }
 };
 
@@ -96,8 +97,9 @@ TEST(Planners, UnreachableGoalEndsWithNoSolution) {
   auto checker = std::make_shared<const MotionChecker>(
       makeWorldChecker(world, params, WorldObstacles::kStaticOnly));
   std::mt19937_64 rng(3);
-  auto planner = makePlanner("rrt_star", checker, PlanningProblem{world.robot.start, Point2{7, 0}},
-                             PlannerParams{}, rng);
+  auto planner =
+      makePlanner("rrt_star", checker, PlanningProblem{world.robot().start, Point2{7, 0}},
+                  PlannerParams{}, rng);
   EXPECT_EQ(planner->solve(Termination{3000}), PlannerStatus::kNoSolutionYet);
   EXPECT_TRUE(planner->bestPath().empty());
   EXPECT_TRUE(std::isinf(planner->bestCost()));

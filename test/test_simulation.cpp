@@ -321,7 +321,7 @@ TEST(Simulation, ClearanceIsToTheNearestWallBlockOrHusky) {
     sim.advance(0.2);  // settle on the wheels
     const Pose2 robot = sim.robotPose();
     ASSERT_NEAR(robot.yaw, 0.0, 1e-3);
-    const Footprint& f = world.robot.footprint;
+    const Footprint& f = world.robot().footprint;
     const ObstacleClearance c = sim.clearance();
     if (with_husky) {
       const double side = sim.obstacles()[0].pose.x - world.moving_obstacles[0].footprint.max_y;

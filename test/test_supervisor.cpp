@@ -49,8 +49,8 @@ TEST(Supervisor, ReachesTheGoalAmongMovingHuskiesWithoutCollision) {
     std::mt19937_64 rng(seed);
     SupervisorParams params;
     params.algorithm = algorithm;
-    Supervisor supervisor(world, world.robot.footprint, params, rng);
-    supervisor.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+    Supervisor supervisor(world, world.robot().footprint, params, rng);
+    supervisor.setGoal(Point2{world.robot().goal.x, world.robot().goal.y});
     long collisions = 0;
     bool reached = false;
     while (sim.time() < 120.0 && !reached) {
@@ -90,8 +90,8 @@ TEST(Supervisor, DoesNotSlowDownInALaneAheadOfAHusky) {
   std::mt19937_64 rng(1);
   SupervisorParams params;
   params.algorithm = "modified_rrt_star";
-  Supervisor supervisor(world, world.robot.footprint, params, rng);
-  supervisor.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+  Supervisor supervisor(world, world.robot().footprint, params, rng);
+  supervisor.setGoal(Point2{world.robot().goal.x, world.robot().goal.y});
   long collisions = 0;
   bool reached = false;
   while (sim.time() < 120.0 && !reached) {
@@ -116,7 +116,7 @@ TEST(Supervisor, EscapesAnObstacleDrivingAtItWhenNoPlanIsFound) {
   std::mt19937_64 rng(1);
   SupervisorParams params;
   params.iterations = 1;
-  Supervisor supervisor(world, world.robot.footprint, params, rng);
+  Supervisor supervisor(world, world.robot().footprint, params, rng);
   supervisor.setGoal(Point2{8.0, 8.0});
   long collisions = 0;
   bool escaped = false;
@@ -150,7 +150,7 @@ Standoff standOff(const double lane, const int back_off_steps) {
   params.iterations = 1;
   params.recovery.escape.candidates = 0;
   params.recovery.back_off.steps = back_off_steps;
-  Supervisor supervisor(world, world.robot.footprint, params, rng);
+  Supervisor supervisor(world, world.robot().footprint, params, rng);
   supervisor.setGoal(Point2{8.0, 8.0});
   Standoff run;
   while (sim.time() < 20.0) {
@@ -222,7 +222,7 @@ TEST(Supervisor, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
     std::mt19937_64 rng(2);
     SupervisorParams params;
     params.algorithm = algorithm;
-    Supervisor supervisor(world, world.robot.footprint, params, rng);
+    Supervisor supervisor(world, world.robot().footprint, params, rng);
     supervisor.setGoal(Point2{5.0, 1.0});
     bool reached = false;
     while (sim.time() < 40.0 && !reached) {
@@ -251,5 +251,5 @@ TEST(Supervisor, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
   SupervisorParams tight;
   tight.goal_tolerance = 0.05;
   std::mt19937_64 rng(1);
-  EXPECT_THROW(Supervisor(world, world.robot.footprint, tight, rng), std::invalid_argument);
+  EXPECT_THROW(Supervisor(world, world.robot().footprint, tight, rng), std::invalid_argument);
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "rrt_replanner/world/world_loader.h"
 
@@ -65,6 +66,24 @@ void expectError(const std::string& text, int line, const std::string& field,
   }
 }
 
+// validWorld() with two robots instead of its one (lines 7 to 17).
+std::string twoRobots() {
+  const std::string text = validWorld();
+  return text.substr(0, text.find("robot:")) +
+         "robots:\n"                       // 7
+         "  - name: first\n"               // 8
+         "    namespace: fleet/first\n"    // 9
+         "    urdf: husky.urdf\n"          // 10
+         "    start: [-3.0, 0.0, 0.0]\n"   // 11
+         "    goal: [3.0, 0.0, 0.0]\n"     // 12
+         "  - name: second\n"              // 13
+         "    namespace: second\n"         // 14
+         "    urdf: husky.urdf\n"          // 15
+         "    start: [3.0, 2.0, 3.14]\n"   // 16
+         "    goal: [-3.0, 2.0, 0.0]\n" +  // 17
+         text.substr(text.find("blocks:"));
+}
+
 }  // namespace
 
 TEST(WorldLoader, ValidWorldParses) {
@@ -89,9 +108,9 @@ TEST(WorldLoader, ShippedReportWorldRoundTrip) {
   EXPECT_DOUBLE_EQ(world.arena.size_y, 30.0);
   EXPECT_DOUBLE_EQ(world.arena.wall_thickness, 0.5);
   EXPECT_DOUBLE_EQ(world.arena.wall_height, 1.0);
-  EXPECT_DOUBLE_EQ(world.robot.start.x, -12.0);
-  EXPECT_DOUBLE_EQ(world.robot.start.y, 12.0);
-  EXPECT_DOUBLE_EQ(world.robot.goal.x, 12.0);
+  EXPECT_DOUBLE_EQ(world.robot().start.x, -12.0);
+  EXPECT_DOUBLE_EQ(world.robot().start.y, 12.0);
+  EXPECT_DOUBLE_EQ(world.robot().goal.x, 12.0);
   ASSERT_EQ(world.blocks.size(), 7u);
   const double expected[7][4] = {{-6, 10, 2, 6}, {4, 12, 3, 3},  {-4, -4, 4, 2}, {5, 5, 2, 4},
                                  {-10, 0, 3, 3}, {10, -8, 4, 2}, {-3, 7, 2, 2}};
@@ -119,10 +138,11 @@ TEST(WorldLoader, ShippedWorldsAllLoad) {
     SCOPED_TRACE(name);
     const World world = loadWorld(kWorlds + name);
     EXPECT_FALSE(world.name.empty());
-    EXPECT_NEAR(world.robot.footprint.length(), 0.9874, 1e-9);
+    EXPECT_NEAR(world.robot().footprint.length(), 0.9874, 1e-9);
   }
-  EXPECT_NEAR(loadWorld(kWorlds + "report_static_diagonal.yaml").robot.start.yaw, 0.785398, 1e-12);
-  EXPECT_DOUBLE_EQ(loadWorld(kWorlds + "report_diagonal.yaml").robot.start.y, -12.0);
+  EXPECT_NEAR(loadWorld(kWorlds + "report_static_diagonal.yaml").robot().start.yaw, 0.785398,
+              1e-12);
+  EXPECT_DOUBLE_EQ(loadWorld(kWorlds + "report_diagonal.yaml").robot().start.y, -12.0);
   EXPECT_TRUE(loadWorld(kWorlds + "report_static.yaml").moving_obstacles.empty());
 }
 
@@ -259,5 +279,67 @@ TEST(WorldLoader, MissingUrdfFile) {
 }
 TEST(WorldLoader, UrdfRelativeToPackageFolder) {
   const World world = parseWorld(validWorld(), "ok.yaml");
-  EXPECT_EQ(world.robot.urdf_file, urdfDirectory() + "/husky.urdf");
+  EXPECT_EQ(world.robot().urdf_file, urdfDirectory() + "/husky.urdf");
+}
+
+TEST(WorldRobots, ListParsesInOrder) {
+  const World world = parseWorld(twoRobots(), "ok.yaml");
+  ASSERT_EQ(world.robots.size(), 2u);
+  EXPECT_EQ(world.robots[0].name, "first");
+  EXPECT_EQ(world.robots[0].ns, "fleet/first");
+  EXPECT_EQ(world.robots[1].name, "second");
+  EXPECT_EQ(world.robots[1].ns, "second");
+  EXPECT_DOUBLE_EQ(world.robots[1].start.yaw, 3.14);
+  EXPECT_DOUBLE_EQ(world.robots[1].goal.x, -3.0);
+  EXPECT_EQ(&world.robot(), &world.robots[0]);
+  EXPECT_NEAR(world.robots[1].footprint.length(), 0.9874, 1e-9);
+}
+TEST(WorldRobots, SingleRobotIsOneInTheRootNamespace) {
+  const World world = loadWorld(kWorlds + "report.yaml");
+  ASSERT_EQ(world.robots.size(), 1u);
+  EXPECT_EQ(world.robot().name, "robot");
+  EXPECT_EQ(world.robot().ns, "");
+}
+TEST(WorldRobots, ShippedTwoRobotWorldLoads) {
+  const World world = loadWorld(kWorlds + "two_robots.yaml");
+  ASSERT_EQ(world.robots.size(), 2u);
+  EXPECT_EQ(world.robots[0].ns, "husky_1");
+  EXPECT_EQ(world.robots[1].ns, "husky_2");
+  EXPECT_EQ(world.moving_obstacles.size(), 2u);
+}
+TEST(WorldRobots, BadEntriesAreOneLineErrors) {
+  struct Bad {
+    std::string from, to;
+    int line;
+    std::string field, what;
+  };
+  const std::string list = "robots:\n" + twoRobots().substr(twoRobots().find("  - name: first"));
+  const std::vector<Bad> cases{
+      {"blocks:\n", "robot: {urdf: husky.urdf, start: [0, 0, 0], goal: [1, 0, 0]}\nblocks:\n", 18,
+       "robot", "either robot or robots"},
+      {list.substr(0, list.find("blocks:")), "robots: []\n", 7, "robots", "at least one robot"},
+      {list.substr(0, list.find("blocks:")), "robots: 2\n", 7, "robots", "expected a list"},
+      {"    namespace: second\n", "", 13, "robots[1].namespace", "missing field"},
+      {"    namespace: second\n", "    ns: second\n", 14, "robots[1].ns", "unknown key"},
+      {"name: second", "name: first", 13, "robots[1].name", "duplicate name 'first'"},
+      {"name: second", "name: b1", 13, "robots[1].name", "duplicate name 'b1'"},
+      {"namespace: second", "namespace: fleet/first", 14, "robots[1].namespace",
+       "robot 'first' has namespace 'fleet/first' too"},
+      // 1.0 m apart: the Huskies' circumradii (0.60 m each) overlap.
+      {"start: [3.0, 2.0, 3.14]", "start: [-3.0, 1.0, 3.14]", 16, "robots[1].start",
+       "from robot 'first''s start: closer than 1.2"},
+      {"goal: [-3.0, 2.0, 0.0]", "goal: [3.5, 0.5, 0.0]", 17, "robots[1].goal",
+       "from robot 'first''s goal"},
+      {"start: [3.0, 2.0, 3.14]", "start: [0.2, 2.5, 3.14]", 16, "robots[1].start",
+       "inside block 'b1'"},
+      {"goal: [-3.0, 2.0, 0.0]", "goal: [-3.0, 9.0, 0.0]", 17, "robots[1].goal",
+       "outside the arena"}};
+  for (const Bad& bad : cases) {
+    SCOPED_TRACE(bad.to);
+    expectError(replaced(twoRobots(), bad.from, bad.to), bad.line, bad.field, bad.what);
+  }
+  for (const std::string ns : {"/second", "second/", "2nd", "a//b", "se cond", "fleet/_x"}) {
+    expectError(replaced(twoRobots(), "namespace: second", "namespace: \"" + ns + "\""), 14,
+                "robots[1].namespace", "relative ROS name");
+  }
 }

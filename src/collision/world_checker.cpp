@@ -13,7 +13,7 @@ std::vector<MovingObstacleModel> movingObstacleModels(const World& world) {
 MotionChecker makeWorldChecker(const World& world, const CheckerParams& params,
                                const WorldObstacles obstacles, const Footprint* footprint) {
   return MotionChecker(std::make_shared<const StaticScene>(world),
-                       footprint != nullptr ? *footprint : world.robot.footprint,
+                       footprint != nullptr ? *footprint : world.robot().footprint,
                        obstacles == WorldObstacles::kWithMoving
                            ? movingObstacleModels(world)
                            : std::vector<MovingObstacleModel>{},

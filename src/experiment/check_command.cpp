@@ -109,7 +109,7 @@ CheckerParams checkerParams(const Arguments& arguments) {
 
 // --footprint L,W, or the robot's.
 Footprint robotFootprint(const Arguments& arguments, const World& world) {
-  if (!arguments.has("footprint")) return world.robot.footprint;
+  if (!arguments.has("footprint")) return world.robot().footprint;
   const std::vector<double> size = arguments.numbers("footprint", 2);
   if (!(size[0] > 0.0 && size[1] > 0.0)) throw UsageError("--footprint sizes must be positive");
   return Footprint::centered(size[0], size[1]);

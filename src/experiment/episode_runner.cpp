@@ -59,8 +59,8 @@ EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings
   sim_params.seed = settings.seed;
   Simulation sim(world, sim_params);
   std::mt19937_64 rng(settings.seed);
-  Supervisor supervisor(world, world.robot.footprint, settings.supervisor, rng);
-  supervisor.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+  Supervisor supervisor(world, world.robot().footprint, settings.supervisor, rng);
+  supervisor.setGoal(Point2{world.robot().goal.x, world.robot().goal.y});
 
   const double control_period = 0.05, scan_period = 1.0 / sim.laser().rate;
   double next_scan = 0.0;

@@ -32,7 +32,7 @@ std::string fixed(const double value, const int digits) {
 PlannerStatus outcome(const StaticPlanning& setup, const PlannerStatus status) {
   if (status == PlannerStatus::kNoSolutionYet &&
       goalProvablyUnreachable(
-          setup.world, setup.world.robot.footprint.inflated(setup.checker_params.margin),
+          setup.world, setup.world.robot().footprint.inflated(setup.checker_params.margin),
           Point2{setup.problem.start.x, setup.problem.start.y}, setup.problem.goal)) {
     return PlannerStatus::kGoalUnreachable;
   }
@@ -63,7 +63,7 @@ void drawPlan(const StaticPlanning& setup, const Planner& planner, const Planner
   picture.tree = &planner.tree();
   picture.path = planner.bestPath();
   picture.reference = optimum.achievable_path.points;
-  picture.footprint = setup.world.robot.footprint.inflated(setup.checker_params.margin);
+  picture.footprint = setup.world.robot().footprint.inflated(setup.checker_params.margin);
   picture.start = setup.problem.start;
   picture.goal = setup.problem.goal;
   picture.goal_tolerance = setup.params.goal_tolerance;

@@ -16,12 +16,12 @@ StaticPlanning::StaticPlanning(const Arguments& arguments)
   if (checker_params.margin < 0.0) throw UsageError("--margin must be >= 0");
   checker = std::make_shared<const MotionChecker>(
       makeWorldChecker(world, checker_params, WorldObstacles::kStaticOnly));
-  problem.start = arguments.has("start") ? arguments.pose("start") : world.robot.start;
+  problem.start = arguments.has("start") ? arguments.pose("start") : world.robot().start;
   if (arguments.has("goal")) {
     const std::vector<double> g = arguments.numbers("goal", 3);
     problem.goal = Point2{g[0], g[1]};
   } else {
-    problem.goal = Point2{world.robot.goal.x, world.robot.goal.y};
+    problem.goal = Point2{world.robot().goal.x, world.robot().goal.y};
   }
   params.step_length = arguments.number("step-length", params.step_length);
   params.search_radius = arguments.number("search-radius", params.search_radius);
@@ -36,7 +36,7 @@ StaticPlanning::StaticPlanning(const Arguments& arguments)
 }
 
 OptimumReference StaticPlanning::optimum() const {
-  return optimumReference(world, world.robot.footprint.inflated(checker_params.margin),
+  return optimumReference(world, world.robot().footprint.inflated(checker_params.margin),
                           Point2{problem.start.x, problem.start.y}, problem.goal,
                           params.goal_tolerance);
 }

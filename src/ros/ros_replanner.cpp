@@ -30,8 +30,8 @@ RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings, 
       lockstep_(settings.lockstep),
       frames_(std::move(frames)),
       rng_(settings.seed),
-      supervisor_(world, world.robot.footprint, settings.supervisor, rng_) {
-  if (settings.use_world_goal) supervisor_.setGoal(Point2{world.robot.goal.x, world.robot.goal.y});
+      supervisor_(world, world.robot().footprint, settings.supervisor, rng_) {
+  if (settings.use_world_goal) supervisor_.setGoal(Point2{world.robot().goal.x, world.robot().goal.y});
 }
 
 void RosReplanner::onTf(const tf2_msgs::TFMessage& msg, const bool is_static) {

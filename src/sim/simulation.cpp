@@ -87,7 +87,7 @@ void Simulation::buildVehicles() {
                                                   tags_.add(GeomTag{owner, name, false, true})));
     return vehicles_.back().get();
   };
-  add(world_.robot.urdf_file, "robot", world_.robot.start, false);
+  add(world_.robot().urdf_file, "robot", world_.robot().start, false);
   for (const MovingObstacle& obstacle : world_.moving_obstacles) {
     Vehicle* vehicle = add(obstacle.urdf_file, obstacle.name, obstacle.trajectory->pose(0.0),
                            obstacle.drive == DriveMode::kKinematic);
@@ -129,7 +129,7 @@ void Simulation::reset() {
   drive_.update(0.0, 1e9);  // ramps back to zero at once
   odometry_.reset();
   contacts_.collisions().reset();
-  vehicles_[kRobot]->reset(world_.robot.start);
+  vehicles_[kRobot]->reset(world_.robot().start);
   vehicles_[kRobot]->applyWheelSpeeds(WheelSpeeds{}, params_.motor_torque);
   for (const auto& driver : drivers_) driver->reset();
   driveObstacles(stepSize());
@@ -161,7 +161,7 @@ std::vector<ObstacleState> Simulation::obstacles() const {
 }
 
 ObstacleClearance Simulation::clearance() const {
-  const Box2& robot = world_.robot.footprint;
+  const Box2& robot = world_.robot().footprint;
   const Pose2 pose = robotPose();
   ObstacleClearance nearest;
   const auto consider = [&](const std::string& name, const Box2& rect, const Pose2& at) {

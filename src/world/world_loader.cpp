@@ -3,11 +3,13 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "rrt_replanner/world/one_line.h"
 #include "rrt_replanner/world/urdf_footprint.h"
@@ -252,19 +254,105 @@ std::vector<Element> readNamedList(const FieldReader& reader, const YAML::Node& 
   return out;
 }
 
-// The robot, whose start and goal must be free of the world's arena walls and blocks.
-RobotSpec readRobot(const FieldReader& reader, const YAML::Node& robot, const World& world) {
-  reader.expectMap(robot, "robot", {"urdf", "start", "goal"});
+// A robot's urdf, start and goal in `node`; start and goal must be free of the world's arena walls
+// and blocks.
+RobotSpec readRobotBody(const FieldReader& reader, const YAML::Node& node, const std::string& field,
+                        const World& world) {
   RobotSpec spec;
   spec.footprint =
-      readFootprint(reader, reader.require(robot, "urdf", "robot"), "robot.urdf", spec.urdf_file);
-  const YAML::Node start = reader.require(robot, "start", "robot");
-  spec.start = readPose(reader, start, "robot.start");
-  checkFreePoint(reader, world, start, "robot.start", spec.start);
-  const YAML::Node goal = reader.require(robot, "goal", "robot");
-  spec.goal = readPose(reader, goal, "robot.goal");
-  checkFreePoint(reader, world, goal, "robot.goal", spec.goal);
+      readFootprint(reader, reader.require(node, "urdf", field), field + ".urdf", spec.urdf_file);
+  const YAML::Node start = reader.require(node, "start", field);
+  spec.start = readPose(reader, start, field + ".start");
+  checkFreePoint(reader, world, start, field + ".start", spec.start);
+  const YAML::Node goal = reader.require(node, "goal", field);
+  spec.goal = readPose(reader, goal, field + ".goal");
+  checkFreePoint(reader, world, goal, field + ".goal", spec.goal);
   return spec;
+}
+
+// `robot:`, the single robot, in the root namespace.
+RobotSpec readRobot(const FieldReader& reader, const YAML::Node& robot, const World& world) {
+  reader.expectMap(robot, "robot", {"urdf", "start", "goal"});
+  RobotSpec spec = readRobotBody(reader, robot, "robot", world);
+  spec.name = "robot";
+  return spec;
+}
+
+// A relative ROS name: parts of letters, digits and '_', each starting with a letter, joined by
+// '/' (sim_node resolves it in its own namespace, as a <group ns> does).
+bool isRelativeRosName(const std::string& name) {
+  bool part_start = true;
+  for (const char c : name) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '/' && !part_start) {
+      part_start = true;
+    } else if (part_start ? std::isalpha(u) : (std::isalnum(u) || c == '_')) {
+      part_start = false;
+    } else {
+      return false;
+    }
+  }
+  return !part_start;
+}
+
+// One entry of `robots:`.
+RobotSpec readListedRobot(const FieldReader& reader, const YAML::Node& node,
+                          const std::string& field, const World& world) {
+  reader.expectMap(node, field, {"name", "namespace", "urdf", "start", "goal"});
+  const std::string name = reader.text(reader.require(node, "name", field), field + ".name");
+  const YAML::Node ns = reader.require(node, "namespace", field);
+  const std::string ns_text = reader.text(ns, field + ".namespace");
+  if (!isRelativeRosName(ns_text)) {
+    reader.fail(ns, field + ".namespace",
+                "expected a relative ROS name such as 'husky_1', got '" + ns_text + "'");
+  }
+  RobotSpec spec = readRobotBody(reader, node, field, world);
+  spec.name = name;
+  spec.ns = ns_text;
+  return spec;
+}
+
+// Two robots closer than the sum of their footprints' circumradii can touch as soon as one of
+// them turns in place: robot `i` must start and end that far from every robot before it.
+void checkRobotsApart(const FieldReader& reader, const YAML::Node& list,
+                      const std::vector<RobotSpec>& robots, const size_t i) {
+  const RobotSpec& robot = robots[i];
+  const std::string field = "robots[" + std::to_string(i) + "]";
+  for (size_t j = 0; j < i; ++j) {
+    const RobotSpec& other = robots[j];
+    if (other.ns == robot.ns) {
+      reader.fail(list[i]["namespace"], field + ".namespace",
+                  "robot '" + other.name + "' has namespace '" + robot.ns + "' too");
+    }
+    const double apart = robot.footprint.circumradius() + other.footprint.circumradius();
+    for (const auto& [key, mine, theirs] : {std::make_tuple("start", robot.start, other.start),
+                                            std::make_tuple("goal", robot.goal, other.goal)}) {
+      const double distance = planarDistance(mine, theirs);
+      if (distance >= apart) continue;
+      std::ostringstream what;
+      what.precision(3);
+      what << "is " << distance << " m from robot '" << other.name << "''s " << key
+           << ": closer than " << apart << " m, where one turning in place can touch the other";
+      reader.fail(list[i][key], field + "." + key, what.str());
+    }
+  }
+}
+
+// `robot:` or `robots:` (a non-empty list), exactly one of them. Robots of a list join the
+// world's names.
+std::vector<RobotSpec> readRobots(const FieldReader& reader, const YAML::Node& root,
+                                  std::set<std::string>& names, const World& world) {
+  const YAML::Node list = root["robots"];
+  if (!list) return {readRobot(reader, reader.require(root, "robot", ""), world)};
+  if (root["robot"]) reader.fail(root["robot"], "robot", "give either robot or robots, not both");
+  if (list.IsSequence() && list.size() == 0)
+    reader.fail(list, "robots", "needs at least one robot");
+  const std::vector<RobotSpec> robots = readNamedList<RobotSpec>(
+      reader, root, "robots", names, [&](const YAML::Node& node, const std::string& field) {
+        return readListedRobot(reader, node, field, world);
+      });
+  for (size_t i = 0; i < robots.size(); ++i) checkRobotsApart(reader, list, robots, i);
+  return robots;
 }
 
 }  // namespace
@@ -285,7 +373,8 @@ std::string urdfDirectory() {
 World parseWorld(const std::string& yaml_text, const std::string& file) {
   const FieldReader reader(file);
   const YAML::Node root = loadYaml(yaml_text, file);
-  reader.expectMap(root, "", {"format", "name", "arena", "robot", "blocks", "moving_obstacles"});
+  reader.expectMap(root, "",
+                   {"format", "name", "arena", "robot", "robots", "blocks", "moving_obstacles"});
 
   const YAML::Node format = reader.require(root, "format", "");
   if (!format.IsScalar() || format.Scalar() != "1") {
@@ -302,7 +391,7 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
                                             [&](const YAML::Node& node, const std::string& field) {
                                               return readBlock(reader, node, field);
                                             });
-  world.robot = readRobot(reader, reader.require(root, "robot", ""), world);
+  world.robots = readRobots(reader, root, names, world);
   world.moving_obstacles =
       readNamedList<MovingObstacle>(reader, root, "moving_obstacles", names,
                                     [&](const YAML::Node& node, const std::string& field) {

@@ -116,13 +116,13 @@ const std::vector<std::string> kBadNumbers{
     "-1e30", "1e15"};
 
 const std::vector<std::string> kKeys{
-    "format",      "name",        "arena",     "size",   "wall_thickness",
-    "wall_height", "robot",       "urdf",      "start",  "goal",
-    "blocks",      "center",      "height",    "yaw",    "moving_obstacles",
-    "path",        "mode",        "speed",     "drive",  "colour",
-    "Name",        "\"name\"",    "'size'",    "<<",     "1",
-    "~",           "\"na\\nme\"", "\"a\\rb\"", "? size", "[a, b]",
-    "{k: v}"};
+    "format",      "name",      "arena",  "size",        "wall_thickness",
+    "wall_height", "robot",     "urdf",   "start",       "goal",
+    "blocks",      "center",    "height", "yaw",         "moving_obstacles",
+    "path",        "mode",      "speed",  "drive",       "colour",
+    "robots",      "namespace", "Name",   "\"name\"",    "'size'",
+    "<<",          "1",         "~",      "\"na\\nme\"", "\"a\\rb\"",
+    "? size",      "[a, b]",    "{k: v}"};
 
 const std::vector<std::string> kWrongValues{"[1, 2]",
                                             "[]",

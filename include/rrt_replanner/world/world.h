@@ -1,6 +1,6 @@
-// The world a robot plans and drives in, as read from a world file (doc/design.md, "World file"):
-// a walled arena centred on the origin, static blocks, the robot, and moving obstacles with an
-// exact pose(t).
+// The world robots plan and drive in, as read from a world file (doc/design.md, "World file"): a
+// walled arena centred on the origin, static blocks, the controllable robots, and moving
+// obstacles with an exact pose(t).
 #pragma once
 
 #include <cmath>
@@ -43,7 +43,10 @@ struct Arena {
   std::vector<OrientedBox> walls() const;
 };
 
+// A controllable robot: each one runs its own planner, in its own ROS namespace.
 struct RobotSpec {
+  std::string name;       // "robot" for a world file's single `robot:`
+  std::string ns;         // ROS namespace, relative ("" for `robot:`: the root namespace)
   std::string urdf_file;  // resolved, absolute
   Footprint footprint;    // from the URDF's collision geometry, no margin
   Pose2 start;
@@ -68,8 +71,14 @@ struct World {
   std::string source_file;
   Arena arena;
   std::vector<OrientedBox> blocks;
-  RobotSpec robot;
+  // At least one: the one of `robot:`, or those of `robots:` in the file's order.
+  std::vector<RobotSpec> robots{RobotSpec{}};
   std::vector<MovingObstacle> moving_obstacles;
+
+  // The first robot: the only one of a single-robot world, and the one the single-robot tools
+  // (experiment plan, check, table1) plan for.
+  const RobotSpec& robot() const { return robots.front(); }
+  RobotSpec& robot() { return robots.front(); }
 
   std::vector<OrientedBox> walls() const { return arena.walls(); }
 };
