@@ -122,6 +122,7 @@ pkg_check_modules(ODE REQUIRED ode)
 add_library(rrt_replanner_sim
   src/sim/clearance_stats.cpp
   src/sim/contact_model.cpp
+  src/sim/driven_robot.cpp
   src/sim/laser.cpp
   src/sim/obstacle_driver.cpp
   src/sim/ode_handles.cpp
@@ -248,7 +249,7 @@ if(CATKIN_ENABLE_TESTING)
     rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_simulation test/test_sim_clock.cpp test/test_sim_parts.cpp
-    test/test_simulation.cpp)
+    test/test_simulation.cpp test/test_simulation_robots.cpp)
   target_compile_options(test_simulation PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_simulation PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -105,7 +105,7 @@ struct HuskyWorld {
   OdeSpace fixed{dSimpleSpaceCreate(nullptr)};
   OdeSpace dynamic{dSimpleSpaceCreate(nullptr)};
   GeomTags tags;
-  ContactModel contacts{world.get(), 1.0};
+  ContactModel contacts{world.get(), 1.0, 1};
   Vehicle husky;
 
   HuskyWorld(const Pose2& start, const bool kinematic)

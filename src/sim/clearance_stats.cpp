@@ -30,8 +30,8 @@ void ClearanceStats::add(const double time, const ObstacleClearance& clearance) 
   }
 }
 
-void ClearanceStats::sample(const Simulation& sim) {
-  if (due(sim.time())) add(sim.time(), sim.clearance());
+void ClearanceStats::sample(const Simulation& sim, const std::size_t robot) {
+  if (due(sim.time())) add(sim.time(), sim.clearance(robot));
 }
 
 }  // namespace rrt_replanner

@@ -48,8 +48,11 @@ void CollisionLog::reset() {
   events_.clear();
 }
 
-ContactModel::ContactModel(dWorldID world, const double wheel_mu)
-    : world_(world), wheel_mu_(wheel_mu), joints_(dJointGroupCreate(0)) {
+ContactModel::ContactModel(dWorldID world, const double wheel_mu, const int robots)
+    : world_(world),
+      wheel_mu_(wheel_mu),
+      joints_(dJointGroupCreate(0)),
+      collisions_(static_cast<size_t>(robots)) {
   dWorldSetContactSurfaceLayer(world_, kSurfaceLayer);
 }
 
@@ -63,7 +66,17 @@ void ContactModel::collide(dSpaceID dynamic, dSpaceID ground, dSpaceID fixed) {
 
 void ContactModel::endStep(const double time) {
   dJointGroupEmpty(joints_.get());
-  collisions_.endStep(time);
+  for (CollisionLog& log : collisions_) log.endStep(time);
+}
+
+void ContactModel::resetCollisions() {
+  for (CollisionLog& log : collisions_) log.reset();
+}
+
+void ContactModel::logTouch(const GeomTag& robot_side, const GeomTag& other, const Point2& where) {
+  const bool robot =
+      robot_side.owner >= 0 && robot_side.owner < static_cast<int>(collisions_.size());
+  if (robot && !other.ground) collisions_[robot_side.owner].touch(other.name, where);
 }
 
 void ContactModel::nearCallback(void* data, dGeomID a, dGeomID b) {
@@ -88,11 +101,10 @@ void ContactModel::contact(dGeomID a, dGeomID b) {
   const int n = dCollide(a, b, kMaxContacts, &contacts[0].geom, sizeof(dContact));
   if (n == 0) return;
 
-  const GeomTag* robot_side = ta->owner == kRobot ? ta : (tb->owner == kRobot ? tb : nullptr);
-  const GeomTag* other = robot_side == ta ? tb : ta;
-  if (robot_side != nullptr && !other->ground) {
-    collisions_.touch(other->name, Point2{contacts[0].geom.pos[0], contacts[0].geom.pos[1]});
-  }
+  // Two robots that touch each log the other.
+  const Point2 where{contacts[0].geom.pos[0], contacts[0].geom.pos[1]};
+  logTouch(*ta, *tb, where);
+  logTouch(*tb, *ta, where);
 
   const bool wheel_on_ground = (ta->wheel && tb->ground) || (tb->wheel && ta->ground);
   dBodyID wheel = wheel_on_ground ? (ta->wheel ? ba : bb) : nullptr;

@@ -41,10 +41,7 @@ Simulation::Simulation(const World& world, const SimParams& params)
       ground_space_(dSimpleSpaceCreate(nullptr)),
       static_space_(dHashSpaceCreate(nullptr)),
       dynamic_space_(dHashSpaceCreate(nullptr)),
-      contacts_(ode_world_.get(), params.wheel_mu),
-      laser_(params.laser, {static_space_.get(), dynamic_space_.get()}, kRobot),
-      drive_(1.0, 1.0, params.drive),
-      odometry_(1.0, 1.0) {
+      contacts_(ode_world_.get(), params.wheel_mu, static_cast<int>(world.robots.size())) {
   dRandSetSeed(params.seed);  // QuickStep reorders constraints with ODE's global RNG
   dWorldSetGravity(ode_world_.get(), 0, 0, -9.81);
   dWorldSetQuickStepNumIterations(ode_world_.get(), params.solver_iterations);
@@ -53,9 +50,6 @@ Simulation::Simulation(const World& world, const SimParams& params)
   dWorldSetAutoDisableFlag(ode_world_.get(), 0);
   buildStaticWorld();
   buildVehicles();
-  const VehicleModel& robot = vehicles_[kRobot]->model();
-  drive_ = SkidSteerDrive(robot.track(), robot.wheels[0].radius, params.drive);
-  odometry_ = WheelOdometry(drive_.effectiveTrack(), robot.wheels[0].radius);
   driveObstacles(stepSize());
 }
 
@@ -76,7 +70,7 @@ void Simulation::buildStaticWorld() {
   }
 }
 
-// The robot, then the moving obstacles, each a Vehicle whose chassis and wheels carry its name.
+// The robots, then the moving obstacles, each a Vehicle whose chassis and wheels carry its name.
 void Simulation::buildVehicles() {
   const auto add = [this](const std::string& urdf, const std::string& name, const Pose2& start,
                           const bool kinematic) {
@@ -87,7 +81,13 @@ void Simulation::buildVehicles() {
                                                   tags_.add(GeomTag{owner, name, false, true})));
     return vehicles_.back().get();
   };
-  add(world_.robot().urdf_file, "robot", world_.robot().start, false);
+  for (const RobotSpec& spec : world_.robots) {
+    const int owner = static_cast<int>(vehicles_.size());
+    Vehicle* vehicle = add(spec.urdf_file, spec.name, spec.start, false);
+    robots_.push_back(std::make_unique<DrivenRobot>(
+        *vehicle, owner, params_.laser, params_.drive,
+        std::vector<dSpaceID>{static_space_.get(), dynamic_space_.get()}));
+  }
   for (const MovingObstacle& obstacle : world_.moving_obstacles) {
     Vehicle* vehicle = add(obstacle.urdf_file, obstacle.name, obstacle.trajectory->pose(0.0),
                            obstacle.drive == DriveMode::kKinematic);
@@ -95,8 +95,8 @@ void Simulation::buildVehicles() {
   }
 }
 
-bool Simulation::command(const double linear, const double angular) {
-  return drive_.command(linear, angular, time_);
+bool Simulation::command(const std::size_t robot, const double linear, const double angular) {
+  return robots_.at(robot)->command(linear, angular, time_);
 }
 
 void Simulation::driveObstacles(const double dt) {
@@ -105,15 +105,14 @@ void Simulation::driveObstacles(const double dt) {
 
 void Simulation::step(const double dt) {
   if (!healthy_ || !(dt > 0.0 && std::isfinite(dt))) return;
-  vehicles_[kRobot]->applyWheelSpeeds(drive_.update(time_, dt), params_.motor_torque);
+  for (const auto& robot : robots_) robot->applyDrive(time_, dt, params_.motor_torque);
   driveObstacles(dt);
   contacts_.collide(dynamic_space_.get(), ground_space_.get(), static_space_.get());
   dWorldQuickStep(ode_world_.get(), dt);
   time_ += dt;
   contacts_.endStep(time_);
 
-  const std::array<double, 4> rates = vehicles_[kRobot]->wheelRates();
-  odometry_.update(0.5 * (rates[0] + rates[2]), 0.5 * (rates[1] + rates[3]), dt);
+  for (const auto& robot : robots_) robot->updateOdometry(dt);
   for (const auto& vehicle : vehicles_) healthy_ = healthy_ && vehicle->isFinite();
 }
 
@@ -125,47 +124,53 @@ void Simulation::advance(const double seconds) {
 void Simulation::reset() {
   time_ = 0.0;
   healthy_ = true;
-  drive_.stop();
-  drive_.update(0.0, 1e9);  // ramps back to zero at once
-  odometry_.reset();
-  contacts_.collisions().reset();
-  vehicles_[kRobot]->reset(world_.robot().start);
-  vehicles_[kRobot]->applyWheelSpeeds(WheelSpeeds{}, params_.motor_torque);
+  contacts_.resetCollisions();
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    robots_[i]->reset(world_.robots[i].start, params_.motor_torque);
+  }
   for (const auto& driver : drivers_) driver->reset();
   driveObstacles(stepSize());
   dRandSetSeed(params_.seed);
 }
 
-Pose2 Simulation::robotPose() const { return vehicles_[kRobot]->pose(); }
-PlanarTwist Simulation::robotTwist() const { return vehicles_[kRobot]->twist(); }
-std::array<double, 4> Simulation::wheelAngles() const { return vehicles_[kRobot]->wheelAngles(); }
-std::array<double, 4> Simulation::wheelRates() const { return vehicles_[kRobot]->wheelRates(); }
+Pose2 Simulation::robotPose(const std::size_t robot) const {
+  return robots_.at(robot)->vehicle().pose();
+}
+PlanarTwist Simulation::robotTwist(const std::size_t robot) const {
+  return robots_.at(robot)->vehicle().twist();
+}
+const WheelOdometry& Simulation::odometry(const std::size_t robot) const {
+  return robots_.at(robot)->odometry();
+}
+std::array<double, 4> Simulation::wheelAngles(const std::size_t robot) const {
+  return robots_.at(robot)->vehicle().wheelAngles();
+}
+std::array<double, 4> Simulation::wheelRates(const std::size_t robot) const {
+  return robots_.at(robot)->vehicle().wheelRates();
+}
 const std::array<const char*, 4>& Simulation::wheelJoints() const { return huskyWheelJoints(); }
 
-Eigen::Isometry3d Simulation::laserInBase() const {
-  const auto& laser = vehicles_[kRobot]->model().laser;
-  return laser ? *laser : Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.2));
+Eigen::Isometry3d Simulation::laserInBase(const std::size_t robot) const {
+  return robots_.at(robot)->laserInBase();
 }
 
-std::vector<float> Simulation::scan() {
-  return laser_.scan(vehicles_[kRobot]->basePose() * laserInBase());
-}
+std::vector<float> Simulation::scan(const std::size_t robot) { return robots_.at(robot)->scan(); }
 
 std::vector<ObstacleState> Simulation::obstacles() const {
   std::vector<ObstacleState> out;
   for (size_t i = 0; i < world_.moving_obstacles.size(); ++i) {
-    out.push_back(ObstacleState{world_.moving_obstacles[i].name, vehicles_[i + 1]->pose(),
-                                vehicles_[i + 1]->twist()});
+    out.push_back(ObstacleState{world_.moving_obstacles[i].name, obstacleVehicle(i).pose(),
+                                obstacleVehicle(i).twist()});
   }
   return out;
 }
 
-ObstacleClearance Simulation::clearance() const {
-  const Box2& robot = world_.robot().footprint;
-  const Pose2 pose = robotPose();
+ObstacleClearance Simulation::clearance(const std::size_t robot) const {
+  const Box2& footprint = world_.robots.at(robot).footprint;
+  const Pose2 pose = robotPose(robot);
   ObstacleClearance nearest;
   const auto consider = [&](const std::string& name, const Box2& rect, const Pose2& at) {
-    const double distance = rectanglesDistance(robot, pose, rect, at);
+    const double distance = rectanglesDistance(footprint, pose, rect, at);
     if (distance < nearest.distance) nearest = ObstacleClearance{distance, name};
   };
   for (const OrientedBox& box : static_boxes_) {
@@ -173,7 +178,11 @@ ObstacleClearance Simulation::clearance() const {
   }
   for (size_t i = 0; i < world_.moving_obstacles.size(); ++i) {
     const MovingObstacle& obstacle = world_.moving_obstacles[i];
-    consider(obstacle.name, obstacle.footprint, vehicles_[i + 1]->pose());
+    consider(obstacle.name, obstacle.footprint, obstacleVehicle(i).pose());
+  }
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    const RobotSpec& other = world_.robots[i];
+    if (i != robot) consider(other.name, other.footprint, robotPose(i));
   }
   return nearest;
 }

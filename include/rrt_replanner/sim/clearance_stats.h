@@ -34,8 +34,8 @@ class ClearanceStats {
   bool due(double time) const { return time + 1e-9 >= next_; }
   // Records the clearance at sim time `time`; the next sample is due a period later.
   void add(double time, const ObstacleClearance& clearance);
-  // add(sim.time(), sim.clearance()) when a sample is due.
-  void sample(const Simulation& sim);
+  // add(sim.time(), sim.clearance(robot)) when a sample is due.
+  void sample(const Simulation& sim, std::size_t robot = 0);
 
   long samples() const { return samples_; }
   double minDistance() const { return min_.distance; }  // infinity before the first sample

@@ -1,5 +1,5 @@
 // How touching bodies push each other in the simulation, and which of those contacts are the
-// robot's collisions.
+// robots' collisions.
 //
 // Chosen so that a skid-steer Husky drives straight and turns in place as the real one does: tyre
 // to floor is Coulomb friction, mu = 1.0, scaled by the normal force (dContactApprox1). ODE's
@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "rrt_replanner/sim/geom_tag.h"
 #include "rrt_replanner/sim/ode_handles.h"
 #include "rrt_replanner/world/geometry.h"
 
@@ -30,7 +31,7 @@ struct CollisionEvent {
   Point2 position;
 };
 
-// The robot's collisions: an event each time it starts to touch something (anything but the
+// One robot's collisions: an event each time it starts to touch something (anything but the
 // ground) that it did not touch in the step before. Plain bookkeeping: no ODE here.
 class CollisionLog {
  public:
@@ -55,25 +56,30 @@ class ContactModel {
   static constexpr double kChassisMu = 0.5;      // chassis on walls, blocks, other vehicles
   static constexpr double kSurfaceLayer = 1e-4;  // m a contact may sink in: no jitter at rest
 
-  // Contact joints go into `world`; `wheel_mu` is the tyres' friction on the floor.
-  ContactModel(dWorldID world, double wheel_mu);
+  // Contact joints go into `world`; `wheel_mu` is the tyres' friction on the floor. The geoms of
+  // owners 0 .. robots - 1 (geom_tag.h) are the driven robots', each with its CollisionLog.
+  ContactModel(dWorldID world, double wheel_mu, int robots);
 
   // This step's contacts of the `dynamic` space's geoms with each other, the `ground` and the
   // `fixed` world (tags from geom_tag.h): joints that hold until endStep().
   void collide(dSpaceID dynamic, dSpaceID ground, dSpaceID fixed);
   // After the world stepped to sim time `time`: drops the contact joints, logs new collisions.
   void endStep(double time);
-  CollisionLog& collisions() { return collisions_; }
+  CollisionLog& collisions(int robot) { return collisions_.at(robot); }
+  void resetCollisions();
 
  private:
   static void nearCallback(void* data, dGeomID a, dGeomID b);
   void contact(dGeomID a, dGeomID b);
   void setSurface(dContact& contact, dBodyID wheel_on_ground) const;
+  // `robot_side` touches `other` at `where`: a collision when `robot_side` is a robot's and `other`
+  // is not the ground.
+  void logTouch(const GeomTag& robot_side, const GeomTag& other, const Point2& where);
 
   dWorldID world_;
   double wheel_mu_;
   OdeJointGroup joints_;
-  CollisionLog collisions_;
+  std::vector<CollisionLog> collisions_;  // one per robot
 };
 
 }  // namespace rrt_replanner

@@ -1,5 +1,5 @@
 // What an ODE geom belongs to, kept in the geom's user data: the contact model filters pairs and
-// counts the robot's collisions by it, the laser leaves the robot that carries it out of its scan.
+// counts the robots' collisions by it, the laser leaves the robot that carries it out of its scan.
 #pragma once
 
 #include <ode/ode.h>
@@ -11,7 +11,8 @@
 namespace rrt_replanner {
 
 constexpr int kStaticWorld = -1;  // owner of the ground, the walls and the blocks
-constexpr int kRobot = 0;         // owner of the driven robot's geoms; moving obstacles follow
+constexpr int kRobot = 0;  // owner of the first driven robot's geoms; the other robots, then the
+                           // moving obstacles follow
 
 struct GeomTag {
   int owner{kStaticWorld};  // vehicle index
