@@ -334,6 +334,33 @@ TEST(ExperimentCli, EpisodeReportsItsSafetyMargin) {
   EXPECT_LE(field(crash.out, "time_within_0.3m_s"), field(crash.out, "sim_time_s")) << crash.out;
 }
 
+// Two robots driving head-on along a corridor, each with its own supervisor that senses the other
+// only through its laser: one JSON line each, both reached, no contact, each the other's nearest.
+TEST(ExperimentCli, EpisodeWithTwoRobotsPrintsALineEach) {
+  const std::string world = ::testing::TempDir() + "head_on.yaml";
+  std::ofstream(world) << R"(format: 1
+name: head_on
+arena: {size: [20.0, 8.0], wall_thickness: 0.5, wall_height: 1.0}
+robots:
+  - {name: west, namespace: west, urdf: husky.urdf, start: [-6, 0, 0], goal: [8, 0, 0]}
+  - {name: east, namespace: east, urdf: husky.urdf, start: [6, 0, 3.14], goal: [-8, 0, 0]}
+)";
+  const Invocation run =
+      experiment("episode --world " + world + " --seed 2 --max-sim-time 60 --latency zero");
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(lines(run.out), 2) << run.out;
+  const std::string west = run.out.substr(0, run.out.find('\n'));
+  const std::string east = run.out.substr(west.size() + 1);
+  EXPECT_EQ(west.rfind("{\"robot\": \"west\", \"namespace\": \"west\", ", 0), 0u) << west;
+  EXPECT_EQ(east.rfind("{\"robot\": \"east\", \"namespace\": \"east\", ", 0), 0u) << east;
+  for (const std::string& line : {west, east}) {
+    EXPECT_NE(line.find("\"reached_goal\": true"), std::string::npos) << line;
+    EXPECT_EQ(field(line, "collisions"), 0.0) << line;
+    EXPECT_GT(field(line, "min_clearance_m"), 0.5) << line;
+  }
+  EXPECT_NE(west.find("\"min_clearance_obstacle\": \"east\""), std::string::npos) << west;
+}
+
 TEST(ExperimentCli, Table2RowsPerBudget) {
   const Invocation run =
       experiment("table2 --world " + kWorlds +

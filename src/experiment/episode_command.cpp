@@ -1,7 +1,8 @@
 // experiment episode and table2: closed-loop episodes (episode_runner.h) and the report's Table 2
 // (time to reach the goal at 1000, 2500 and 5000 iterations per plan) over seeds, with the
 // safety margins' distribution over the episodes (each episode's least clearance and its time
-// within 0.3 m of an obstacle).
+// within 0.3 m of an obstacle). `episode` prints one JSON line per robot (with its "robot" and
+// "namespace" first in a world of several); table2 counts each robot's episode as one.
 #include <iostream>
 
 #include "arguments.h"
@@ -102,9 +103,30 @@ EpisodeSamples runEpisodes(const World& world, EpisodeSettings settings, const l
   EpisodeSamples samples;
   forEachSeed(what, seeds, [&](const long seed) {
     settings.seed = static_cast<unsigned long>(seed);
-    samples.add(runEpisodeOnce(world, settings));
+    for (const EpisodeResult& result : runEpisodeOnce(world, settings)) samples.add(result);
   });
   return samples;
+}
+
+// One robot's episode as `experiment episode` prints it, after the fields `line` has.
+JsonObject& episodeJson(JsonObject& line, const EpisodeResult& r, const EpisodeSettings& settings) {
+  return line.add("reached_goal", r.reached_goal)
+      .add("collisions", r.collisions)
+      .add("min_clearance_m", r.clearance.minDistance())
+      .add("min_clearance_obstacle", r.clearance.minObstacle())
+      .add("min_clearance_time_s", r.clearance.minTime())
+      .add("time_within_0.3m_s", r.clearance.timeNear())
+      .add("sim_time_s", r.sim_time)
+      .add("wall_time_s", r.wall_time)
+      .add("path_length", r.path_length)
+      .add("replans", r.replans)
+      .add("first_plan_ms", r.first_plan_ms)
+      .addRaw("replan_ms",
+              quantilesJson(r.replan_ms, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}}))
+      .addRaw("replans_by_outcome", byOutcome(r.replan_ms, r.replan_outcomes))
+      .add("algorithm", settings.supervisor.algorithm)
+      .add("seed", static_cast<long>(settings.seed))
+      .add("last_replan_reason", r.last_reason.toString());
 }
 
 // One row of the table: `algorithm` at `budget` iterations per plan.
@@ -145,28 +167,13 @@ int runEpisode(const std::vector<std::string>& args) {
   settings.seed = static_cast<unsigned long>(arguments.number("seed", 0));
   readCommon(arguments, settings);
 
-  const EpisodeResult r = runEpisodeOnce(world, settings);
-  std::cout << JsonObject()
-                   .add("reached_goal", r.reached_goal)
-                   .add("collisions", r.collisions)
-                   .add("min_clearance_m", r.clearance.minDistance())
-                   .add("min_clearance_obstacle", r.clearance.minObstacle())
-                   .add("min_clearance_time_s", r.clearance.minTime())
-                   .add("time_within_0.3m_s", r.clearance.timeNear())
-                   .add("sim_time_s", r.sim_time)
-                   .add("wall_time_s", r.wall_time)
-                   .add("path_length", r.path_length)
-                   .add("replans", r.replans)
-                   .add("first_plan_ms", r.first_plan_ms)
-                   .addRaw(
-                       "replan_ms",
-                       quantilesJson(r.replan_ms, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}}))
-                   .addRaw("replans_by_outcome", byOutcome(r.replan_ms, r.replan_outcomes))
-                   .add("algorithm", settings.supervisor.algorithm)
-                   .add("seed", static_cast<long>(settings.seed))
-                   .add("last_replan_reason", r.last_reason.toString())
-                   .str()
-            << std::endl;
+  const std::vector<EpisodeResult> results = runEpisodeOnce(world, settings);
+  for (size_t i = 0; i < results.size(); ++i) {
+    JsonObject line;
+    if (results.size() > 1)
+      line.add("robot", results[i].robot).add("namespace", world.robots[i].ns);
+    std::cout << episodeJson(line, results[i], settings).str() << std::endl;
+  }
   return 0;
 }
 

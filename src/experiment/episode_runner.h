@@ -1,5 +1,6 @@
-// One closed-loop episode: the simulator core and the navigation supervisor in one process at sim
-// time (what `experiment episode` prints and `experiment table2` sums up).
+// One closed-loop episode: the simulator core and the navigation supervisors, one per robot (as
+// each robot runs its own planner_node), in one process at sim time (what `experiment episode`
+// prints and `experiment table2` sums up).
 #pragma once
 
 #include <string>
@@ -19,7 +20,10 @@ struct EpisodeSettings {
   bool log_collisions{true};    // one stderr line per collision event
 };
 
+// One robot's episode. Its figures cover the whole episode, which ends when every robot has
+// reached its goal (or at max_sim_time); sim_time is when this one reached its goal.
 struct EpisodeResult {
+  std::string robot;  // World::robots' name
   bool reached_goal{false};
   long collisions{0};
   double sim_time{0.0};
@@ -36,6 +40,9 @@ struct EpisodeResult {
 // The algorithms an episode knows; throws UsageError for others.
 void setAlgorithm(EpisodeSettings& settings, const std::string& algorithm);
 
-EpisodeResult runEpisodeOnce(const World& world, const EpisodeSettings& settings);
+// One result per robot, in World::robots' order. Robots sense each other only through their
+// lasers. Under measured latency the world goes on for the longest of the robots' planning times
+// of a control cycle, as their planners think side by side.
+std::vector<EpisodeResult> runEpisodeOnce(const World& world, const EpisodeSettings& settings);
 
 }  // namespace rrt_replanner::experiment

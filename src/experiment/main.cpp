@@ -70,7 +70,8 @@ verbs:
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"},
                 "replans_by_outcome": {"reused"|"searched"|"failed": {"replans", "ms_median"}},
-                ...} (reused: a path without drawing a sample)
+                ...} (reused: a path without drawing a sample); in a world of several
+               robots, one line per robot, each with its "robot" and "namespace" first
 
   table2   the report's Table 2: episodes at each iteration budget per plan, over K seeds
             --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]

@@ -12,16 +12,17 @@
 
 namespace rrt_replanner::experiment {
 
-inline LaserScanData scanFromSimulation(Simulation& sim) {
+// The scan of robot `robot`.
+inline LaserScanData scanFromSimulation(Simulation& sim, const std::size_t robot = 0) {
   LaserScanData scan;
-  scan.ranges = sim.scan();
+  scan.ranges = sim.scan(robot);
   const LaserParams& laser = sim.laser();
   scan.angle_min = static_cast<float>(laser.angleMin());
   scan.angle_increment = static_cast<float>(laser.angleIncrement());
   scan.range_min = static_cast<float>(laser.range_min);
   scan.range_max = static_cast<float>(laser.range_max);
-  const Pose2 base = sim.robotPose();
-  const Eigen::Vector3d offset = sim.laserInBase().translation();
+  const Pose2 base = sim.robotPose(robot);
+  const Eigen::Vector3d offset = sim.laserInBase(robot).translation();
   const Point2 sensor = apply(base, Point2{offset.x(), offset.y()});
   scan.sensor = atInputResolution(Pose2{sensor.x, sensor.y, base.yaw});
   scan.time = atStampResolution(sim.time());

@@ -39,6 +39,12 @@ struct SupervisorStats {
   ReplanReason last_reason;  // why the robot last left its path, or why planning failed
 };
 
+// The seed of the supervisor of robot `robot` (World::robots' index): each robot of a world plans
+// with random numbers of its own, the first with the seed itself.
+inline unsigned long robotSeed(const unsigned long seed, const std::size_t robot) {
+  return seed + robot;
+}
+
 class Supervisor {
  public:
   static constexpr double kPathEndTolerance = 0.1;  // m: where the follower stops on a path
