@@ -140,7 +140,8 @@ target_link_libraries(rrt_replanner_sim rrt_replanner_collision rrt_replanner_wo
 
 # --- nodes: thin translators between ROS and the cores ------------------------------------------
 add_executable(sim_node src/ros/connections.cpp src/ros/lockstep_server.cpp src/ros/pose_messages.cpp
-  src/ros/robot_frames.cpp src/ros/sim_node.cpp src/ros/sim_publisher.cpp)
+  src/ros/robot_frames.cpp src/ros/robot_topics.cpp src/ros/sim_node.cpp
+  src/ros/sim_publisher.cpp)
 target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})

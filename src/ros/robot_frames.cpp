@@ -36,4 +36,13 @@ RobotFrames readRobotFrames(const ros::NodeHandle& pnh, const std::string& laser
   return frames;
 }
 
+RobotFrames inNamespace(RobotFrames frames, const std::string& ns) {
+  if (ns.empty()) return frames;
+  const std::string prefix = ns + "/";
+  frames.odom = prefix + frames.odom;
+  frames.base = prefix + frames.base;
+  frames.laser = prefix + frames.laser;
+  return frames;
+}
+
 }  // namespace rrt_replanner

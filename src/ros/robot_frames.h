@@ -25,4 +25,10 @@ struct RobotFrames {
 // frame that is empty, starts with '/' (tf2 refuses such names) or is the global frame.
 RobotFrames readRobotFrames(const ros::NodeHandle& pnh, const std::string& laser_link = "laser");
 
+// The frames of the robot in namespace `ns` of a world of several robots (World::robots):
+// `frames` with "ns/" before the robot's own (husky_1/odom, husky_1/base_link, husky_1/laser), so
+// that every robot's frames keep apart in the one tf tree; the global frame is shared. An empty
+// `ns` (a single-robot world's) leaves them as they are.
+RobotFrames inNamespace(RobotFrames frames, const std::string& ns);
+
 }  // namespace rrt_replanner

@@ -17,6 +17,9 @@
 // Topics are relative to the node's namespace but /clock and /tf (sim_publisher.h).
 // Commands: cmd_vel (geometry_msgs/Twist), or in lockstep lockstep/cmd_vel
 // (geometry_msgs/TwistStamped, the handshake of lockstep_server.h at every lockstep_period).
+// A world of several robots (`robots:`) has each robot's topics, commands and lockstep handshake
+// in its namespace (husky_1/cmd_vel, husky_1/odom, ...), its frames prefixed with it
+// (husky_1/base_link: robot_frames.h's inNamespace); the world's topics stay in the node's.
 // ROS time is sim time plus SimClock::kStart, and goes on across resets (sim_clock.h).
 // Services: ~reset (std_srvs/Empty), ~pause (std_srvs/SetBool), ~step (std_srvs/Trigger: one
 // laser period while paused).
@@ -31,10 +34,12 @@
 #include <memory>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "lockstep_server.h"
 #include "node_params.h"
 #include "robot_frames.h"
+#include "robot_topics.h"
 #include "rrt_replanner/sim/sim_clock.h"
 #include "rrt_replanner/sim/simulation.h"
 #include "rrt_replanner/sim/vehicle_model.h"
@@ -98,7 +103,7 @@ class SimNode {
   void turn();
   void publish(const Due& due, const ros::Time& stamp);
   void awaitController(const ros::Time& stamp);
-  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  void onCmdVel(std::size_t robot, const geometry_msgs::Twist& msg);
   bool onReset(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
   bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
   bool onStep(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -107,7 +112,7 @@ class SimNode {
   SimClock clock_;
   SimPublisher publisher_;
   std::unique_ptr<LockstepServer> lockstep_;  // in lockstep only
-  ros::Subscriber cmd_vel_;                   // otherwise
+  std::vector<ros::Subscriber> cmd_vel_;      // otherwise, one per robot
   ros::ServiceServer reset_, pause_, step_;
   ros::Time last_scan_;  // zero: none yet
   bool warned_unhealthy_{false};
@@ -120,16 +125,22 @@ SimNode::SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const NodeSettings& 
       reset_(pnh.advertiseService("reset", &SimNode::onReset, this)),
       pause_(pnh.advertiseService("pause", &SimNode::onPause, this)),
       step_(pnh.advertiseService("step", &SimNode::onStep, this)) {
+  std::vector<ros::NodeHandle> robot_handles;
+  for (const RobotSpec& spec : sim_.world().robots) robot_handles.push_back(robotHandle(nh, spec));
   if (settings.loop.lockstep) {
-    lockstep_ = std::make_unique<LockstepServer>(nh, sim_, settings.lockstep_timeout);
-  } else {
-    cmd_vel_ = nh.subscribe("cmd_vel", 10, &SimNode::onCmdVel, this);
+    lockstep_ = std::make_unique<LockstepServer>(robot_handles, sim_, settings.lockstep_timeout);
+    return;
+  }
+  for (std::size_t i = 0; i < robot_handles.size(); ++i) {
+    cmd_vel_.push_back(robot_handles[i].subscribe<geometry_msgs::Twist>(
+        "cmd_vel", 10,
+        [this, i](const geometry_msgs::Twist::ConstPtr& msg) { onCmdVel(i, *msg); }));
   }
 }
 
-void SimNode::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
-  if (!sim_.command(msg->linear.x, msg->angular.z)) {
-    ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite cmd_vel");
+void SimNode::onCmdVel(const std::size_t robot, const geometry_msgs::Twist& msg) {
+  if (!sim_.command(robot, msg.linear.x, msg.angular.z)) {
+    ROS_WARN_THROTTLE(5.0, "sim_node: dropped a non-finite %s", cmd_vel_[robot].getTopic().c_str());
   }
 }
 
@@ -202,12 +213,12 @@ void SimNode::publish(const Due& due, const ros::Time& stamp) {
   if (due.state) publisher_.publishState(sim_, stamp);
   if (due.joints) publisher_.publishJoints(sim_, stamp);
   if (due.scan) {
-    publisher_.publishScan(sim_.scan(), sim_, stamp);
+    publisher_.publishScans(sim_, stamp);
     last_scan_ = stamp;
   }
   if (due.obstacles) publisher_.publishObstacles(sim_, stamp);
   if (due.clearance) publisher_.publishClearance(sim_, stamp);
-  publisher_.publishCollisions(sim_.takeCollisionEvents(), clock_.offset());
+  publisher_.publishCollisions(sim_, clock_.offset());
 }
 
 }  // namespace
