@@ -16,7 +16,8 @@
 // (1.5 rad/s), use_world_goal (false: wait for move_base_simple/goal), lockstep (false: cycles on
 // sim_node's lockstep/period, answered on lockstep/cmd_vel; see ros_replanner.h); the frames:
 // global_frame (map), odom_frame (odom), robot_base_frame (base_link), frame_prefix ("", put before
-// the robot's two).
+// the robot's two); robot (in a world of several robots, which one: by default the one whose
+// namespace the node runs in, whose frames then carry that namespace as sim_node's do).
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <ros/ros.h>
@@ -42,8 +43,8 @@ using namespace rrt_replanner;
 class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& world,
-              const PlannerSettings& settings, const RobotFrames& frames)
-      : params_(settings.supervisor), core_(world, settings, frames) {
+              const PlannerSettings& settings, const RobotFrames& frames, const std::size_t robot)
+      : params_(settings.supervisor), core_(world, settings, frames, robot) {
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);
@@ -234,8 +235,10 @@ int main(int argc, char** argv) {
   std::unique_ptr<PlannerNode> node;
   try {
     const PlannerSettings settings = readPlannerSettings(pnh);
-    const RobotFrames frames = readRobotFrames(pnh);
-    node = std::make_unique<PlannerNode>(nh, pnh, loadWorld(settings.world), settings, frames);
+    const World world = loadWorld(settings.world);
+    const std::size_t robot = robotIndex(world, settings, ros::this_node::getNamespace());
+    const RobotFrames frames = inNamespace(readRobotFrames(pnh), world.robots[robot].ns);
+    node = std::make_unique<PlannerNode>(nh, pnh, world, settings, frames, robot);
   } catch (const std::exception& error) {
     ROS_FATAL("planner_node: %s", error.what());
     return 2;

@@ -1,5 +1,7 @@
 #include "planner_settings.h"
 
+#include <vector>
+
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -52,8 +54,29 @@ PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
   s.control_rate = param(pnh, "control_rate", s.control_rate);
   s.use_world_goal = param(pnh, "use_world_goal", s.use_world_goal);
   s.lockstep = param(pnh, "lockstep", s.lockstep);
+  s.robot = param(pnh, "robot", s.robot);
   s.validate();
   return s;
+}
+
+std::size_t robotIndex(const World& world, const PlannerSettings& settings,
+                       const std::string& node_namespace) {
+  const std::vector<RobotSpec>& robots = world.robots;
+  std::string known;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (!settings.robot.empty() && robots[i].name == settings.robot) return i;
+    const std::string suffix = "/" + robots[i].ns;
+    const bool in_namespace =
+        node_namespace.size() >= suffix.size() &&
+        node_namespace.compare(node_namespace.size() - suffix.size(), suffix.size(), suffix) == 0;
+    if (settings.robot.empty() && robots.size() > 1 && in_namespace) return i;
+    known += (known.empty() ? "'" : ", '") + robots[i].name + "' in '" + robots[i].ns + "'";
+  }
+  if (settings.robot.empty() && robots.size() == 1) return 0;
+  throw std::invalid_argument(
+      (settings.robot.empty() ? "no robot of the world runs in namespace '" + node_namespace + "'"
+                              : "no robot '" + settings.robot + "' in the world") +
+      " (robots " + known + "): set ~robot");
 }
 
 rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& s) {

@@ -20,6 +20,9 @@ struct PlannerSettings {
   double control_rate{20.0};  // Hz
   bool use_world_goal{false};
   bool lockstep{false};
+  // Which of the world's robots this planner drives (~robot, a World::robots name; "": the only
+  // one, or in a world of several the one whose namespace the node runs in).
+  std::string robot;
 
   // Throws std::invalid_argument naming the first bad parameter (as ~name). The rest is
   // validated by the core (PlannerParams::validate, Supervisor).
@@ -30,6 +33,13 @@ struct PlannerSettings {
 // From the private parameters, defaults filled in; throws std::invalid_argument for a missing
 // ~world or a bad value.
 PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh);
+
+// The index in world.robots of the robot that `settings.robot` names, or without a name the
+// world's only robot, or the one whose namespace ends `node_namespace` (the node's, as
+// ros::this_node::getNamespace gives it). Throws std::invalid_argument saying which robots there
+// are when none fits.
+std::size_t robotIndex(const World& world, const PlannerSettings& settings,
+                       const std::string& node_namespace);
 
 rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& settings);
 // Throws std::invalid_argument for a bad value.

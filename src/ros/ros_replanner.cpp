@@ -25,13 +25,15 @@ geometry_msgs::TwistStamped toTwistMsg(const ControlCycle& cycle) {
   return twist;
 }
 
-RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames)
+RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames,
+                           const std::size_t robot)
     : control_period_(settings.controlPeriod()),
       lockstep_(settings.lockstep),
       frames_(std::move(frames)),
-      rng_(settings.seed),
-      supervisor_(world, world.robot().footprint, settings.supervisor, rng_) {
-  if (settings.use_world_goal) supervisor_.setGoal(Point2{world.robot().goal.x, world.robot().goal.y});
+      rng_(robotSeed(settings.seed, robot)),
+      supervisor_(world, world.robots.at(robot).footprint, settings.supervisor, rng_) {
+  const Pose2& goal = world.robots[robot].goal;
+  if (settings.use_world_goal) supervisor_.setGoal(Point2{goal.x, goal.y});
 }
 
 void RosReplanner::onTf(const tf2_msgs::TFMessage& msg, const bool is_static) {

@@ -55,7 +55,10 @@ class RosReplanner {
   static constexpr std::size_t kScanQueue = 10;  // scans waiting for tf, as tf2's MessageFilter
 
   // With the world's goal when settings.use_world_goal (else the first goal message's).
-  RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames);
+  // For world.robots[robot]: its footprint, its world goal, and random numbers of its own
+  // (robotSeed), as the episode's supervisor of that robot has.
+  RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames,
+               std::size_t robot = 0);
 
   void setHandler(CycleHandler handler) { handler_ = std::move(handler); }
 
