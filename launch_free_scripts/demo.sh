@@ -14,6 +14,10 @@
 # on while the planner thinks (then the speed multiplies the planner's latency).
 # --namespace, --frame-prefix: the robot's nodes and topics in NS (NS/odom, NS/planner/status...),
 # its frames PREFIXodom, PREFIXbase_link... (demo.launch's ns and frame_prefix).
+# A world of several robots (worlds/two_robots.yaml) gets one planner_node and one
+# robot_state_publisher per robot, each in the robot's namespace (within NS), its frames prefixed
+# with it; the monitor follows them all and prints one JSON line per robot, and the exit status is
+# 0 when every robot reached its goal with no collision.
 set -euo pipefail
 REPO="$(cd "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/.." && pwd)"
 WORLD="$REPO/worlds/report.yaml"
@@ -70,7 +74,9 @@ if [ "$RVIZ" -eq 1 ]; then
 fi
 # In the background, so that a signal reaches the traps at once (bash runs them only after a
 # foreground command ends).
-"$REPO/launch_free_scripts/monitor.py" --time-limit "$TIME_LIMIT" ${BAG:+--bag} &
+mapfile -t MONITOR_ROBOTS < <(rrt_monitor_robots "$WORLD")
+"$REPO/launch_free_scripts/monitor.py" --time-limit "$TIME_LIMIT" ${BAG:+--bag} \
+  "${MONITOR_ROBOTS[@]}" &
 MONITOR=$!
 RRT_STARTED_PIDS+=($MONITOR)
 status=0

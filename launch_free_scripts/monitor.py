@@ -9,8 +9,14 @@ with no message on collisions, 1 otherwise, 2 when the nodes never came up.
 Its topics and services are the robot's (relative names: run it in the robot's namespace, as
 demo.launch does, or with ROS_NAMESPACE): planner/status, collisions, ground_truth/odom,
 ground_truth/clearance, sim/pause.
+With --robot NAME=NAMESPACE (once per robot of a world of several) it follows each robot's topics
+in NAMESPACE (within its own), waits for every planner, ends when every robot has reached its goal
+or failed, and prints one JSON line per robot, its "robot" and "namespace" first, as `experiment
+episode` does: each robot's time is when it ended, its other figures cover the whole run. The exit
+status is 0 when every robot reached its goal and none had a collision.
 
     monitor.py [--time-limit SIM_SECONDS] [--wall-limit SECONDS] [--progress SIM_SECONDS] [--bag]
+               [--robot NAME=NAMESPACE ...]
 """
 import argparse
 import json
@@ -40,7 +46,10 @@ def quantile(values, p):
 
 
 class Monitor:
-    def __init__(self):
+    """One robot's topics, below `prefix` ("" or "NAMESPACE/")."""
+
+    def __init__(self, prefix=""):
+        self.prefix = prefix
         self.status = None
         self.ended = None  # the first status that said reached or failed: when the run ended
         self.collisions = []
@@ -48,11 +57,12 @@ class Monitor:
         self.replans_seen = 0
         self.path_length = 0.0
         self.last_xy = None
-        rospy.Subscriber("planner/status", PlanningStatus, self.on_status, queue_size=100)
-        rospy.Subscriber("collisions", Collision, self.on_collision, queue_size=100)
-        rospy.Subscriber("ground_truth/odom", Odometry, self.on_truth, queue_size=100)
+        rospy.Subscriber(prefix + "planner/status", PlanningStatus, self.on_status, queue_size=100)
+        rospy.Subscriber(prefix + "collisions", Collision, self.on_collision, queue_size=100)
+        rospy.Subscriber(prefix + "ground_truth/odom", Odometry, self.on_truth, queue_size=100)
         self.clearances = []  # (stamp, distance, obstacle, period) samples
-        rospy.Subscriber("ground_truth/clearance", Clearance, self.on_clearance, queue_size=1000)
+        rospy.Subscriber(prefix + "ground_truth/clearance", Clearance, self.on_clearance,
+                         queue_size=1000)
 
     @staticmethod
     def paused_clock(wall_seconds):
@@ -75,7 +85,8 @@ class Monitor:
 
     def on_collision(self, msg):
         self.collisions.append(msg)
-        rospy.logwarn("collision with %s at t = %.2f s", msg.obstacle, msg.header.stamp.to_sec())
+        rospy.logwarn("%scollision with %s at t = %.2f s", self.prefix, msg.obstacle,
+                      msg.header.stamp.to_sec())
 
     def on_truth(self, msg):
         xy = (msg.pose.pose.position.x, msg.pose.pose.position.y)
@@ -85,6 +96,34 @@ class Monitor:
 
     def on_clearance(self, msg):
         self.clearances.append((msg.header.stamp.to_sec(), msg.distance, msg.obstacle, msg.period))
+
+    def done(self):
+        return self.status is not None and self.status.state in ("reached", "failed")
+
+    def summary(self, start, end, wall_time):
+        """The run's JSON fields for this robot: its own time, the figures of [start, end]."""
+        s = self.status
+        sim_time = (self.ended.header.stamp.to_sec() if self.ended is not None else end) - start
+        return {
+            "reached_goal": self.reached(),
+            "collisions": len(self.collisions),
+            **safety_margins(self.clearances, start, end),
+            "sim_time_s": round(sim_time, 3),
+            "wall_time_s": round(wall_time, 3),
+            "real_time_factor": round(sim_time / wall_time, 2) if wall_time > 0 else None,
+            "path_length": round(self.path_length, 3),
+            "replans": s.replans if s is not None else 0,
+            "first_plan_ms": s.first_plan_ms if s is not None else None,
+            "replan_ms": {"median": finite(quantile(self.replan_ms, 0.5)),
+                          "p99": finite(quantile(self.replan_ms, 0.99)),
+                          "max": max(self.replan_ms) if self.replan_ms else None},
+            "algorithm": s.algorithm if s is not None else None,
+            "state": s.state if s is not None else None,
+            "last_replan_reason": s.reason if s is not None else "",
+        }
+
+    def reached(self):
+        return self.status is not None and self.status.state == "reached"
 
 
 def safety_margins(samples, start, end):
@@ -127,73 +166,84 @@ def recording(topic):
                for name, nodes in subscribers)
 
 
+def robot_argument(text):
+    """NAME=NAMESPACE, as --robot takes it."""
+    name, _, namespace = text.partition("=")
+    if not name or not namespace:
+        raise argparse.ArgumentTypeError("expected NAME=NAMESPACE, got '%s'" % text)
+    return name, namespace
+
+
+def wait_until_up(monitors, bag):
+    """True once every planner publishes its status and the robots' fixed transforms are out (and
+    rosbag records, with `bag`); False (after saying why) when that takes more than 60 s."""
+    wall_begin = time.monotonic()
+    while not (all(published(m.prefix + "planner/status") for m in monitors) and
+               published("/tf_static") and
+               (not bag or all(recording(m.prefix + "planner/status") for m in monitors))):
+        if rospy.is_shutdown():
+            return False  # stopped (Ctrl-C, or the script saw a node exit and said why)
+        if time.monotonic() - wall_begin > 60.0:
+            print("monitor: planner_node or robot_state_publisher (or rosbag) did not come up in 60 s",
+                  file=sys.stderr)
+            return False
+        time.sleep(0.1)
+    return True
+
+
+def follow(monitors, start, args):
+    """Until every robot's run has ended, or a limit passed; progress on stderr. Returns the sim
+    time (ROS time) of the end."""
+    wall_start = time.monotonic()
+    next_progress = args.progress
+    while not rospy.is_shutdown():
+        elapsed = rospy.get_time() - start
+        if all(m.done() for m in monitors):
+            break
+        if elapsed >= args.time_limit or time.monotonic() - wall_start > args.wall_limit:
+            break
+        if elapsed >= next_progress:
+            next_progress += args.progress
+            for m in monitors:
+                s = m.status
+                if s is not None:
+                    print("[progress] t = %6.1f s  %s%-10s distance to goal %5.2f m  replans %d  "
+                          "obstacles %d" % (elapsed, m.prefix, s.state, s.distance_to_goal,
+                                            s.replans, s.tracked_obstacles), file=sys.stderr)
+        time.sleep(0.02)
+    ends = [m.ended.header.stamp.to_sec() for m in monitors if m.ended is not None]
+    return max(ends) if len(ends) == len(monitors) else rospy.get_time()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time-limit", type=float, default=300.0, help="sim seconds (300)")
     parser.add_argument("--wall-limit", type=float, default=1800.0, help="wall seconds (1800)")
     parser.add_argument("--progress", type=float, default=5.0, help="sim seconds between lines")
     parser.add_argument("--bag", action="store_true", help="wait for rosbag record to subscribe")
+    parser.add_argument("--robot", type=robot_argument, action="append", default=[],
+                        metavar="NAME=NAMESPACE", help="one robot of several, in NAMESPACE")
     args = parser.parse_args(rospy.myargv()[1:])
 
     rospy.init_node("monitor", anonymous=True, disable_signals=False)
-    monitor = Monitor()
-    wall_begin = time.monotonic()
-    while not (published("planner/status") and published("/tf_static") and
-               (not args.bag or recording("planner/status"))):
-        if rospy.is_shutdown():
-            return 2  # stopped (Ctrl-C, or the script saw a node exit and said why)
-        if time.monotonic() - wall_begin > 60.0:
-            print("monitor: planner_node or robot_state_publisher (or rosbag) did not come up in 60 s",
-                  file=sys.stderr)
-            return 2
-        time.sleep(0.1)
+    monitors = [Monitor(namespace + "/") for _, namespace in args.robot] or [Monitor()]
+    if not wait_until_up(monitors, args.bag):
+        return 2
     try:
         rospy.wait_for_service("sim/pause", timeout=60.0)
-        start = monitor.paused_clock(60.0)
+        start = Monitor.paused_clock(60.0)
         rospy.ServiceProxy("sim/pause", SetBool)(False)
     except (rospy.ROSException, rospy.ServiceException) as error:
         print("monitor: cannot unpause sim_node: %s" % error, file=sys.stderr)
         return 2
     wall_start = time.monotonic()
-    next_progress = args.progress
-    while not rospy.is_shutdown():
-        elapsed = rospy.get_time() - start
-        s = monitor.status
-        if s is not None and s.state in ("reached", "failed"):
-            break
-        if elapsed >= args.time_limit or time.monotonic() - wall_start > args.wall_limit:
-            break
-        if elapsed >= next_progress:
-            next_progress += args.progress
-            if s is not None:
-                print("[progress] t = %6.1f s  %-10s distance to goal %5.2f m  replans %d  "
-                      "obstacles %d" % (elapsed, s.state, s.distance_to_goal, s.replans,
-                                        s.tracked_obstacles), file=sys.stderr)
-        time.sleep(0.02)
-    s = monitor.status
-    sim_time = (monitor.ended.header.stamp.to_sec() if monitor.ended is not None
-                else rospy.get_time()) - start
+    end = follow(monitors, start, args)
     wall_time = time.monotonic() - wall_start
-    reached = s is not None and s.state == "reached"
-    summary = {
-        "reached_goal": reached,
-        "collisions": len(monitor.collisions),
-        **safety_margins(monitor.clearances, start, start + sim_time),
-        "sim_time_s": round(sim_time, 3),
-        "wall_time_s": round(wall_time, 3),
-        "real_time_factor": round(sim_time / wall_time, 2) if wall_time > 0 else None,
-        "path_length": round(monitor.path_length, 3),
-        "replans": s.replans if s is not None else 0,
-        "first_plan_ms": s.first_plan_ms if s is not None else None,
-        "replan_ms": {"median": finite(quantile(monitor.replan_ms, 0.5)),
-                      "p99": finite(quantile(monitor.replan_ms, 0.99)),
-                      "max": max(monitor.replan_ms) if monitor.replan_ms else None},
-        "algorithm": s.algorithm if s is not None else None,
-        "state": s.state if s is not None else None,
-        "last_replan_reason": s.reason if s is not None else "",
-    }
-    print(json.dumps(summary), flush=True)
-    return 0 if reached and not monitor.collisions else 1
+    for i, monitor in enumerate(monitors):
+        named = {"robot": args.robot[i][0], "namespace": args.robot[i][1]} if args.robot else {}
+        print(json.dumps({**named, **monitor.summary(start, end, wall_time)}), flush=True)
+    every_one = all(m.reached() and not m.collisions for m in monitors)
+    return 0 if every_one else 1
 
 
 if __name__ == "__main__":

@@ -114,37 +114,69 @@ rrt_use_or_start_master() {
   return 1
 }
 
-# The world's robot URDF file (robot.urdf, relative to the package's urdf/ folder).
-rrt_robot_urdf() {
+# The robots of WORLD, one "NAME|NAMESPACE|URDF" line each, in the file's order: those of its
+# `robots:` list, or its single `robot:` (named robot, in no namespace of its own); URDF resolved
+# against the package's urdf/ folder.
+rrt_world_robots() {
   /usr/bin/python3 - "$1" "$REPO/urdf" <<'PY'
 import os, sys, yaml
 world = yaml.safe_load(open(sys.argv[1]))
-urdf = world["robot"]["urdf"]
-print(urdf if os.path.isabs(urdf) else os.path.join(sys.argv[2], urdf))
+robots = world.get("robots") or [dict(world["robot"], name="robot", namespace="")]
+for robot in robots:
+    urdf = robot["urdf"]
+    urdf = urdf if os.path.isabs(urdf) else os.path.join(sys.argv[2], urdf)
+    print("%s|%s|%s" % (robot["name"], robot["namespace"], urdf))
 PY
 }
 
-# sim_node and robot_state_publisher for WORLD; extra arguments are sim_node's private parameters
-# (_real_time_factor:=10 ...).
+# The world's (first) robot's URDF file.
+rrt_robot_urdf() {
+  local line
+  line="$(rrt_world_robots "$1" | head -n 1)" || return 1
+  [ -n "$line" ] && echo "${line##*|}"
+}
+
+# NS within ROS_NAMESPACE, as ROS resolves a relative name (NS empty: ROS_NAMESPACE itself).
+rrt_within() {
+  local base="${ROS_NAMESPACE:-}"
+  base="${base%/}"
+  if [ -z "$1" ]; then echo "$base"; else echo "${base:+$base/}$1"; fi
+}
+
+# robot_state_publisher for the robot NAME in namespace NS (within ROS_NAMESPACE) with URDF, its
+# links prefixed with PREFIX; waits until it subscribes to its joint states.
+rrt_start_state_publisher() {
+  local name="$1" ns="$2" urdf="$3" prefix="$4" log
+  log="$RRT_LOG_DIR/robot_state_publisher${ns:+_$name}.log"
+  if [ -z "$prefix" ]; then
+    rosparam set --textfile "$urdf" "${ns:+$ns/}robot_description"
+  else
+    rosparam set "${ns:+$ns/}robot_description" \
+      "$("$REPO/launch_free_scripts/prefix_urdf.py" "$urdf" "$prefix")"
+  fi
+  ROS_NAMESPACE="$(rrt_within "$ns")" rosrun robot_state_publisher robot_state_publisher \
+    >"$log" 2>&1 &
+  rrt_started $! "$log"
+  rrt_wait_for_subscriber "${ns:+$ns/}joint_states" 30 ||
+    { rrt_say "robot_state_publisher of $name did not come up"; return 1; }
+}
+
+# sim_node and a robot_state_publisher per robot for WORLD; extra arguments are sim_node's private
+# parameters (_real_time_factor:=10 ...). A robot of a world of several has its nodes in its
+# namespace and its frames prefixed with it (sim_node's own prefix after that).
 rrt_start_sim() {
   local world="$1"
   shift
-  local urdf prefix="${RRT_FRAME_PREFIX:-}"
-  urdf="$(rrt_robot_urdf "$world")" || { rrt_say "cannot read the robot of $world"; return 1; }
+  local robots name ns urdf prefix="${RRT_FRAME_PREFIX:-}"
+  robots="$(rrt_world_robots "$world")" || { rrt_say "cannot read the robots of $world"; return 1; }
   rosparam set /use_sim_time true
-  if [ -z "$prefix" ]; then
-    rosparam set --textfile "$urdf" robot_description
-  else
-    rosparam set robot_description "$("$REPO/launch_free_scripts/prefix_urdf.py" "$urdf" "$prefix")"
-  fi
-  # robot_state_publisher first, and up before the simulation's clock starts: it sends the robot's
-  # fixed transforms on a one-shot timer of ROS time, which fires at the first clock only if it
-  # was set before there was one (else it waits for the clock to move, and a lockstep run's first
-  # period to time out).
-  rosrun robot_state_publisher robot_state_publisher >"$RRT_LOG_DIR/robot_state_publisher.log" 2>&1 &
-  rrt_started $! "$RRT_LOG_DIR/robot_state_publisher.log"
-  rrt_wait_for_subscriber joint_states 30 ||
-    { rrt_say "robot_state_publisher did not come up"; return 1; }
+  # The robot_state_publishers first, and up before the simulation's clock starts: each sends its
+  # robot's fixed transforms on a one-shot timer of ROS time, which fires at the first clock only
+  # if it was set before there was one (else it waits for the clock to move, and a lockstep run's
+  # first period to time out).
+  while IFS='|' read -r name ns urdf; do
+    rrt_start_state_publisher "$name" "$ns" "$urdf" "${ns:+$ns/}$prefix" || return 1
+  done <<<"$robots"
   rosrun rrt_replanner sim_node __name:=sim _world:="$world" _frame_prefix:="$prefix" "$@" \
     >"$RRT_LOG_DIR/sim_node.log" 2>&1 &
   rrt_started $! "$RRT_LOG_DIR/sim_node.log"
@@ -171,15 +203,30 @@ sys.exit(1)
 PY
 }
 
-# planner_node for WORLD; extra arguments are its private parameters (_algorithm:=drrt ...).
+# planner_node for WORLD; extra arguments are its private parameters (_algorithm:=drrt ...). In a
+# world of several robots, one planner_node per robot, each in its robot's namespace.
 rrt_start_planner() {
   local world="$1"
   shift
+  local robots name ns urdf log
+  robots="$(rrt_world_robots "$world")" || { rrt_say "cannot read the robots of $world"; return 1; }
   rosparam set /use_sim_time true
-  rosrun rrt_replanner planner_node __name:=planner _world:="$world" \
-    _frame_prefix:="${RRT_FRAME_PREFIX:-}" "$@" \
-    >"$RRT_LOG_DIR/planner_node.log" 2>&1 &
-  rrt_started $! "$RRT_LOG_DIR/planner_node.log"
+  while IFS='|' read -r name ns urdf; do
+    log="$RRT_LOG_DIR/planner_node${ns:+_$name}.log"
+    ROS_NAMESPACE="$(rrt_within "$ns")" rosrun rrt_replanner planner_node __name:=planner \
+      _world:="$world" _frame_prefix:="${RRT_FRAME_PREFIX:-}" ${ns:+_robot:="$name"} "$@" \
+      >"$log" 2>&1 &
+    rrt_started $! "$log"
+  done <<<"$robots"
+}
+
+# monitor.py's --robot NAME=NAMESPACE for each robot of WORLD's `robots:` list (nothing for a
+# world of one robot), one word a line.
+rrt_monitor_robots() {
+  local name ns urdf
+  rrt_world_robots "$1" | while IFS='|' read -r name ns urdf; do
+    [ -z "$ns" ] || printf '%s\n' --robot "$name=$ns"
+  done
 }
 
 # The closed loop's topics, into FILE: what plot_bag.py draws, and everything planner_node takes
