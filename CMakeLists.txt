@@ -264,10 +264,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
   # rostests: planner_node and sim_node in the closed loop, in a robot's namespace, goals, rates,
-  # roswtf on the loop, the demo script, and `experiment replay` on a demo's bag.
+  # roswtf on the loop, the demo script (one robot and two), and `experiment replay` on a demo's
+  # bag.
   foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star
-      planner_namespace planner_goals planner_node_rates roswtf_clean demo_script rviz_loads
-      replay_bag)
+      planner_namespace planner_goals planner_node_rates roswtf_clean demo_script demo_two_robots
+      rviz_loads replay_bag)
     add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node experiment
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()
