@@ -247,6 +247,14 @@ TEST(Supervisor, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
     supervisor.setGoal(Point2{-5.0, 0.0});
     supervisor.control(sim.robotPose(), sim.time());
     EXPECT_NE(supervisor.state(), SupervisorState::kFailed);
+    // Cleared on the way: idle, the robot told to stand still.
+    supervisor.clearGoal();
+    const FollowerCommand idle = supervisor.control(sim.robotPose(), sim.time());
+    EXPECT_EQ(supervisor.state(), SupervisorState::kIdle);
+    EXPECT_FALSE(supervisor.hasGoal());
+    EXPECT_TRUE(supervisor.path().empty());
+    EXPECT_EQ(idle.linear, 0.0);
+    EXPECT_EQ(idle.angular, 0.0);
   }
   SupervisorParams tight;
   tight.goal_tolerance = 0.05;

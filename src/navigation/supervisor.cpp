@@ -77,12 +77,18 @@ Supervisor::Supervisor(const World& world, const Footprint& robot, const Supervi
 }
 
 void Supervisor::setGoal(const Point2& goal) {
+  clearGoal();
   goal_ = goal;
   has_goal_ = true;
   unreachable_checked_ = false;
+  state_ = SupervisorState::kPlanning;
+}
+
+void Supervisor::clearGoal() {
+  has_goal_ = false;
   planner_->reset();
   follower_.setPath({});
-  state_ = SupervisorState::kPlanning;
+  state_ = SupervisorState::kIdle;
 }
 
 FollowerCommand Supervisor::control(const Pose2& pose, const double now) {

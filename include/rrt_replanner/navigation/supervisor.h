@@ -58,6 +58,8 @@ class Supervisor {
   Supervisor& operator=(const Supervisor&) = delete;
 
   void setGoal(const Point2& goal);
+  // No goal: idle, and the robot told to stand still (a goal cancelled or replaced by a bad one).
+  void clearGoal();
   void onScan(const LaserScanData& scan) { tracker_.update(scan); }
   // The command for the robot at `pose` at time `now` (planning first if needed).
   FollowerCommand control(const Pose2& pose, double now);
