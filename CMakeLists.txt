@@ -11,7 +11,8 @@ endif()
 # ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
   roscpp rosbag_storage rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
-  visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs message_generation)
+  visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs actionlib move_base_msgs
+  message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Clearance.msg Collision.msg LockstepPeriod.msg ObstacleStates.msg
@@ -154,7 +155,8 @@ add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(rrt_replanner_ros rrt_replanner_navigation rrt_replanner_planning
   rrt_replanner_collision rrt_replanner_world ${catkin_LIBRARIES})
 
-add_executable(planner_node src/ros/connections.cpp src/ros/planner_node.cpp)
+add_executable(planner_node src/ros/connections.cpp src/ros/move_base_server.cpp
+  src/ros/planner_node.cpp)
 target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(planner_node rrt_replanner_ros ${catkin_LIBRARIES})
 
@@ -264,11 +266,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
   # rostests: planner_node and sim_node in the closed loop, in a robot's namespace, goals, rates,
-  # roswtf on the loop, the demo script (one robot and two), and `experiment replay` on a demo's
-  # bag.
+  # roswtf on the loop, the demo script (one robot and two), `experiment replay` on a demo's bag,
+  # and the move_base action.
   foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star
       planner_namespace planner_goals planner_node_rates roswtf_clean demo_script demo_two_robots
-      rviz_loads replay_bag)
+      rviz_loads replay_bag move_base_action)
     add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node experiment
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()

@@ -38,9 +38,12 @@
   <depend>tf2_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
   <exec_depend>robot_state_publisher</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roswtf</test_depend>
+  <test_depend>actionlib_msgs</test_depend>
 </package>

@@ -161,7 +161,7 @@ std::string cycleJson(const ControlCycle& cycle, const RosReplanner& core,
       .add("t", core.coreTime(cycle.stamp))
       .add("linear", command.twist.linear.x)
       .add("angular", command.twist.angular.z)
-      .add("has_pose", cycle.has_pose)
+      .add("has_pose", cycle.pose.has_value())
       .add("state", toString(core.supervisor().state()));
   const auto recorded = recording.commands.find(cycle.stamp);
   if (recorded == recording.commands.end()) {

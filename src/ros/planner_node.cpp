@@ -1,20 +1,21 @@
 // planner_node: the navigation supervisor (navigation/supervisor.h, the code `experiment episode`
 // runs) as a ROS node. A thin translator: parameters into PlannerSettings (planner_settings.h)
 // and RobotFrames (robot_frames.h); scan (with the laser's pose from tf) into the tracker; odom
-// and map -> odom into the robot's pose; move_base_simple/goal into a goal; the core's command,
-// path, tree, tracked obstacles and state out as cmd_vel, plan, ~tree, ~obstacles and ~status,
-// and its settings once on ~config (latched). It follows /clock when /use_sim_time is set (every
-// time below is ROS time).
-// Names: the robot's topics are relative to the node's namespace (a robot's nodes share it), what
-// only this node says is private (the node is `planner` in the launch files: /planner/status),
-// /clock, /tf and /tf_static are global.
+// and map -> odom into the robot's pose; goals from the move_base action and move_base_simple/goal
+// (move_base_server.h); the core's command, path, tree, tracked obstacles and state out as
+// cmd_vel, plan, ~tree, ~obstacles and ~status, and its settings once on ~config (latched). It
+// follows /clock when /use_sim_time is set (every time below is ROS time). Names: the robot's
+// topics are relative to the node's namespace (a robot's nodes share it), what only this node says
+// is private (the node is `planner` in the launch files: /planner/status), /clock, /tf and
+// /tf_static are global.
 //
 // Private parameters (defaults are the core's): world (file with the static map, required),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
 // (1000 per plan), step_length (1.0 m), search_radius (5.0 m), goal_tolerance (0.5 m), margin
 // (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (1.0 m/s), max_angular
-// (1.5 rad/s), use_world_goal (false: wait for move_base_simple/goal), lockstep (false: cycles on
-// sim_node's lockstep/period, answered on lockstep/cmd_vel; see ros_replanner.h); the frames:
+// (1.5 rad/s), use_world_goal (false: wait for a goal; true: the world's goal is the action's
+// first), lockstep (false: cycles on sim_node's lockstep/period, answered on lockstep/cmd_vel; see
+// ros_replanner.h); the frames:
 // global_frame (map), odom_frame (odom), robot_base_frame (base_link), frame_prefix ("", put before
 // the robot's two); robot (in a world of several robots, which one: by default the one whose
 // namespace the node runs in, whose frames then carry that namespace as sim_node's do).
@@ -29,6 +30,7 @@
 #include <memory>
 
 #include "connections.h"
+#include "move_base_server.h"
 #include "planner_messages.h"
 #include "planner_settings.h"
 #include "robot_frames.h"
@@ -44,7 +46,9 @@ class PlannerNode {
  public:
   PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& world,
               const PlannerSettings& settings, const RobotFrames& frames, const std::size_t robot)
-      : params_(settings.supervisor), core_(world, settings, frames, robot) {
+      : params_(settings.supervisor),
+        core_(world, withoutWorldGoal(settings), frames, robot),
+        goals_(nh, core_, [this] { publishStatus(ros::Time::now()); }) {
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);
@@ -69,7 +73,6 @@ class PlannerNode {
         "odom", 10, [this](const nav_msgs::Odometry::ConstPtr& msg) { core_.onOdom(*msg); });
     scan_ = nh.subscribe<sensor_msgs::LaserScan>(
         "scan", 5, [this](const sensor_msgs::LaserScan::ConstPtr& msg) { core_.onScan(*msg); });
-    goal_ = nh.subscribe("move_base_simple/goal", 5, &PlannerNode::onGoal, this);
     if (settings.lockstep) {
       period_ = nh.subscribe<rrt_replanner::LockstepPeriod>(
           "lockstep/period", 10, [this](const rrt_replanner::LockstepPeriod::ConstPtr& msg) {
@@ -88,6 +91,12 @@ class PlannerNode {
                                 [this](const ros::TimerEvent&) { core_.cycle(ros::Time::now()); });
     }
     publishStatus(ros::Time::now());  // up (and, in lockstep, waiting for the first period)
+    if (settings.use_world_goal) {
+      geometry_msgs::PoseStamped goal;
+      goal.header.frame_id = frames.global;
+      goal.pose = toPoseMsg(world.robots[robot].goal);
+      goals_.sendGoal(goal);
+    }
   }
 
  private:
@@ -131,14 +140,10 @@ class PlannerNode {
     return true;
   }
 
-  void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
-    const std::string error = core_.onGoal(*msg);
-    if (!error.empty()) {
-      ROS_ERROR("planner_node: ignored %s", error.c_str());
-      return;
-    }
-    ROS_INFO("planner_node: new goal (%.2f, %.2f) in frame '%s'", msg->pose.position.x,
-             msg->pose.position.y, msg->header.frame_id.c_str());
+  // The world's goal comes in through the action server, as any goal does.
+  static PlannerSettings withoutWorldGoal(PlannerSettings settings) {
+    settings.use_world_goal = false;
+    return settings;
   }
 
   void publish(const ControlCycle& cycle) {
@@ -146,6 +151,7 @@ class PlannerNode {
     cmd_vel_.publish(twist.twist);
     if (core_.lockstep()) cmd_vel_stamped_.publish(twist);
     distance_to_goal_ = cycle.distance_to_goal;
+    goals_.onCycle(cycle);
     publishPlanAndTree(cycle.stamp);
     if (core_.scans() != scans_shown_) {
       scans_shown_ = core_.scans();
@@ -210,8 +216,9 @@ class PlannerNode {
 
   SupervisorParams params_;
   RosReplanner core_;
+  MoveBaseServer goals_;
   ros::Publisher cmd_vel_, cmd_vel_stamped_, plan_, tree_, obstacles_, status_, config_;
-  ros::Subscriber tf_, tf_static_, odom_, scan_, goal_, period_, clock_;
+  ros::Subscriber tf_, tf_static_, odom_, scan_, period_, clock_;
   ros::Timer control_;
   ros::WallTimer ready_;
   ros::WallTime ready_since_, unconnected_since_;

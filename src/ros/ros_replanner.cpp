@@ -165,7 +165,7 @@ void RosReplanner::startClock(const ros::Time& stamp) {
 void RosReplanner::runCycle(const ros::Time& now, const std::optional<Pose2>& pose) {
   ControlCycle cycle;
   cycle.stamp = now;
-  cycle.has_pose = pose.has_value();
+  cycle.pose = pose;
   cycle.distance_to_goal = kNaN;
   if (pose) {
     startClock(now);

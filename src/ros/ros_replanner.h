@@ -38,10 +38,10 @@ namespace rrt_replanner {
 
 // What one control cycle came to.
 struct ControlCycle {
-  ros::Time stamp;          // the time the command is for
-  FollowerCommand command;  // zero without a fresh pose
-  bool has_pose{false};
-  double distance_to_goal;  // m; NaN without a goal or a pose
+  ros::Time stamp;            // the time the command is for
+  FollowerCommand command;    // zero without a fresh pose
+  std::optional<Pose2> pose;  // the robot's in the global frame, when fresh
+  double distance_to_goal;    // m; NaN without a goal or a pose
 };
 
 // The command a cycle sends (/cmd_vel is its twist; lockstep/cmd_vel all of it): stamped with
@@ -69,6 +69,8 @@ class RosReplanner {
   void onScan(const sensor_msgs::LaserScan& msg);
   // "" when the goal was taken, else why not (one line).
   std::string onGoal(const geometry_msgs::PoseStamped& msg);
+  // No goal: the robot stands still from the next cycle on.
+  void clearGoal() { supervisor_.clearGoal(); }
   void onClock(const ros::Time& now);                       // without lockstep, under sim time
   void onPeriod(const rrt_replanner::LockstepPeriod& msg);  // in lockstep
   void cycle(const ros::Time& now);  // one control cycle now, on the latest pose

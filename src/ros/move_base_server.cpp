@@ -1,0 +1,80 @@
+#include "move_base_server.h"
+
+#include <move_base_msgs/MoveBaseActionGoal.h>
+
+#include <utility>
+
+#include "pose_messages.h"
+
+namespace rrt_replanner {
+namespace {
+
+constexpr char kActionName[] = "move_base";
+
+}  // namespace
+
+MoveBaseServer::MoveBaseServer(ros::NodeHandle& nh, RosReplanner& core,
+                               std::function<void()> on_change)
+    : core_(core), on_change_(std::move(on_change)), server_(nh, kActionName, false) {
+  server_.registerGoalCallback([this] { onNewGoal(); });
+  server_.registerPreemptCallback([this] { onPreempt(); });
+  server_.start();
+  // As move_base does it: a simple goal is published to the server's own goal topic, which
+  // stamps it with the time it arrives and preempts the current goal like any client's.
+  shortcut_ =
+      nh.advertise<move_base_msgs::MoveBaseActionGoal>(std::string(kActionName) + "/goal", 10);
+  simple_goal_ = nh.subscribe<geometry_msgs::PoseStamped>(
+      "move_base_simple/goal", 5,
+      [this](const geometry_msgs::PoseStamped::ConstPtr& msg) { sendGoal(*msg); });
+}
+
+void MoveBaseServer::sendGoal(const geometry_msgs::PoseStamped& goal) {
+  move_base_msgs::MoveBaseActionGoal action_goal;
+  action_goal.header.stamp = ros::Time::now();
+  action_goal.goal.target_pose = goal;
+  shortcut_.publish(action_goal);
+}
+
+void MoveBaseServer::onNewGoal() {
+  const bool was_driving = server_.isActive();
+  const geometry_msgs::PoseStamped target = server_.acceptNewGoal()->target_pose;
+  const std::string error = core_.onGoal(target);
+  if (error.empty()) {
+    ROS_INFO("planner_node: new goal (%.2f, %.2f) in frame '%s'", target.pose.position.x,
+             target.pose.position.y, target.header.frame_id.c_str());
+  } else {
+    // The goal it replaced is preempted: the robot stands still rather than drive on to it.
+    if (was_driving) core_.clearGoal();
+    ROS_ERROR("planner_node: aborted %s", error.c_str());
+    server_.setAborted(move_base_msgs::MoveBaseResult(), error);
+  }
+  on_change_();
+}
+
+void MoveBaseServer::onPreempt() {
+  // A new goal preempts too: onNewGoal, called next, accepts it and preempts this one.
+  if (!server_.isActive() || server_.isNewGoalAvailable()) return;
+  core_.clearGoal();
+  ROS_INFO("planner_node: goal cancelled");
+  server_.setPreempted(move_base_msgs::MoveBaseResult(), "cancelled: the robot stops");
+  on_change_();
+}
+
+void MoveBaseServer::onCycle(const ControlCycle& cycle) {
+  if (!server_.isActive()) return;
+  const Supervisor& supervisor = core_.supervisor();
+  if (supervisor.state() == SupervisorState::kReached) {
+    server_.setSucceeded(move_base_msgs::MoveBaseResult(), "reached the goal");
+  } else if (supervisor.state() == SupervisorState::kFailed) {
+    server_.setAborted(move_base_msgs::MoveBaseResult(),
+                       "the goal failed: " + supervisor.stats().last_reason.toString());
+  } else if (cycle.pose) {
+    move_base_msgs::MoveBaseFeedback feedback;
+    feedback.base_position.header.stamp = cycle.stamp;
+    feedback.base_position.header.frame_id = core_.frames().global;
+    feedback.base_position.pose = toPoseMsg(*cycle.pose);
+    server_.publishFeedback(feedback);
+  }
+}
+
+}  // namespace rrt_replanner
