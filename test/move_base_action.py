@@ -1,0 +1,206 @@
+#!/usr/bin/python3
+"""rostest: planner_node's move_base action driven by actionlib's SimpleActionClient
+(move_base_action.test: short_crossing.yaml, sim_node and planner_node in lockstep). A goal in the
+robot's own frame is reached, its feedback approaching it; a goal cancelled mid-way stops the
+robot within a second; bad goals abort with a reason that names the problem; a new goal, from
+another client or from move_base_simple/goal, preempts the current one and is reached."""
+import math
+import sys
+import time
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseStamped
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import Odometry
+
+from ros_test_helpers import StatusWatcher, start_simulation
+
+ACTION = "/move_base"
+DRIVE_WALL = 120.0  # s of wall time for one goal (about 15 s of sim time)
+TOLERANCE = 0.5     # m: planner_node's goal_tolerance
+STOPPED = 0.05      # m/s and rad/s
+
+
+def wait_for(condition, wall_seconds):
+    """Polls condition() until it holds (True) or wall_seconds of wall time passed (False)."""
+    deadline = time.monotonic() + wall_seconds
+    while not rospy.is_shutdown():
+        if condition():
+            return True
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.005)
+    return False
+
+
+def target(x, y, frame="map"):
+    goal = MoveBaseGoal()
+    goal.target_pose.header.frame_id = frame
+    goal.target_pose.header.stamp = rospy.Time.now()
+    goal.target_pose.pose.position.x = x
+    goal.target_pose.pose.position.y = y
+    goal.target_pose.pose.orientation.w = 1.0
+    return goal
+
+
+def yaw_of(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
+class Client:
+    """A SimpleActionClient on the action, with the feedback of its current goal."""
+
+    def __init__(self):
+        self.client = actionlib.SimpleActionClient(ACTION, MoveBaseAction)
+        self.feedback = []
+        ready = wait_for(lambda: self.client.wait_for_server(rospy.Duration(0.2)), 60.0)
+        if not ready:
+            raise AssertionError("no %s action server in 60 s" % ACTION)
+
+    def send(self, goal):
+        self.feedback = []
+        self.client.send_goal(goal, feedback_cb=lambda f: self.feedback.append(f.base_position))
+
+    def state(self):
+        return self.client.get_state()
+
+    def wait_done(self, wall_seconds=DRIVE_WALL):
+        """The goal's terminal state (None if still pending or active after wall_seconds)."""
+        terminal = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED,
+                    GoalStatus.REJECTED, GoalStatus.RECALLED, GoalStatus.LOST)
+        if wait_for(lambda: self.state() in terminal, wall_seconds):
+            return self.state()
+        return None
+
+    def text(self):
+        return self.client.get_goal_status_text()
+
+
+class MoveBaseActionTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.truth = None
+        rospy.Subscriber("/ground_truth/odom", Odometry, cls._on_truth, queue_size=10)
+        cls.simple_goal = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1)
+        cls.watcher = StatusWatcher()
+        start_simulation(cls.watcher)
+        cls.first = Client()
+        cls.second = Client()
+        if not wait_for(lambda: cls.truth is not None and
+                        cls.simple_goal.get_num_connections() > 0, 30.0):
+            raise AssertionError("no ground truth from sim_node, or no goal subscriber")
+
+    @classmethod
+    def _on_truth(cls, msg):
+        cls.truth = msg
+
+    def position(self):
+        p = self.truth.pose.pose.position
+        return p.x, p.y
+
+    def speed(self):
+        twist = self.truth.twist.twist
+        return math.hypot(twist.linear.x, twist.linear.y), abs(twist.angular.z)
+
+    def moving(self):
+        return self.speed()[0] > 0.3
+
+    def stopped(self):
+        linear, angular = self.speed()
+        return linear < STOPPED and angular < STOPPED
+
+    def assert_status(self, state, goal=None):
+        def holds(s):  # a goal from tf: as close as its transform's rounding
+            return s.state == state and (goal is None or math.hypot(s.goal.x - goal[0],
+                                                                   s.goal.y - goal[1]) < 0.01)
+        self.assertIsNotNone(self.watcher.wait(holds, 10.0),
+                             "planner/status is %s, not %s" % (self.watcher.latest.state, state))
+
+    def drive_until_moving(self, client, goal):
+        client.send(target(*goal))
+        self.assertTrue(wait_for(lambda: client.state() == GoalStatus.ACTIVE and self.moving(),
+                                 DRIVE_WALL), "the robot did not set off for %s" % (goal,))
+
+    def test_1_reaches_a_goal_given_in_the_robot_frame(self):
+        # 9 m straight ahead of base_link: past block_1 and across the other Husky's loop.
+        x, y = self.position()
+        q = self.truth.pose.pose.orientation
+        yaw = yaw_of(q)
+        goal = (x + 9.0 * math.cos(yaw), y + 9.0 * math.sin(yaw))
+        self.first.send(target(9.0, 0.0, "base_link"))
+        self.assertEqual(self.first.wait_done(), GoalStatus.SUCCEEDED, self.first.text())
+        self.assertLess(math.hypot(self.position()[0] - goal[0], self.position()[1] - goal[1]),
+                        TOLERANCE + 0.1)
+        self.assert_status("reached", goal)
+        # Feedback: the robot's pose in the map frame, from its start up to the goal.
+        feedback = self.first.feedback
+        self.assertGreater(len(feedback), 50)
+        self.assertTrue(all(f.header.frame_id == "map" for f in feedback))
+        distances = [math.hypot(f.pose.position.x - goal[0], f.pose.position.y - goal[1])
+                     for f in feedback]
+        self.assertGreater(distances[0], 8.0)
+        self.assertLess(distances[-1], TOLERANCE + 0.2)
+        stamps = [f.header.stamp.to_sec() for f in feedback]
+        self.assertEqual(stamps, sorted(stamps))
+        # Closer every 3 s of sim time (a detour round the block or the Husky may lose some).
+        for i, stamp in enumerate(stamps):
+            later = [j for j in range(i, len(stamps)) if stamps[j] >= stamp + 3.0]
+            if later:
+                self.assertLess(distances[later[0]], distances[i], "no closer at %.2f s" % stamp)
+
+    def test_2_cancel_stops_the_robot_within_a_second(self):
+        self.drive_until_moving(self.first, (-4.5, 3.5))
+        self.first.client.cancel_goal()
+        cancelled = rospy.get_time()
+        self.assertTrue(wait_for(self.stopped, 30.0), "the robot did not stop")
+        stopping = rospy.get_time() - cancelled
+        rospy.loginfo("stopped %.2f s of sim time after the cancel", stopping)
+        self.assertLess(stopping, 1.0, "stopped later than 1 s after the cancel")
+        self.assertEqual(self.first.wait_done(10.0), GoalStatus.PREEMPTED, self.first.text())
+        self.assert_status("idle")
+        self.assertFalse(self.watcher.latest.has_goal)
+        # And it stays stopped: a second of sim time later it has not moved.
+        x, y = self.position()
+        resumed = rospy.get_time()
+        self.assertTrue(wait_for(lambda: rospy.get_time() > resumed + 1.0, 30.0))
+        self.assertLess(math.hypot(self.position()[0] - x, self.position()[1] - y), 0.02)
+
+    def test_3_bad_goals_abort_with_the_reason(self):
+        for goal, reason in [(target(-1.5, -1.0), "goal_in_collision"),  # in block_1
+                             (target(20.0, 0.0), "out_of_bounds"),
+                             (target(float("nan"), 0.0), "non-finite"),
+                             (target(1.0, 1.0, "nowhere"), "'nowhere'")]:
+            self.first.send(goal)
+            self.assertEqual(self.first.wait_done(30.0), GoalStatus.ABORTED, reason)
+            self.assertIn(reason, self.first.text())
+        self.assertTrue(self.stopped())
+
+    def test_4_new_goals_preempt_the_current_one(self):
+        # From another client: the first goal is preempted, the second reached.
+        self.drive_until_moving(self.first, (4.5, 3.5))
+        second = (-4.5, -3.5)
+        self.second.send(target(*second))
+        self.assertEqual(self.first.wait_done(10.0), GoalStatus.PREEMPTED, self.first.text())
+        self.assertEqual(self.second.wait_done(), GoalStatus.SUCCEEDED, self.second.text())
+        self.assert_status("reached", second)
+        # From move_base_simple/goal: the same.
+        self.drive_until_moving(self.first, (4.5, 3.5))
+        shortcut = (-4.5, -1.0)
+        simple = PoseStamped()
+        simple.header.frame_id = "map"
+        simple.pose.position.x, simple.pose.position.y = shortcut
+        simple.pose.orientation.w = 1.0
+        self.simple_goal.publish(simple)
+        self.assertEqual(self.first.wait_done(10.0), GoalStatus.PREEMPTED, self.first.text())
+        self.assertIsNotNone(self.watcher.wait(lambda s: s.state == "reached" and math.hypot(
+            s.goal.x - shortcut[0], s.goal.y - shortcut[1]) < 1e-6, DRIVE_WALL),
+            "the goal from move_base_simple/goal was not reached")
+
+
+if __name__ == "__main__":
+    rospy.init_node("move_base_action_test")
+    rostest.rosrun("rrt_replanner", "move_base_action", MoveBaseActionTest, sys.argv)
