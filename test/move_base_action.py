@@ -15,9 +15,8 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
-from nav_msgs.msg import Odometry
 
-from ros_test_helpers import StatusWatcher, start_simulation
+from ros_test_helpers import GroundTruth, StatusWatcher, goal_pose, start_simulation
 
 ACTION = "/move_base"
 DRIVE_WALL = 120.0  # s of wall time for one goal (about 15 s of sim time)
@@ -38,13 +37,7 @@ def wait_for(condition, wall_seconds):
 
 
 def target(x, y, frame="map"):
-    goal = MoveBaseGoal()
-    goal.target_pose.header.frame_id = frame
-    goal.target_pose.header.stamp = rospy.Time.now()
-    goal.target_pose.pose.position.x = x
-    goal.target_pose.pose.position.y = y
-    goal.target_pose.pose.orientation.w = 1.0
-    return goal
+    return MoveBaseGoal(target_pose=goal_pose(x, y, frame))
 
 
 def yaw_of(q):
@@ -83,34 +76,24 @@ class Client:
 class MoveBaseActionTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.truth = None
-        rospy.Subscriber("/ground_truth/odom", Odometry, cls._on_truth, queue_size=10)
+        cls.truth = GroundTruth()
         cls.simple_goal = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1)
         cls.watcher = StatusWatcher()
         start_simulation(cls.watcher)
         cls.first = Client()
         cls.second = Client()
-        if not wait_for(lambda: cls.truth is not None and
+        if not wait_for(lambda: cls.truth.latest is not None and
                         cls.simple_goal.get_num_connections() > 0, 30.0):
             raise AssertionError("no ground truth from sim_node, or no goal subscriber")
 
-    @classmethod
-    def _on_truth(cls, msg):
-        cls.truth = msg
-
     def position(self):
-        p = self.truth.pose.pose.position
-        return p.x, p.y
-
-    def speed(self):
-        twist = self.truth.twist.twist
-        return math.hypot(twist.linear.x, twist.linear.y), abs(twist.angular.z)
+        return self.truth.position()
 
     def moving(self):
-        return self.speed()[0] > 0.3
+        return self.truth.speed()[0] > 0.3
 
     def stopped(self):
-        linear, angular = self.speed()
+        linear, angular = self.truth.speed()
         return linear < STOPPED and angular < STOPPED
 
     def assert_status(self, state, goal=None):
@@ -128,7 +111,7 @@ class MoveBaseActionTest(unittest.TestCase):
     def test_1_reaches_a_goal_given_in_the_robot_frame(self):
         # 9 m straight ahead of base_link: past block_1 and across the other Husky's loop.
         x, y = self.position()
-        q = self.truth.pose.pose.orientation
+        q = self.truth.latest.pose.pose.orientation
         yaw = yaw_of(q)
         goal = (x + 9.0 * math.cos(yaw), y + 9.0 * math.sin(yaw))
         self.first.send(target(9.0, 0.0, "base_link"))
@@ -190,11 +173,7 @@ class MoveBaseActionTest(unittest.TestCase):
         # From move_base_simple/goal: the same.
         self.drive_until_moving(self.first, (4.5, 3.5))
         shortcut = (-4.5, -1.0)
-        simple = PoseStamped()
-        simple.header.frame_id = "map"
-        simple.pose.position.x, simple.pose.position.y = shortcut
-        simple.pose.orientation.w = 1.0
-        self.simple_goal.publish(simple)
+        self.simple_goal.publish(goal_pose(*shortcut))
         self.assertEqual(self.first.wait_done(10.0), GoalStatus.PREEMPTED, self.first.text())
         self.assertIsNotNone(self.watcher.wait(lambda s: s.state == "reached" and math.hypot(
             s.goal.x - shortcut[0], s.goal.y - shortcut[1]) < 1e-6, DRIVE_WALL),

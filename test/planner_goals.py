@@ -10,25 +10,13 @@ import unittest
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Odometry
 
-from ros_test_helpers import StatusWatcher, start_simulation
-
-
-def goal_message(x, y):
-    msg = PoseStamped()
-    msg.header.frame_id = "map"
-    msg.header.stamp = rospy.Time.now()
-    msg.pose.position.x = x
-    msg.pose.position.y = y
-    msg.pose.orientation.w = 1.0
-    return msg
+from ros_test_helpers import GroundTruth, StatusWatcher, goal_pose, start_simulation
 
 
 class Goals(unittest.TestCase):
     def setUp(self):
-        self.truth = None
-        rospy.Subscriber("ground_truth/odom", Odometry, self._on_truth, queue_size=10)
+        self.truth = GroundTruth()
         self.goals = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=10)
         self.watcher = StatusWatcher()
         start_simulation(self.watcher)
@@ -36,11 +24,8 @@ class Goals(unittest.TestCase):
         while self.goals.get_num_connections() == 0 and time.monotonic() < deadline:
             time.sleep(0.05)
 
-    def _on_truth(self, msg):
-        self.truth = msg
-
     def send(self, x, y):
-        self.goals.publish(goal_message(x, y))
+        self.goals.publish(goal_pose(x, y))
 
     def wait_state(self, state, goal=None, wall=60.0):
         def holds(s):
@@ -59,8 +44,8 @@ class Goals(unittest.TestCase):
         self.send(*second)  # mid-run: replaces the first
         self.assertTrue(self.wait_state("reached", second, wall=120.0),
                         "the mid-run goal was not reached: %s" % self.watcher.latest.state)
-        p = self.truth.pose.pose.position
-        self.assertLess(math.hypot(p.x - second[0], p.y - second[1]), 0.6)
+        x, y = self.truth.position()
+        self.assertLess(math.hypot(x - second[0], y - second[1]), 0.6)
 
         for bad in [(-1.5, -1.0), (20.0, 0.0)]:  # in block_1; outside the arena
             self.send(*bad)
@@ -69,9 +54,9 @@ class Goals(unittest.TestCase):
             t0 = rospy.get_time()
             while rospy.get_time() < t0 + 1.0:
                 time.sleep(0.01)
-            twist = self.truth.twist.twist
-            self.assertLess(abs(twist.linear.x), 0.05, "the robot did not stop")
-            self.assertLess(abs(twist.angular.z), 0.05, "the robot did not stop")
+            linear, angular = self.truth.speed()
+            self.assertLess(linear, 0.05, "the robot did not stop")
+            self.assertLess(angular, 0.05, "the robot did not stop")
 
         self.send(float("nan"), 0.0)  # ignored: still failed for the last goal
         time.sleep(0.5)

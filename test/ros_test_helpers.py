@@ -1,10 +1,13 @@
-"""Shared by the Python rostests: start a paused lockstep simulation once planner_node is up, and
-wait for planner states. Names are relative: a test in a robot's namespace (<group ns="...">)
-watches that robot."""
+"""Shared by the Python rostests: start a paused lockstep simulation once planner_node is up,
+wait for planner states, follow the simulator's ground truth, and write goals. Names are
+relative: a test in a robot's namespace (<group ns="...">) watches that robot."""
+import math
 import threading
 import time
 
 import rospy
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Odometry
 from std_srvs.srv import SetBool
 
 from rrt_replanner.msg import PlanningStatus
@@ -40,6 +43,37 @@ class StatusWatcher:
             index += len(pending)
             time.sleep(0.01)
         return None
+
+
+class GroundTruth:
+    """The latest ground_truth/odom of sim_node: where the robot really is, how fast it goes."""
+
+    def __init__(self):
+        self.latest = None
+        rospy.Subscriber("ground_truth/odom", Odometry, self._on_truth, queue_size=10)
+
+    def _on_truth(self, msg):
+        self.latest = msg
+
+    def position(self):
+        p = self.latest.pose.pose.position
+        return p.x, p.y
+
+    def speed(self):
+        """(linear m/s, angular rad/s), both >= 0."""
+        twist = self.latest.twist.twist
+        return math.hypot(twist.linear.x, twist.linear.y), abs(twist.angular.z)
+
+
+def goal_pose(x, y, frame="map"):
+    """A goal at (x, y) in `frame`, stamped now."""
+    msg = PoseStamped()
+    msg.header.frame_id = frame
+    msg.header.stamp = rospy.Time.now()
+    msg.pose.position.x = x
+    msg.pose.position.y = y
+    msg.pose.orientation.w = 1.0
+    return msg
 
 
 def paused_clock(wall_seconds):
