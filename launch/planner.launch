@@ -8,7 +8,7 @@
   <arg name="algorithm" default="drrt" doc="rrt, rrt_star, modified_rrt_star, modified_informed_rrt_star, drrt"/>
   <arg name="iterations" default="1000"/>
   <arg name="seed" default="0"/>
-  <arg name="use_world_goal" default="false" doc="else wait for move_base_simple/goal"/>
+  <arg name="use_world_goal" default="false" doc="else wait for a goal on the move_base action or move_base_simple/goal"/>
   <arg name="lockstep" default="false" doc="answer sim_node's lockstep periods (sim.launch lockstep:=true)"/>
   <arg name="ns" default="/" doc="the robot's namespace (default the root, as husky_gazebo's robot_namespace)"/>
   <arg name="frame_prefix" default="" doc="put before the robot's frames, as sim.launch's"/>

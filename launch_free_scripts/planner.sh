@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Just the planner: planner_node against a running simulator (the master at ROS_MASTER_URI,
-# default http://localhost:11311), until Ctrl-C. Without --world-goal it waits for goals on
-# /move_base_simple/goal (rviz's "2D Nav Goal").
+# default http://localhost:11311), until Ctrl-C. Without --world-goal it waits for goals on the
+# move_base action or move_base_simple/goal (rviz's "2D Nav Goal").
 #   launch_free_scripts/planner.sh [--world FILE] [--algorithm A] [--iterations N] [--seed S]
 #       [--world-goal] [NAME:=VALUE ...]   (more of planner_node's private parameters, e.g.
 #       _margin:=0.2)
