@@ -247,6 +247,16 @@ TEST(Supervisor, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
     supervisor.setGoal(Point2{-5.0, 0.0});
     supervisor.control(sim.robotPose(), sim.time());
     EXPECT_NE(supervisor.state(), SupervisorState::kFailed);
+    // Given up on the way: failed, the reason kept, the robot told to stand still.
+    const ReplanReason reason = supervisor.stats().last_reason;
+    supervisor.giveUp();
+    const FollowerCommand given_up = supervisor.control(sim.robotPose(), sim.time());
+    EXPECT_EQ(supervisor.state(), SupervisorState::kFailed);
+    EXPECT_EQ(supervisor.stats().last_reason.toString(), reason.toString());
+    EXPECT_EQ(given_up.linear, 0.0);
+    EXPECT_EQ(given_up.angular, 0.0);
+    supervisor.setGoal(Point2{-5.0, 0.0});
+    supervisor.control(sim.robotPose(), sim.time());
     // Cleared on the way: idle, the robot told to stand still.
     supervisor.clearGoal();
     const FollowerCommand idle = supervisor.control(sim.robotPose(), sim.time());

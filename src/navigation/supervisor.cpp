@@ -91,6 +91,11 @@ void Supervisor::clearGoal() {
   state_ = SupervisorState::kIdle;
 }
 
+void Supervisor::giveUp() {
+  follower_.setPath({});
+  state_ = SupervisorState::kFailed;
+}
+
 FollowerCommand Supervisor::control(const Pose2& pose, const double now) {
   last_command_ = decide(pose, now);
   return last_command_;

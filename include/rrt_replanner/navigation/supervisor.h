@@ -60,6 +60,9 @@ class Supervisor {
   void setGoal(const Point2& goal);
   // No goal: idle, and the robot told to stand still (a goal cancelled or replaced by a bad one).
   void clearGoal();
+  // The goal failed for good, its last reason kept: the robot stands still until a new goal (a
+  // caller that ran out of patience with failing plans).
+  void giveUp();
   void onScan(const LaserScanData& scan) { tracker_.update(scan); }
   // The command for the robot at `pose` at time `now` (planning first if needed).
   FollowerCommand control(const Pose2& pose, double now);
