@@ -6,71 +6,22 @@ robot within a second; bad goals abort with a reason that names the problem; a n
 another client or from move_base_simple/goal, preempts the current one and is reached."""
 import math
 import sys
-import time
 import unittest
 
-import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
-from ros_test_helpers import GroundTruth, StatusWatcher, goal_pose, start_simulation
+from move_base_client import DRIVE_WALL, Client, target
+from ros_test_helpers import GroundTruth, StatusWatcher, goal_pose, start_simulation, wait_for
 
-ACTION = "/move_base"
-DRIVE_WALL = 120.0  # s of wall time for one goal (about 15 s of sim time)
 TOLERANCE = 0.5     # m: planner_node's goal_tolerance
 STOPPED = 0.05      # m/s and rad/s
 
 
-def wait_for(condition, wall_seconds):
-    """Polls condition() until it holds (True) or wall_seconds of wall time passed (False)."""
-    deadline = time.monotonic() + wall_seconds
-    while not rospy.is_shutdown():
-        if condition():
-            return True
-        if time.monotonic() > deadline:
-            return False
-        time.sleep(0.005)
-    return False
-
-
-def target(x, y, frame="map"):
-    return MoveBaseGoal(target_pose=goal_pose(x, y, frame))
-
-
 def yaw_of(q):
     return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-class Client:
-    """A SimpleActionClient on the action, with the feedback of its current goal."""
-
-    def __init__(self):
-        self.client = actionlib.SimpleActionClient(ACTION, MoveBaseAction)
-        self.feedback = []
-        ready = wait_for(lambda: self.client.wait_for_server(rospy.Duration(0.2)), 60.0)
-        if not ready:
-            raise AssertionError("no %s action server in 60 s" % ACTION)
-
-    def send(self, goal):
-        self.feedback = []
-        self.client.send_goal(goal, feedback_cb=lambda f: self.feedback.append(f.base_position))
-
-    def state(self):
-        return self.client.get_state()
-
-    def wait_done(self, wall_seconds=DRIVE_WALL):
-        """The goal's terminal state (None if still pending or active after wall_seconds)."""
-        terminal = (GoalStatus.SUCCEEDED, GoalStatus.ABORTED, GoalStatus.PREEMPTED,
-                    GoalStatus.REJECTED, GoalStatus.RECALLED, GoalStatus.LOST)
-        if wait_for(lambda: self.state() in terminal, wall_seconds):
-            return self.state()
-        return None
-
-    def text(self):
-        return self.client.get_goal_status_text()
 
 
 class MoveBaseActionTest(unittest.TestCase):
@@ -127,13 +78,20 @@ class MoveBaseActionTest(unittest.TestCase):
                      for f in feedback]
         self.assertGreater(distances[0], 8.0)
         self.assertLess(distances[-1], TOLERANCE + 0.2)
+        last = feedback[-1].pose.position  # where the robot stopped, as the simulator has it
+        self.assertLess(math.hypot(last.x - self.position()[0], last.y - self.position()[1]), 0.1)
         stamps = [f.header.stamp.to_sec() for f in feedback]
         self.assertEqual(stamps, sorted(stamps))
-        # Closer every 3 s of sim time (a detour round the block or the Husky may lose some).
-        for i, stamp in enumerate(stamps):
-            later = [j for j in range(i, len(stamps)) if stamps[j] >= stamp + 3.0]
-            if later:
-                self.assertLess(distances[later[0]], distances[i], "no closer at %.2f s" % stamp)
+        # One every control cycle (20 Hz), each a step on from the last: the feedback follows the
+        # robot from 9 m away to the goal (its detours and waits for the other Husky included).
+        self.assertGreater(len(feedback), 0.9 * 20.0 * (stamps[-1] - stamps[0]))
+        for a, b in zip(feedback, feedback[1:]):
+            step = math.hypot(b.pose.position.x - a.pose.position.x,
+                              b.pose.position.y - a.pose.position.y)
+            self.assertLess(step, 0.25, "the feedback jumped at %.2f s" % b.header.stamp.to_sec())
+        half = len(distances) // 2
+        self.assertLess(sum(distances[half:]) / (len(distances) - half),
+                        sum(distances[:half]) / half, "no closer in the second half")
 
     def test_2_cancel_stops_the_robot_within_a_second(self):
         self.drive_until_moving(self.first, (-4.5, 3.5))

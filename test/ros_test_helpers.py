@@ -76,6 +76,18 @@ def goal_pose(x, y, frame="map"):
     return msg
 
 
+def wait_for(condition, wall_seconds):
+    """Polls condition() until it holds (True) or wall_seconds of wall time passed (False)."""
+    deadline = time.monotonic() + wall_seconds
+    while not rospy.is_shutdown():
+        if condition():
+            return True
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.005)
+    return False
+
+
 def paused_clock(wall_seconds):
     """The paused simulation's clock, where the run starts."""
     deadline = time.monotonic() + wall_seconds
