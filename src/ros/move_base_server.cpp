@@ -2,7 +2,11 @@
 
 #include <move_base_msgs/MoveBaseActionGoal.h>
 
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "pose_messages.h"
 
@@ -13,9 +17,14 @@ constexpr char kActionName[] = "move_base";
 
 }  // namespace
 
-MoveBaseServer::MoveBaseServer(ros::NodeHandle& nh, RosReplanner& core,
+MoveBaseServer::MoveBaseServer(ros::NodeHandle& nh, const ros::NodeHandle& pnh, RosReplanner& core,
                                std::function<void()> on_change)
-    : core_(core), on_change_(std::move(on_change)), server_(nh, kActionName, false) {
+    : core_(core),
+      on_change_(std::move(on_change)),
+      patience_(pnh.param("planner_patience", 0.0)),
+      server_(nh, kActionName, false) {
+  if (!std::isfinite(patience_) || patience_ < 0.0)
+    throw std::invalid_argument("~planner_patience must be a finite number of seconds >= 0");
   server_.registerGoalCallback([this] { onNewGoal(); });
   server_.registerPreemptCallback([this] { onPreempt(); });
   server_.start();
@@ -39,6 +48,8 @@ void MoveBaseServer::onNewGoal() {
   const bool was_driving = server_.isActive();
   const geometry_msgs::PoseStamped target = server_.acceptNewGoal()->target_pose;
   const std::string error = core_.onGoal(target);
+  outcomes_seen_ = core_.supervisor().stats().replan_outcomes.size();
+  failing_since_ = ros::Time();
   if (error.empty()) {
     ROS_INFO("planner_node: new goal (%.2f, %.2f) in frame '%s'", target.pose.position.x,
              target.pose.position.y, target.header.frame_id.c_str());
@@ -68,6 +79,13 @@ void MoveBaseServer::onCycle(const ControlCycle& cycle) {
   } else if (supervisor.state() == SupervisorState::kFailed) {
     server_.setAborted(move_base_msgs::MoveBaseResult(),
                        "the goal failed: " + supervisor.stats().last_reason.toString());
+  } else if (outOfPatience(cycle.stamp)) {
+    core_.giveUp();
+    char waited[64];
+    std::snprintf(waited, sizeof waited,
+                  "no path found for %.1f s (~planner_patience): ", patience_);
+    server_.setAborted(move_base_msgs::MoveBaseResult(),
+                       waited + supervisor.stats().last_reason.toString());
   } else if (cycle.pose) {
     move_base_msgs::MoveBaseFeedback feedback;
     feedback.base_position.header.stamp = cycle.stamp;
@@ -75,6 +93,19 @@ void MoveBaseServer::onCycle(const ControlCycle& cycle) {
     feedback.base_position.pose = toPoseMsg(*cycle.pose);
     server_.publishFeedback(feedback);
   }
+}
+
+bool MoveBaseServer::outOfPatience(const ros::Time& now) {
+  if (patience_ <= 0.0) return false;
+  const std::vector<ReplanOutcome>& outcomes = core_.supervisor().stats().replan_outcomes;
+  for (; outcomes_seen_ < outcomes.size(); ++outcomes_seen_) {
+    if (outcomes[outcomes_seen_] != ReplanOutcome::kFailed) {
+      failing_since_ = ros::Time();
+    } else if (failing_since_.isZero()) {
+      failing_since_ = now;
+    }
+  }
+  return !failing_since_.isZero() && (now - failing_since_).toSec() > patience_;
 }
 
 }  // namespace rrt_replanner

@@ -9,6 +9,12 @@
 // The names are move_base's, relative to the node's namespace: move_base/{goal,cancel,feedback,
 // status,result} and move_base_simple/goal.
 //
+// The supervisor fails a goal for good only when nothing can change that (in a block, outside
+// the arena, provably walled off); a plan that finds no path in its budget is tried again, with
+// recoveries between, as long as traffic may clear the way. ~planner_patience (s, 0: for ever,
+// the default) bounds that, as move_base's parameter does: a goal whose searches have found no
+// path for longer aborts, and the robot stands still.
+//
 // Threading: a SimpleActionServer without an execute callback starts no thread of its own; its
 // goal and cancel callbacks, like its status timer, run on the node's callback queue, which
 // ros::spin serves on one thread. The supervisor therefore sees goals, cancels, sensor messages
@@ -21,6 +27,7 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
 
+#include <cstddef>
 #include <functional>
 
 #include "ros_replanner.h"
@@ -30,8 +37,10 @@ namespace rrt_replanner {
 class MoveBaseServer {
  public:
   // `on_change` runs whenever a goal starts or ends outside a cycle (planner_node then publishes
-  // its status at once).
-  MoveBaseServer(ros::NodeHandle& nh, RosReplanner& core, std::function<void()> on_change);
+  // its status at once). Reads ~planner_patience from `pnh`; throws std::invalid_argument for a
+  // bad one.
+  MoveBaseServer(ros::NodeHandle& nh, const ros::NodeHandle& pnh, RosReplanner& core,
+                 std::function<void()> on_change);
   MoveBaseServer(const MoveBaseServer&) = delete;
   MoveBaseServer& operator=(const MoveBaseServer&) = delete;
 
@@ -45,9 +54,14 @@ class MoveBaseServer {
 
   void onNewGoal();
   void onPreempt();
+  // Whether the searches since the goal began have found no path for longer than the patience.
+  bool outOfPatience(const ros::Time& now);
 
   RosReplanner& core_;
   std::function<void()> on_change_;
+  double patience_;               // s; 0: for ever
+  std::size_t outcomes_seen_{0};  // of the supervisor's replan outcomes
+  ros::Time failing_since_;       // the first failed search in a row; zero: none
   Server server_;
   ros::Publisher shortcut_;      // into the server's own goal topic
   ros::Subscriber simple_goal_;  // move_base_simple/goal

@@ -15,7 +15,7 @@
 // (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (1.0 m/s), max_angular
 // (1.5 rad/s), use_world_goal (false: wait for a goal; true: the world's goal is the action's
 // first), lockstep (false: cycles on sim_node's lockstep/period, answered on lockstep/cmd_vel; see
-// ros_replanner.h); the frames:
+// ros_replanner.h), planner_patience (0 s: for ever; see move_base_server.h); the frames:
 // global_frame (map), odom_frame (odom), robot_base_frame (base_link), frame_prefix ("", put before
 // the robot's two); robot (in a world of several robots, which one: by default the one whose
 // namespace the node runs in, whose frames then carry that namespace as sim_node's do).
@@ -48,7 +48,7 @@ class PlannerNode {
               const PlannerSettings& settings, const RobotFrames& frames, const std::size_t robot)
       : params_(settings.supervisor),
         core_(world, withoutWorldGoal(settings), frames, robot),
-        goals_(nh, core_, [this] { publishStatus(ros::Time::now()); }) {
+        goals_(nh, pnh, core_, [this] { publishStatus(ros::Time::now()); }) {
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);

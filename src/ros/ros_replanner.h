@@ -71,6 +71,8 @@ class RosReplanner {
   std::string onGoal(const geometry_msgs::PoseStamped& msg);
   // No goal: the robot stands still from the next cycle on.
   void clearGoal() { supervisor_.clearGoal(); }
+  // The goal failed for good (Supervisor::giveUp).
+  void giveUp() { supervisor_.giveUp(); }
   void onClock(const ros::Time& now);                       // without lockstep, under sim time
   void onPeriod(const rrt_replanner::LockstepPeriod& msg);  // in lockstep
   void cycle(const ros::Time& now);  // one control cycle now, on the latest pose
