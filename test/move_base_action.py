@@ -28,7 +28,7 @@ class MoveBaseActionTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.truth = GroundTruth()
-        cls.simple_goal = rospy.Publisher("/move_base_simple/goal", PoseStamped, queue_size=1)
+        cls.simple_goal = rospy.Publisher("move_base_simple/goal", PoseStamped, queue_size=1)
         cls.watcher = StatusWatcher()
         start_simulation(cls.watcher)
         cls.first = Client()

@@ -7,7 +7,7 @@ from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 
 from ros_test_helpers import goal_pose, wait_for
 
-ACTION = "/move_base"
+ACTION = "move_base"  # relative: a test in a robot's namespace drives that robot
 DRIVE_WALL = 120.0  # s of wall time for one goal (about 15 s of sim time)
 
 
