@@ -69,7 +69,10 @@ PlacedRect placed(const Footprint& f, const Pose2& p, double grow) {
 
 bool outside(const PlacedRect& r, const Arena& arena) {
   for (const auto& p : corners(r)) {
-    if (std::abs(p[0]) > 0.5 * arena.size_x || std::abs(p[1]) > 0.5 * arena.size_y) return true;
+    if (std::abs(p[0] - arena.center.x) > 0.5 * arena.size_x ||
+        std::abs(p[1] - arena.center.y) > 0.5 * arena.size_y) {
+      return true;
+    }
   }
   return false;
 }

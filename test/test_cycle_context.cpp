@@ -20,7 +20,7 @@ struct CountingSetup {
     CheckerParams params;
     params.margin = 0.1;
     params.timing.linear_speed = 1.0;
-    setup = CheckerSetup{std::make_shared<const StaticScene>(Arena{10.0, 10.0, 0.5, 1.0},
+    setup = CheckerSetup{std::make_shared<const StaticScene>(Arena{10.0, 10.0, 0.5, 1.0, {}},
                                                              std::vector<OrientedBox>{}),
                          Footprint::centered(1.0, 0.6), params, [this](const bool grown) {
                            ++reads[grown ? 1 : 0];

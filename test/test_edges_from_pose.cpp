@@ -19,7 +19,7 @@ MotionChecker makeChecker(const bool with_traffic) {
   CheckerParams params;
   params.margin = 0.1;
   auto scene = std::make_shared<const StaticScene>(
-      Arena{10.0, 10.0, 0.5, 1.0},
+      Arena{10.0, 10.0, 0.5, 1.0, {}},
       std::vector<OrientedBox>{OrientedBox{"block", Pose2{0, 0, 0}, 2.0, 2.0, 1.0}});
   std::vector<MovingObstacleModel> moving;
   if (with_traffic) {

@@ -17,7 +17,7 @@ const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
 
 // A 10 x 10 arena with one 2 x 2 block at the origin; robot 1.0 x 0.6.
 struct BoxWorld {
-  Arena arena{10.0, 10.0, 0.5, 1.0};
+  Arena arena{10.0, 10.0, 0.5, 1.0, {}};
   Footprint robot = Footprint::centered(1.0, 0.6);
   MotionChecker checker(double margin = 0.0, std::vector<MovingObstacleModel> moving = {}) const {
     CheckerParams params;
@@ -113,7 +113,7 @@ TEST(MotionChecker, BadInputIsNeverValid) {
                std::invalid_argument);
   CheckerParams bad;
   bad.margin = -1.0;
-  EXPECT_THROW(MotionChecker(std::make_shared<const StaticScene>(Arena{1, 1, 1, 1},
+  EXPECT_THROW(MotionChecker(std::make_shared<const StaticScene>(Arena{1, 1, 1, 1, {}},
                                                                  std::vector<OrientedBox>{}),
                              Footprint::centered(1, 1), {}, bad),
                std::invalid_argument);

@@ -9,7 +9,7 @@
 using namespace rrt_replanner;
 
 namespace {
-const Arena kArena{20.0, 20.0, 0.5, 1.0};
+const Arena kArena{20.0, 20.0, 0.5, 1.0, {}};
 }
 
 TEST(Optimum, EmptyArenaIsTheStraightLine) {

@@ -40,7 +40,7 @@ CheckerSetup world(const std::vector<OrientedBox>& blocks,
                    const std::vector<MovingObstacleModel>& moving) {
   CheckerParams params;
   params.timing.linear_speed = 1.0;
-  return CheckerSetup{std::make_shared<const StaticScene>(Arena{20.0, 20.0, 0.5, 1.0}, blocks),
+  return CheckerSetup{std::make_shared<const StaticScene>(Arena{20.0, 20.0, 0.5, 1.0, {}}, blocks),
                       Footprint::centered(1.0, 0.68), params, [moving](bool) { return moving; }};
 }
 

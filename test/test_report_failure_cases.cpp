@@ -11,7 +11,7 @@ using namespace rrt_replanner;
 
 namespace {
 
-const Arena kArena{30.0, 30.0, 0.5, 1.0};
+const Arena kArena{30.0, 30.0, 0.5, 1.0, {}};
 const Footprint kHusky{-0.4937, 0.4937, -0.34255, 0.34255, 0.0, 0.3};
 
 MotionChecker checkerWith(std::vector<OrientedBox> boxes,

@@ -58,12 +58,9 @@ CheckResult invalidInput(const double t0) {
 
 bool insideArena(const Arena& arena, const Box2& robot, const double radius, const Pose2& pose) {
   // Most poses are well inside: the circumscribed disk says so without the corners' sin and cos.
-  if (std::abs(pose.x) + radius <= 0.5 * arena.size_x &&
-      std::abs(pose.y) + radius <= 0.5 * arena.size_y) {
-    return true;
-  }
+  if (arena.containsDisk(Point2{pose.x, pose.y}, radius)) return true;
   for (const Point2& p : placedCorners(robot, pose)) {
-    if (std::abs(p.x) > 0.5 * arena.size_x || std::abs(p.y) > 0.5 * arena.size_y) return false;
+    if (!arena.contains(p)) return false;
   }
   return true;
 }
@@ -163,10 +160,7 @@ bool MotionChecker::collidesAtEveryYaw(const Point2& p, const double t,
   if (!(r > 0.0) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(t)) return false;
   // Strict inequalities: a disk that only touches is left to the exact checks.
   if (against != Against::kMoving) {
-    const Arena& arena = scene_->arena();
-    if (std::abs(p.x) + r > 0.5 * arena.size_x || std::abs(p.y) + r > 0.5 * arena.size_y) {
-      return true;  // some corner is outside at every yaw
-    }
+    if (!scene_->arena().containsDisk(p, r)) return true;  // some corner is outside at every yaw
     thread_local std::vector<int> candidates;
     candidates.clear();
     scene_->candidates(Box2::around(p).grown(r), candidates);

@@ -92,13 +92,13 @@ namespace {
 OmplRun runHere(const std::string& planner_name,
                 const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
                 const PlannerParams& params, const long iterations) {
-  const Arena& arena = checker->scene().arena();
+  const Box2 interior = checker->scene().arena().interior();
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, -0.5 * arena.size_x);
-  bounds.setHigh(0, 0.5 * arena.size_x);
-  bounds.setLow(1, -0.5 * arena.size_y);
-  bounds.setHigh(1, 0.5 * arena.size_y);
+  bounds.setLow(0, interior.min_x);
+  bounds.setHigh(0, interior.max_x);
+  bounds.setLow(1, interior.min_y);
+  bounds.setHigh(1, interior.max_y);
   space->setBounds(bounds);
 
   auto si = std::make_shared<ob::SpaceInformation>(space);

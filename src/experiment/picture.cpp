@@ -182,11 +182,12 @@ void drawPicture(const PictureContent& content, const std::string& file) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
 
-  // World coordinates: metres, y up, origin at the arena's centre.
+  // World coordinates: metres, y up, the arena's centre in the middle.
   cairo_save(cr);
   cairo_translate(cr, kBorder + 0.5 * width_m * kPixelsPerMetre,
                   kBorder + 0.5 * height_m * kPixelsPerMetre);
   cairo_scale(cr, kPixelsPerMetre, -kPixelsPerMetre);
+  cairo_translate(cr, -world.arena.center.x, -world.arena.center.y);
   const double pixel = 1.0 / kPixelsPerMetre;
   drawObstacles(cr, world);
   if (content.tree != nullptr) drawTree(cr, *content.tree, pixel);

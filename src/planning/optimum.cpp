@@ -87,7 +87,10 @@ DiskPath shortestDiskPath(const Arena& arena, const std::vector<OrientedBox>& bl
   for (const OrientedBox& block : blocks) obstacles.push_back(inflatedBox(block, radius, arcs));
   const double hx = 0.5 * arena.size_x - radius, hy = 0.5 * arena.size_y - radius;
   const auto free = [&](const Point2& p) {
-    if (std::abs(p.x) > hx + kEpsilon || std::abs(p.y) > hy + kEpsilon) return false;
+    if (std::abs(p.x - arena.center.x) > hx + kEpsilon ||
+        std::abs(p.y - arena.center.y) > hy + kEpsilon) {
+      return false;
+    }
     for (const Polygon& polygon : obstacles) {
       if (strictlyInside(polygon, p)) return false;
     }

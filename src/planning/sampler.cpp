@@ -6,7 +6,7 @@
 
 namespace rrt_replanner {
 
-Box2 samplingBounds(const Arena& arena) { return Box2::centered(arena.size_x, arena.size_y); }
+Box2 samplingBounds(const Arena& arena) { return arena.interior(); }
 
 Sampler::Sampler(const Box2& bounds, const Point2& goal, const double goal_bias)
     : bounds_(bounds),

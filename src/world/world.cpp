@@ -9,11 +9,12 @@ std::vector<OrientedBox> Arena::walls() const {
   const double hy = 0.5 * size_y;
   const double t = wall_thickness;
   const double h = wall_height;
+  const double cx = center.x, cy = center.y;
   return {
-      OrientedBox{"wall_north", Pose2{0.0, hy + 0.5 * t, 0.0}, size_x + 2.0 * t, t, h},
-      OrientedBox{"wall_south", Pose2{0.0, -hy - 0.5 * t, 0.0}, size_x + 2.0 * t, t, h},
-      OrientedBox{"wall_east", Pose2{hx + 0.5 * t, 0.0, 0.0}, t, size_y, h},
-      OrientedBox{"wall_west", Pose2{-hx - 0.5 * t, 0.0, 0.0}, t, size_y, h},
+      OrientedBox{"wall_north", Pose2{cx, cy + (hy + 0.5 * t), 0.0}, size_x + 2.0 * t, t, h},
+      OrientedBox{"wall_south", Pose2{cx, cy + (-hy - 0.5 * t), 0.0}, size_x + 2.0 * t, t, h},
+      OrientedBox{"wall_east", Pose2{cx + (hx + 0.5 * t), cy, 0.0}, t, size_y, h},
+      OrientedBox{"wall_west", Pose2{cx + (-hx - 0.5 * t), cy, 0.0}, t, size_y, h},
   };
 }
 

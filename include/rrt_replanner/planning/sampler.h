@@ -10,7 +10,7 @@
 
 namespace rrt_replanner {
 
-// The arena as sampling bounds.
+// The arena's interior as sampling bounds.
 Box2 samplingBounds(const Arena& arena);
 
 class Sampler {

@@ -1,6 +1,6 @@
 // The world robots plan and drive in, as read from a world file (doc/design.md, "World file"): a
-// walled arena centred on the origin, static blocks, the controllable robots, and moving
-// obstacles with an exact pose(t).
+// walled arena (centred on the origin, or on a static map's extent), static blocks (or a map's
+// occupied cells), the controllable robots, and moving obstacles with an exact pose(t).
 #pragma once
 
 #include <cmath>
@@ -28,14 +28,26 @@ struct OrientedBox {
   bool contains(const Point2& p) const;
 };
 
+// The region the robot may be in, and the walls around it: what the planners sample, the checker
+// keeps the robot inside and the simulator encloses.
 struct Arena {
-  double size_x{0.0};  // interior, centred on the origin
+  double size_x{0.0};  // interior, centred on `center`
   double size_y{0.0};
   double wall_thickness{0.0};
   double wall_height{0.0};
+  Point2 center;  // the origin for a world file's arena; a map's extent is anywhere
 
   bool contains(const Point2& p) const {
-    return std::abs(p.x) <= 0.5 * size_x && std::abs(p.y) <= 0.5 * size_y;
+    return std::abs(p.x - center.x) <= 0.5 * size_x && std::abs(p.y - center.y) <= 0.5 * size_y;
+  }
+  // Whether the disk of radius r about p lies inside.
+  bool containsDisk(const Point2& p, const double r) const {
+    return std::abs(p.x - center.x) + r <= 0.5 * size_x &&
+           std::abs(p.y - center.y) + r <= 0.5 * size_y;
+  }
+  Box2 interior() const {
+    return Box2{center.x - 0.5 * size_x, center.x + 0.5 * size_x, center.y - 0.5 * size_y,
+                center.y + 0.5 * size_y};
   }
 
   // The four walls around the interior: wall_north (+y), wall_south, wall_east (+x), wall_west.
