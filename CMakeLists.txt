@@ -32,6 +32,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(ompl REQUIRED)         # the peer experiment measures against (OMPL 1.5)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED cairo)  # experiment's pictures
+pkg_check_modules(STB REQUIRED stb)      # map_server's images (PGM, PNG)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -48,22 +49,28 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${urdfdo
 
 # --- world/: model, YAML loader, trajectories, footprint from the URDF -------------------------
 add_library(rrt_replanner_world
+  src/world/field_reader.cpp
   src/world/geometry.cpp
   src/world/footprint.cpp
   src/world/input_resolution.cpp
+  src/world/map_file.cpp
+  src/world/occupancy_grid.cpp
   src/world/one_line.cpp
   src/world/path_trajectory.cpp
   src/world/urdf_footprint.cpp
   src/world/urdf_robot.cpp
   src/world/world.cpp
   src/world/world_loader.cpp
+  src/world/world_map.cpp
 )
 target_compile_options(rrt_replanner_world PRIVATE ${RRT_REPLANNER_WARNINGS})
 # The package's urdf/ folder, where world files look for relative URDF names (an environment
 # variable, RRT_REPLANNER_URDF_DIR, overrides it for installed or relocated copies).
 target_compile_definitions(rrt_replanner_world PRIVATE
   RRT_REPLANNER_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
-target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
+target_include_directories(rrt_replanner_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp
+  ${STB_LIBRARIES})
 
 # --- collision/: the motion checker (FCL broadphase, exact swept narrowphase) ------------------
 add_library(rrt_replanner_collision
@@ -168,6 +175,7 @@ add_executable(experiment
   src/experiment/episode_command.cpp
   src/experiment/episode_runner.cpp
   src/experiment/json_writer.cpp
+  src/experiment/map_command.cpp
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
   src/experiment/plan_command.cpp
@@ -215,6 +223,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_input_resolution.cpp
     test/test_loader_fuzz.cpp
     test/test_loader_regressions.cpp
+    test/test_map_file.cpp
+    test/test_occupancy_grid.cpp
     test/test_trajectory.cpp
     test/test_world_loader.cpp
   )
@@ -222,7 +232,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_world PRIVATE test)
   target_compile_definitions(test_world PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_world rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+  target_include_directories(test_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+  target_link_libraries(test_world rrt_replanner_world ${STB_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_collision
     test/oracle.cpp

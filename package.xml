@@ -21,6 +21,7 @@
   <depend>ompl</depend>
   <depend>cairo</depend>
   <depend>libode-dev</depend>
+  <depend>libstb-dev</depend>
   <depend>pkg-config</depend>
 
   <build_depend>message_generation</build_depend>

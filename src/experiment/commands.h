@@ -14,5 +14,6 @@ int runSimBench(const std::vector<std::string>& args);
 int runEpisode(const std::vector<std::string>& args);
 int runTable2(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
+int runMap(const std::vector<std::string>& args);
 
 }  // namespace rrt_replanner::experiment

@@ -97,6 +97,12 @@ verbs:
                {"type": "summary", "cycles", "cycles_compared", "mismatches", "missing_cycles",
                 "max_abs_diff_linear", "max_abs_diff_angular", "replans", ...}
 
+  map      the world's static part (arena, walls, blocks) as a map_server map: a cell is
+           occupied where its centre is in a wall or block; a world file's `map:` takes it back
+            --world FILE --out DIR/NAME.yaml (and DIR/NAME.pgm beside it)
+            [--resolution M]         cell side (default 0.05 m)
+            -> {"map", "width", "height", "resolution", "origin", "rectangles"}
+
   --help  this text
 )";
 
@@ -124,6 +130,7 @@ int main(int argc, char** argv) {
     if (verb == "episode") return rrt_replanner::experiment::runEpisode(args);
     if (verb == "table2") return rrt_replanner::experiment::runTable2(args);
     if (verb == "replay") return rrt_replanner::experiment::runReplay(args);
+    if (verb == "map") return rrt_replanner::experiment::runMap(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {

@@ -1,6 +1,5 @@
 #include "rrt_replanner/world/world_loader.h"
 
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
@@ -11,8 +10,10 @@
 #include <sstream>
 #include <tuple>
 
+#include "field_reader.h"
 #include "rrt_replanner/world/one_line.h"
 #include "rrt_replanner/world/urdf_footprint.h"
+#include "world_map.h"
 
 namespace rrt_replanner {
 namespace {
@@ -23,83 +24,6 @@ std::string lineText(const std::string& file, const int line, const std::string&
   text << oneLine(file) << ":" << line << ": " << oneLine(field) << ": " << oneLine(what);
   return text.str();
 }
-
-// Reads typed fields out of YAML nodes and turns every problem into a WorldFileError that names
-// the file, the line and the field. `line` of a missing field is the line of its parent.
-class FieldReader {
- public:
-  explicit FieldReader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    const int line = node.Mark().is_null() ? 1 : node.Mark().line + 1;
-    throw WorldFileError(file_, line, field, what);
-  }
-
-  // A map whose keys are all in `allowed`, each at most once.
-  void expectMap(const YAML::Node& node, const std::string& field,
-                 const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) fail(node, field, "expected a map");
-    std::set<std::string> seen;
-    for (const auto& entry : node) {
-      const std::string key = entry.first.Scalar();
-      const std::string key_field = field.empty() ? key : field + "." + key;
-      if (allowed.count(key) == 0) fail(entry.first, key_field, "unknown key");
-      if (!seen.insert(key).second) fail(entry.first, key_field, "duplicate key");
-    }
-  }
-
-  YAML::Node require(const YAML::Node& map, const std::string& key,
-                     const std::string& field) const {
-    const YAML::Node value = map[key];
-    if (!value) fail(map, join(field, key), "missing field");
-    return value;
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number");
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, field, "expected a number, got '" + node.Scalar() + "'");
-    }
-    if (!std::isfinite(value)) fail(node, field, "must be finite");
-    return value;
-  }
-
-  double positive(const YAML::Node& node, const std::string& field) const {
-    const double value = number(node, field);
-    if (!(value > 0.0)) fail(node, field, "must be positive");
-    return value;
-  }
-
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar() || node.Scalar().empty()) fail(node, field, "expected a non-empty string");
-    return node.Scalar();
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& field,
-                              const size_t count) const {
-    if (!node.IsSequence() || node.size() != count) {
-      fail(node, field, "expected a list of " + std::to_string(count) + " numbers");
-    }
-    std::vector<double> values;
-    for (size_t i = 0; i < count; ++i) {
-      values.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
-    }
-    return values;
-  }
-
-  static std::string join(const std::string& parent, const std::string& key) {
-    return parent.empty() ? key : parent + "." + key;
-  }
-
-  const std::string& file() const { return file_; }
-
- private:
-  std::string file_;
-};
 
 std::string resolveUrdf(const std::string& name) {
   if (!name.empty() && name.front() == '/') return name;
@@ -165,19 +89,6 @@ void checkFreePoint(const FieldReader& reader, const World& world, const YAML::N
   }
 }
 
-// One of a fixed set of words, e.g. a path mode.
-template <typename Enum>
-Enum readChoice(const FieldReader& reader, const YAML::Node& node, const std::string& field,
-                const std::vector<std::pair<std::string, Enum>>& choices) {
-  const std::string value = reader.text(node, field);
-  std::string expected;
-  for (const auto& [word, choice] : choices) {
-    if (word == value) return choice;
-    expected += (expected.empty() ? "'" : " or '") + word + "'";
-  }
-  reader.fail(node, field, "expected " + expected + ", got '" + value + "'");
-}
-
 MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
                                   const YAML::Node& node, const std::string& field) {
   reader.expectMap(node, field, {"name", "urdf", "path", "mode", "speed", "drive"});
@@ -215,23 +126,6 @@ MovingObstacle readMovingObstacle(const FieldReader& reader, const World& world,
     reader.fail(path, field + ".path", error.what());
   }
   return obstacle;
-}
-
-// The document's root node; a YAML error is a WorldFileError at its line.
-YAML::Node loadYaml(const std::string& yaml_text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::DeepRecursion& error) {
-    // yaml-cpp's own message for this is "bad file".
-    throw WorldFileError(
-        file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)",
-        "nested deeper than the YAML parser takes (" + std::to_string(error.depth()) + " levels)");
-  } catch (const YAML::Exception& error) {
-    throw WorldFileError(file, error.mark.is_null() ? 1 : error.mark.line + 1, "(yaml)", error.msg);
-  }
-  if (!root || root.IsNull()) throw WorldFileError(file, 1, "(file)", "is empty");
-  return root;
 }
 
 // The list `key` of the root (none: empty), each element read by read(node, field). Walls,
@@ -355,6 +249,28 @@ std::vector<RobotSpec> readRobots(const FieldReader& reader, const YAML::Node& r
   return robots;
 }
 
+// The arena and the blocks, or a map's extent and occupied cells (world_map.h); their names
+// join `names`.
+void readStaticWorld(const FieldReader& reader, const YAML::Node& root, World& world,
+                     std::set<std::string>& names) {
+  if (root["map"]) {
+    const char* other = root["arena"] ? "arena" : root["blocks"] ? "blocks" : nullptr;
+    if (other != nullptr) {
+      reader.fail(root[other], other, "cannot be given with 'map' (the map is the static world)");
+    }
+    world = withStaticMap(std::move(world), readWorldMap(reader, root["map"]));
+    for (const OrientedBox& wall : world.walls()) names.insert(wall.name);
+    for (const OrientedBox& box : world.blocks) names.insert(box.name);
+    return;
+  }
+  world.arena = readArena(reader, reader.require(root, "arena", ""));
+  for (const OrientedBox& wall : world.walls()) names.insert(wall.name);
+  world.blocks = readNamedList<OrientedBox>(reader, root, "blocks", names,
+                                            [&](const YAML::Node& node, const std::string& field) {
+                                              return readBlock(reader, node, field);
+                                            });
+}
+
 }  // namespace
 
 WorldFileError::WorldFileError(const std::string& file, const int line, const std::string& field,
@@ -373,8 +289,9 @@ std::string urdfDirectory() {
 World parseWorld(const std::string& yaml_text, const std::string& file) {
   const FieldReader reader(file);
   const YAML::Node root = loadYaml(yaml_text, file);
-  reader.expectMap(root, "",
-                   {"format", "name", "arena", "robot", "robots", "blocks", "moving_obstacles"});
+  reader.expectMap(
+      root, "",
+      {"format", "name", "arena", "robot", "robots", "blocks", "map", "moving_obstacles"});
 
   const YAML::Node format = reader.require(root, "format", "");
   if (!format.IsScalar() || format.Scalar() != "1") {
@@ -384,13 +301,8 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
   World world;
   world.source_file = file;
   world.name = reader.text(reader.require(root, "name", ""), "name");
-  world.arena = readArena(reader, reader.require(root, "arena", ""));
   std::set<std::string> names;
-  for (const OrientedBox& wall : world.walls()) names.insert(wall.name);
-  world.blocks = readNamedList<OrientedBox>(reader, root, "blocks", names,
-                                            [&](const YAML::Node& node, const std::string& field) {
-                                              return readBlock(reader, node, field);
-                                            });
+  readStaticWorld(reader, root, world, names);
   world.robots = readRobots(reader, root, names, world);
   world.moving_obstacles =
       readNamedList<MovingObstacle>(reader, root, "moving_obstacles", names,
