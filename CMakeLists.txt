@@ -249,6 +249,8 @@ if(CATKIN_ENABLE_TESTING)
     ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_planning
+    test/oracle.cpp
+    test/test_map_planning.cpp
     test/test_nearest_neighbors.cpp
     test/test_optimum.cpp
     test/test_dynamic_rrt.cpp
