@@ -5,7 +5,12 @@
 //   - the false-alarm rate on free edges at margin 0: edges the checker calls colliding that the
 //     dense-sampling oracle (1 mm) finds free, over the edges the oracle finds free;
 //   - misses: edges the oracle finds colliding that the checker calls free (must be 0).
+// With --map-cells N the world is a map instead: N x N cells of 5 cm with random axis-aligned
+// blocks (0.2 to 2 m a side, some overlapping), merged into rectangles as a map's occupied cells
+// are (world/occupancy_grid.h), the report's robot, no moving obstacles; the lines then also give
+// the cells and the rectangles.
 // usage: check_benchmark [WORLD] [--edges N] [--runs R] [--seed S] [--oracle-edges M]
+//                        [--map-cells N] [--map-blocks B]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +20,7 @@
 
 #include "oracle.h"
 #include "rrt_replanner/collision/world_checker.h"
+#include "rrt_replanner/world/occupancy_grid.h"
 #include "rrt_replanner/world/world_loader.h"
 
 using namespace rrt_replanner;
@@ -27,8 +33,9 @@ struct Edge {
 };
 
 std::vector<Edge> randomEdges(const World& world, const size_t count, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> x(-0.5 * world.arena.size_x, 0.5 * world.arena.size_x);
-  std::uniform_real_distribution<double> y(-0.5 * world.arena.size_y, 0.5 * world.arena.size_y);
+  const Box2 interior = world.arena.interior();
+  std::uniform_real_distribution<double> x(interior.min_x, interior.max_x);
+  std::uniform_real_distribution<double> y(interior.min_y, interior.max_y);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   std::uniform_real_distribution<double> time(0.0, 60.0);
   std::vector<Edge> edges;
@@ -50,6 +57,28 @@ double checksPerSecond(const MotionChecker& checker, const std::vector<Edge>& ed
   return edges.size() / s;
 }
 
+// The report's robot on an N x N map of `blocks` random blocks.
+World randomMapWorld(const int cells, const int blocks, std::mt19937_64& rng) {
+  OccupancyGrid grid;
+  grid.resolution = 0.05;
+  grid.width = grid.height = cells;
+  grid.origin = Pose2{-0.5 * cells * grid.resolution, -0.5 * cells * grid.resolution, 0.0};
+  grid.cells.assign(static_cast<size_t>(cells) * cells, 0);
+  std::uniform_int_distribution<int> corner(0, cells - 1), side(4, 40);
+  for (int b = 0; b < blocks; ++b) {
+    const int x0 = corner(rng), y0 = corner(rng);
+    const int x1 = std::min(cells, x0 + side(rng)), y1 = std::min(cells, y0 + side(rng));
+    for (int y = y0; y < y1; ++y) {
+      std::fill_n(grid.cells.begin() + static_cast<long>(y) * cells + x0, x1 - x0, 100);
+    }
+  }
+  World world =
+      withStaticMap(loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report_static.yaml"),
+                    staticMapFromGrid(grid, GridRules{}, kMapObstacleHeight));
+  world.name = "random_map_" + std::to_string(cells);
+  return world;
+}
+
 struct Spread {
   double median, min, max;
 };
@@ -64,6 +93,7 @@ Spread spreadOf(std::vector<double> v) {
 int main(int argc, char** argv) {
   std::string world_file = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml";
   size_t edges_per_run = 200000, runs = 7, oracle_edges = 20000;
+  int map_cells = 0, map_blocks = 3000;
   unsigned long seed = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -76,12 +106,23 @@ int main(int argc, char** argv) {
       seed = std::stoul(next());
     } else if (arg == "--oracle-edges") {
       oracle_edges = std::stoul(next());
+    } else if (arg == "--map-cells") {
+      map_cells = std::stoi(next());
+    } else if (arg == "--map-blocks") {
+      map_blocks = std::stoi(next());
     } else {
       world_file = arg;
     }
   }
-  const World world = loadWorld(world_file);
   std::mt19937_64 rng(seed);
+  const World world =
+      map_cells > 0 ? randomMapWorld(map_cells, map_blocks, rng) : loadWorld(world_file);
+  if (map_cells > 0) {
+    std::printf(
+        "{\"benchmark\": \"map\", \"world\": \"%s\", \"cells\": [%d, %d], "
+        "\"resolution_m\": 0.05, \"blocks\": %d, \"rectangles\": %zu}\n",
+        world.name.c_str(), map_cells, map_cells, map_blocks, world.blocks.size());
+  }
   const std::vector<Edge> edges = randomEdges(world, edges_per_run, rng);
 
   for (const Narrowphase narrowphase : {Narrowphase::kSeparatingAxes, Narrowphase::kFclGjk}) {
