@@ -156,7 +156,8 @@ target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LI
 
 # The supervisor fed with ROS messages: planner_node's and `experiment replay`'s translator.
 add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
-  src/ros/pose_messages.cpp src/ros/robot_frames.cpp src/ros/ros_replanner.cpp)
+  src/ros/map_source.cpp src/ros/pose_messages.cpp src/ros/robot_frames.cpp
+  src/ros/ros_replanner.cpp)
 target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(rrt_replanner_ros rrt_replanner_navigation rrt_replanner_planning
@@ -279,11 +280,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_sim_node_topics sim_node ${PROJECT_NAME}_generate_messages_cpp)
   add_rostest(test/sim_node_rates.test DEPENDENCIES sim_node)
   # rostests: planner_node and sim_node in the closed loop, in a robot's namespace, goals, rates,
-  # roswtf on the loop, the demo script (one robot and two), `experiment replay` on a demo's bag,
-  # and the move_base action.
+  # roswtf on the loop, the map from the map topic, the demo script (one robot and two),
+  # `experiment replay` on a demo's bag, and the move_base action.
   foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star
-      planner_namespace planner_goals planner_node_rates roswtf_clean demo_script demo_two_robots
-      rviz_loads replay_bag move_base_action move_base_patience)
+      planner_namespace planner_goals planner_map_topic planner_node_rates roswtf_clean
+      demo_script demo_two_robots rviz_loads replay_bag move_base_action move_base_patience)
     add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node experiment
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()

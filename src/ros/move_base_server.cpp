@@ -48,7 +48,7 @@ void MoveBaseServer::onNewGoal() {
   const bool was_driving = server_.isActive();
   const geometry_msgs::PoseStamped target = server_.acceptNewGoal()->target_pose;
   const std::string error = core_.onGoal(target);
-  outcomes_seen_ = core_.supervisor().stats().replan_outcomes.size();
+  outcomes_seen_ = core_.hasStaticMap() ? core_.supervisor().stats().replan_outcomes.size() : 0;
   failing_since_ = ros::Time();
   if (error.empty()) {
     ROS_INFO("planner_node: new goal (%.2f, %.2f) in frame '%s'", target.pose.position.x,
@@ -72,7 +72,7 @@ void MoveBaseServer::onPreempt() {
 }
 
 void MoveBaseServer::onCycle(const ControlCycle& cycle) {
-  if (!server_.isActive()) return;
+  if (!server_.isActive() || !core_.hasStaticMap()) return;  // a goal waits for the map
   const Supervisor& supervisor = core_.supervisor();
   if (supervisor.state() == SupervisorState::kReached) {
     server_.setSucceeded(move_base_msgs::MoveBaseResult(), "reached the goal");

@@ -9,7 +9,12 @@
 // is private (the node is `planner` in the launch files: /planner/status), /clock, /tf and
 // /tf_static are global.
 //
-// Private parameters (defaults are the core's): world (file with the static map, required),
+// The static map is the world file's (~map_source world, the default), a map_server map file's
+// (file, ~map_file) or each nav_msgs/OccupancyGrid on `map` (topic: it waits for the first, and
+// plans on each new one); ~unknown_cells (occupied; or free) says what unknown cells are. Without
+// ~world the robot's footprint is ~urdf's (the package's husky.urdf) and there is no world goal.
+//
+// Private parameters (defaults are the core's): world (file with the static map and the robot),
 // algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt), iterations
 // (1000 per plan), step_length (1.0 m), search_radius (5.0 m), goal_tolerance (0.5 m), margin
 // (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (1.0 m/s), max_angular
@@ -28,8 +33,10 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <optional>
 
 #include "connections.h"
+#include "map_source.h"
 #include "move_base_server.h"
 #include "planner_messages.h"
 #include "planner_settings.h"
@@ -44,11 +51,20 @@ using namespace rrt_replanner;
 
 class PlannerNode {
  public:
-  PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& world,
-              const PlannerSettings& settings, const RobotFrames& frames, const std::size_t robot)
+  // On `initial` when there is one, else on the first map of the topic; for robot_world's
+  // robots[robot].
+  PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const World& robot_world,
+              const std::optional<World>& initial, const PlannerSettings& settings,
+              const RobotFrames& frames, const std::size_t robot)
       : params_(settings.supervisor),
-        core_(world, withoutWorldGoal(settings), frames, robot),
+        robot_world_(robot_world),
+        unknown_cells_(settings.unknown_cells),
+        core_(makeCore(initial, withoutWorldGoal(settings), frames, robot)),
         goals_(nh, pnh, core_, [this] { publishStatus(ros::Time::now()); }) {
+    if (!initial) {
+      map_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
+      ROS_INFO("planner_node: waiting for a map on %s", map_.getTopic().c_str());
+    }
     cmd_vel_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     if (settings.lockstep)
       cmd_vel_stamped_ = nh.advertise<geometry_msgs::TwistStamped>("lockstep/cmd_vel", 10);
@@ -94,7 +110,7 @@ class PlannerNode {
     if (settings.use_world_goal) {
       geometry_msgs::PoseStamped goal;
       goal.header.frame_id = frames.global;
-      goal.pose = toPoseMsg(world.robots[robot].goal);
+      goal.pose = toPoseMsg(robot_world.robots[robot].goal);
       goals_.sendGoal(goal);
     }
   }
@@ -146,11 +162,42 @@ class PlannerNode {
     return settings;
   }
 
+  static RosReplanner makeCore(const std::optional<World>& initial, const PlannerSettings& settings,
+                               const RobotFrames& frames, const std::size_t robot) {
+    if (initial) return RosReplanner(*initial, settings, frames, robot);
+    return RosReplanner(settings, frames, robot, std::nullopt);
+  }
+
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+    const std::string& global = core_.frames().global;
+    if (!msg->header.frame_id.empty() && msg->header.frame_id != global) {
+      ROS_ERROR("planner_node: ignored a map in frame '%s': maps are in the global frame '%s'",
+                msg->header.frame_id.c_str(), global.c_str());
+      return;
+    }
+    try {
+      const OccupancyGrid grid = toGrid(*msg);
+      World world = withStaticMap(
+          robot_world_, staticMapFromGrid(grid, GridRules{unknown_cells_}, kMapObstacleHeight));
+      const size_t boxes = world.blocks.size();
+      core_.setStaticMap(world);
+      ROS_INFO("planner_node: planning on a %d x %d map of %.3f m cells (%zu obstacle boxes)",
+               grid.width, grid.height, grid.resolution, boxes);
+      publishStatus(ros::Time::now());  // no longer waiting, even before the next cycle
+    } catch (const std::invalid_argument& error) {
+      ROS_ERROR("planner_node: ignored a map on %s: %s", map_.getTopic().c_str(), error.what());
+    }
+  }
+
   void publish(const ControlCycle& cycle) {
     const geometry_msgs::TwistStamped twist = toTwistMsg(cycle);
     cmd_vel_.publish(twist.twist);
     if (core_.lockstep()) cmd_vel_stamped_.publish(twist);
     distance_to_goal_ = cycle.distance_to_goal;
+    if (!core_.hasStaticMap()) {
+      publishStatus(cycle.stamp);
+      return;
+    }
     goals_.onCycle(cycle);
     publishPlanAndTree(cycle.stamp);
     if (core_.scans() != scans_shown_) {
@@ -184,17 +231,22 @@ class PlannerNode {
   }
 
   void publishStatus(const ros::Time& now) {
+    rrt_replanner::PlanningStatus status;
+    status.header.stamp = now;
+    status.header.frame_id = core_.frames().global;
+    status.algorithm = params_.algorithm;
+    if (!core_.hasStaticMap()) {
+      status.state = "waiting_for_map";
+      status_.publish(status);
+      return;
+    }
     const Supervisor& supervisor = core_.supervisor();
     const SupervisorStats& stats = supervisor.stats();
     if (stats.replans != status_replans_) {
       status_replans_ = stats.replans;
       last_replan_time_ = now;
     }
-    rrt_replanner::PlanningStatus status;
-    status.header.stamp = now;
-    status.header.frame_id = core_.frames().global;
     status.state = toString(supervisor.state());
-    status.algorithm = params_.algorithm;
     status.has_goal = supervisor.hasGoal();
     status.goal.x = supervisor.goal().x;
     status.goal.y = supervisor.goal().y;
@@ -215,10 +267,12 @@ class PlannerNode {
   static constexpr double kConnectWait = 5.0;  // s of wall time
 
   SupervisorParams params_;
+  const World robot_world_;  // the robot, and the world whose static part a map replaces
+  const UnknownCells unknown_cells_;
   RosReplanner core_;
   MoveBaseServer goals_;
   ros::Publisher cmd_vel_, cmd_vel_stamped_, plan_, tree_, obstacles_, status_, config_;
-  ros::Subscriber tf_, tf_static_, odom_, scan_, period_, clock_;
+  ros::Subscriber tf_, tf_static_, odom_, scan_, period_, clock_, map_;
   ros::Timer control_;
   ros::WallTimer ready_;
   ros::WallTime ready_since_, unconnected_since_;
@@ -242,10 +296,11 @@ int main(int argc, char** argv) {
   std::unique_ptr<PlannerNode> node;
   try {
     const PlannerSettings settings = readPlannerSettings(pnh);
-    const World world = loadWorld(settings.world);
-    const std::size_t robot = robotIndex(world, settings, ros::this_node::getNamespace());
-    const RobotFrames frames = inNamespace(readRobotFrames(pnh), world.robots[robot].ns);
-    node = std::make_unique<PlannerNode>(nh, pnh, world, settings, frames, robot);
+    const World robot_world = robotWorld(settings);
+    const std::size_t robot = robotIndex(robot_world, settings, ros::this_node::getNamespace());
+    const RobotFrames frames = inNamespace(readRobotFrames(pnh), robot_world.robots[robot].ns);
+    node = std::make_unique<PlannerNode>(nh, pnh, robot_world, initialWorld(robot_world, settings),
+                                         settings, frames, robot);
   } catch (const std::exception& error) {
     ROS_FATAL("planner_node: %s", error.what());
     return 2;

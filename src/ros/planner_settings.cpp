@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "node_params.h"
+#include "rrt_replanner/world/world_loader.h"
 
 namespace rrt_replanner {
 namespace {
@@ -15,6 +16,45 @@ void requirePositive(const double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw std::invalid_argument(std::string("~") + name + " must be a positive number");
   }
+}
+
+// The file the node loads, wherever its reader runs (a replay, in another folder).
+std::string absoluteFile(const std::string& file) {
+  return file.empty() ? file : std::filesystem::absolute(file).lexically_normal().string();
+}
+
+template <typename Enum>
+Enum choiceParam(const ros::NodeHandle& pnh, const std::string& name,
+                 const std::vector<std::pair<std::string, Enum>>& choices) {
+  const std::string value = param(pnh, name, choices.front().first);
+  std::string expected;
+  for (const auto& [word, choice] : choices) {
+    if (word == value) return choice;
+    expected += (expected.empty() ? "" : ", ") + word;
+  }
+  throw std::invalid_argument("~" + name + " must be one of " + expected + ", not '" + value + "'");
+}
+
+// ~world, ~map_source, ~map_file, ~unknown_cells and ~urdf; a world file is required unless the
+// map comes from elsewhere.
+void readMapSettings(const ros::NodeHandle& pnh, PlannerSettings& s) {
+  s.map_source = choiceParam<MapSource>(
+      pnh, "map_source",
+      {{"world", MapSource::kWorld}, {"file", MapSource::kFile}, {"topic", MapSource::kTopic}});
+  const bool has_world = pnh.getParam("world", s.world);
+  if (!has_world && s.map_source == MapSource::kWorld) {
+    throw std::invalid_argument(
+        "nothing gives a static map: set ~world (a world file), or ~map_source to file (with "
+        "~map_file) or topic (a nav_msgs/OccupancyGrid on map)");
+  }
+  s.world = absoluteFile(s.world);
+  if (s.map_source == MapSource::kFile && !pnh.getParam("map_file", s.map_file)) {
+    throw std::invalid_argument("~map_source file needs ~map_file (a map_server YAML file)");
+  }
+  s.map_file = absoluteFile(s.map_file);
+  s.unknown_cells = choiceParam<UnknownCells>(
+      pnh, "unknown_cells", {{"occupied", UnknownCells::kOccupied}, {"free", UnknownCells::kFree}});
+  s.urdf = absoluteFile(param(pnh, "urdf", urdfDirectory() + "/husky.urdf"));
 }
 
 }  // namespace
@@ -29,15 +69,12 @@ void PlannerSettings::validate() const {
     throw std::invalid_argument("~margin must be a non-negative number");
   }
   requirePositive(control_rate, "control_rate");
+  if (use_world_goal && world.empty()) throw std::invalid_argument("~use_world_goal needs ~world");
 }
 
 PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
   PlannerSettings s;
-  if (!pnh.getParam("world", s.world)) {
-    throw std::invalid_argument("parameter ~world (a world file, for the static map) is required");
-  }
-  // The file the node loads, wherever its reader runs (a replay, in another folder).
-  if (!s.world.empty()) s.world = std::filesystem::absolute(s.world).lexically_normal().string();
+  readMapSettings(pnh, s);
   SupervisorParams& p = s.supervisor;
   p.algorithm = param(pnh, "algorithm", p.algorithm);
   p.iterations = param(pnh, "iterations", static_cast<int>(p.iterations));

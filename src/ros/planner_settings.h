@@ -9,11 +9,24 @@
 #include <string>
 
 #include "rrt_replanner/navigation/supervisor.h"
+#include "rrt_replanner/world/occupancy_grid.h"
 
 namespace rrt_replanner {
 
+// Where planner_node's static map comes from (~map_source).
+enum class MapSource {
+  kWorld,  // "world": the world file's arena and blocks, or its map
+  kFile,   // "file": a map_server map file, ~map_file
+  kTopic,  // "topic": nav_msgs/OccupancyGrid on `map`, latched, as map_server publishes it
+};
+
 struct PlannerSettings {
-  std::string world;  // the world file (~world), absolute
+  std::string world;  // the world file (~world), absolute; optional unless the map is the world's
+                      // or its goal is used
+  MapSource map_source{MapSource::kWorld};
+  std::string map_file;                                 // ~map_file, absolute
+  UnknownCells unknown_cells{UnknownCells::kOccupied};  // ~unknown_cells: free or occupied
+  std::string urdf;  // ~urdf: the robot's footprint when there is no world file
   // The parameters planner_node reads; the core's defaults for the rest.
   SupervisorParams supervisor;
   unsigned long seed{0};
@@ -31,7 +44,7 @@ struct PlannerSettings {
 };
 
 // From the private parameters, defaults filled in; throws std::invalid_argument for a missing
-// ~world or a bad value.
+// ~world or ~map_file, or a bad value.
 PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh);
 
 // The index in world.robots of the robot that `settings.robot` names, or without a name the

@@ -27,13 +27,31 @@ geometry_msgs::TwistStamped toTwistMsg(const ControlCycle& cycle) {
 
 RosReplanner::RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames,
                            const std::size_t robot)
+    : RosReplanner(settings, std::move(frames), robot, worldGoal(world, settings, robot)) {
+  setStaticMap(world);
+}
+
+RosReplanner::RosReplanner(const PlannerSettings& settings, RobotFrames frames,
+                           const std::size_t robot, std::optional<Point2> goal)
     : control_period_(settings.controlPeriod()),
       lockstep_(settings.lockstep),
       frames_(std::move(frames)),
+      params_(settings.supervisor),
+      robot_(robot),
       rng_(robotSeed(settings.seed, robot)),
-      supervisor_(world, world.robots.at(robot).footprint, settings.supervisor, rng_) {
-  const Pose2& goal = world.robots[robot].goal;
-  if (settings.use_world_goal) supervisor_.setGoal(Point2{goal.x, goal.y});
+      goal_(goal) {}
+
+std::optional<Point2> RosReplanner::worldGoal(const World& world, const PlannerSettings& settings,
+                                              const std::size_t robot) {
+  if (!settings.use_world_goal) return std::nullopt;
+  const Pose2& goal = world.robots.at(robot).goal;
+  return Point2{goal.x, goal.y};
+}
+
+void RosReplanner::setStaticMap(const World& world) {
+  supervisor_.reset();
+  supervisor_.emplace(world, world.robots.at(robot_).footprint, params_, rng_);
+  if (goal_) supervisor_->setGoal(*goal_);
 }
 
 void RosReplanner::onTf(const tf2_msgs::TFMessage& msg, const bool is_static) {
@@ -90,7 +108,7 @@ void RosReplanner::processScans() {
     LaserScanData data = toScanData(scan, atInputResolution(toPose2(sensor.transform)));
     startClock(scan.header.stamp);
     data.time = coreTime(scan.header.stamp);
-    supervisor_.onScan(data);
+    if (supervisor_) supervisor_->onScan(data);
     last_scan_ = scan.header.stamp;
     ++scans_;
     pending_scans_.pop_front();
@@ -110,7 +128,8 @@ std::string RosReplanner::onGoal(const geometry_msgs::PoseStamped& msg) {
   const Point2 point{goal.pose.position.x, goal.pose.position.y};
   if (!std::isfinite(point.x) || !std::isfinite(point.y))
     return "a goal with a non-finite position";
-  supervisor_.setGoal(point);
+  goal_ = point;
+  if (supervisor_) supervisor_->setGoal(point);
   return "";
 }
 
@@ -167,11 +186,12 @@ void RosReplanner::runCycle(const ros::Time& now, const std::optional<Pose2>& po
   cycle.stamp = now;
   cycle.pose = pose;
   cycle.distance_to_goal = kNaN;
-  if (pose) {
+  if (pose && supervisor_) {
     startClock(now);
-    cycle.command = supervisor_.control(atInputResolution(*pose), coreTime(now));
-    if (supervisor_.hasGoal()) {
-      cycle.distance_to_goal = norm(supervisor_.goal().x - pose->x, supervisor_.goal().y - pose->y);
+    cycle.command = supervisor_->control(atInputResolution(*pose), coreTime(now));
+    if (supervisor_->hasGoal()) {
+      cycle.distance_to_goal =
+          norm(supervisor_->goal().x - pose->x, supervisor_->goal().y - pose->y);
     }
   }
   if (handler_) handler_(cycle);

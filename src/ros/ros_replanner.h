@@ -59,6 +59,18 @@ class RosReplanner {
   // (robotSeed), as the episode's supervisor of that robot has.
   RosReplanner(const World& world, const PlannerSettings& settings, RobotFrames frames,
                std::size_t robot = 0);
+  // Without a static map yet: cycles command a stop until setStaticMap(). With `goal` as if it
+  // had come in a message.
+  RosReplanner(const PlannerSettings& settings, RobotFrames frames, std::size_t robot,
+               std::optional<Point2> goal);
+  // world.robots[robot]'s goal when settings.use_world_goal, else none.
+  static std::optional<Point2> worldGoal(const World& world, const PlannerSettings& settings,
+                                         std::size_t robot);
+
+  // A new static map (its walls and blocks; the robot's footprint): the supervisor starts over on
+  // it, with the goal it had. Throws std::invalid_argument as the Supervisor does.
+  void setStaticMap(const World& world);
+  bool hasStaticMap() const { return supervisor_.has_value(); }
 
   void setHandler(CycleHandler handler) { handler_ = std::move(handler); }
 
@@ -70,9 +82,14 @@ class RosReplanner {
   // "" when the goal was taken, else why not (one line).
   std::string onGoal(const geometry_msgs::PoseStamped& msg);
   // No goal: the robot stands still from the next cycle on.
-  void clearGoal() { supervisor_.clearGoal(); }
+  void clearGoal() {
+    goal_.reset();
+    if (supervisor_) supervisor_->clearGoal();
+  }
   // The goal failed for good (Supervisor::giveUp).
-  void giveUp() { supervisor_.giveUp(); }
+  void giveUp() {
+    if (supervisor_) supervisor_->giveUp();
+  }
   void onClock(const ros::Time& now);                       // without lockstep, under sim time
   void onPeriod(const rrt_replanner::LockstepPeriod& msg);  // in lockstep
   void cycle(const ros::Time& now);  // one control cycle now, on the latest pose
@@ -83,7 +100,7 @@ class RosReplanner {
   // holds an epoch's seconds to a quarter of a microsecond only; and a lockstep run's clock then
   // reads as its episode's: 0 at the first period).
   double coreTime(const ros::Time& stamp) const { return (stamp - origin_).toSec(); }
-  const Supervisor& supervisor() const { return supervisor_; }
+  const Supervisor& supervisor() const { return *supervisor_; }  // only with a static map
   long scans() const { return scans_; }
 
  private:
@@ -98,8 +115,11 @@ class RosReplanner {
   const double control_period_;
   const bool lockstep_;
   const RobotFrames frames_;
-  std::mt19937_64 rng_;  // the seed's; declared before the supervisor that holds it
-  Supervisor supervisor_;
+  const SupervisorParams params_;
+  const std::size_t robot_;  // which of a world's robots this one is
+  std::mt19937_64 rng_;      // the seed's; declared before the supervisor that holds it
+  std::optional<Supervisor> supervisor_;
+  std::optional<Point2> goal_;  // the latest goal taken, for a supervisor on a new map
   tf2::BufferCore tf_;
   CycleHandler handler_;
   std::deque<sensor_msgs::LaserScan> pending_scans_;
