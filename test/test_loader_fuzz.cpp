@@ -1,6 +1,7 @@
-// Seeded mutation fuzzing of the world loader and the URDF loader, from the package's own worlds
-// and URDF. Every mutated input must either load into something sane or be rejected with the
-// loader's documented exception and a one-line message; no crash, no hang, no other exception.
+// Seeded mutation fuzzing of the world loader, the URDF loader and the map file loader (its YAML
+// and its image), from the package's own worlds and URDF and a map made from one of them. Every
+// mutated input must either load into something sane or be rejected with the loader's documented
+// exception and a one-line message; no crash, no hang, no other exception.
 //
 // RRT_REPLANNER_FUZZ_INPUTS sets the number of inputs per loader (default kDefaultInputs) and
 // RRT_REPLANNER_FUZZ_SEED the seed; a failing input is written to the test's temporary folder.
@@ -23,6 +24,7 @@
 
 #include "fuzz/input_watchdog.h"
 #include "fuzz/text_mutator.h"
+#include "rrt_replanner/world/map_file.h"
 #include "rrt_replanner/world/urdf_footprint.h"
 #include "rrt_replanner/world/urdf_robot.h"
 #include "rrt_replanner/world/world_loader.h"
@@ -210,6 +212,48 @@ std::string checkUrdf(const std::string& text, FuzzTally& tally) {
   }
 }
 
+// A map file's loader: a grid it loads becomes a static map; a rejection is a WorldFileError that
+// starts with `yaml_file` and its line, on one line.
+std::string checkMap(const std::string& yaml_text, const std::string& yaml_file, FuzzTally& tally) {
+  try {
+    const StaticMap map = staticMapFromGrid(parseMapFile(yaml_text, yaml_file), GridRules{}, 1.0);
+    ++tally.loaded;
+    if (!(map.arena.size_x > 0.0 && map.arena.size_y > 0.0)) return "loaded an empty map";
+    return "";
+  } catch (const WorldFileError& error) {
+    ++tally.rejected;
+    if (error.field() == "(yaml)") ++tally.rejected_by_parser;
+    if (std::string(error.what()).rfind(yaml_file + ":" + std::to_string(error.line()) + ": ", 0) !=
+        0) {
+      return std::string("message does not start with the file and line: ") + error.what();
+    }
+    const std::string problem = messageProblem(error.what());
+    return problem.empty() ? "" : problem + ": " + error.what();
+  } catch (const std::exception& error) {
+    return std::string("threw ") + typeid(error).name() + ": " + error.what();
+  }
+}
+
+// A folder with map.pgm (short_crossing.yaml at 0.2 m) and map YAMLs naming it in each mode.
+class MapCorpus {
+ public:
+  MapCorpus() : dir_(::testing::TempDir() + "loader_fuzz_maps") {
+    std::filesystem::create_directories(dir_);
+    writeMapFile(rasterise(loadWorld(kSourceDir + "/worlds/short_crossing.yaml"), 0.2),
+                 dir_ + "/map.yaml");
+    const std::string yaml = readFile(dir_ + "/map.yaml");
+    yamls_ = {{"map.yaml", yaml},
+              {"scale.yaml", yaml + "mode: scale\n"},
+              {"raw_negated.yaml", yaml + "mode: raw\nnegate: 1\n"}};
+  }
+  const std::string& dir() const { return dir_; }
+  const std::vector<TextMutator::CorpusFile>& yamls() const { return yamls_; }
+
+ private:
+  std::string dir_;
+  std::vector<TextMutator::CorpusFile> yamls_;
+};
+
 // urdfdom reports every parse problem on the console too: thousands of lines for the fuzz.
 class QuietUrdfParser {
  public:
@@ -262,4 +306,35 @@ TEST(LoaderFuzz, MutatorIsReproducibleFromItsSeed) {
     differ_from_other += mutator.next(other).text != a.text;
   }
   EXPECT_GT(differ_from_other, 150u);
+}
+
+TEST(LoaderFuzz, MapFileLoaderLoadsOrRejectsOnOneLine) {
+  const MapCorpus maps;
+  const TextMutator mutator(Syntax::kYaml, maps.yamls());
+  FuzzTally tally;
+  const std::string yaml_file = maps.dir() + "/fuzz.yaml";
+  runFuzz("map_yaml", mutator, inputCount(), seed(), tally,
+          [&](const std::string& text, FuzzTally& t) { return checkMap(text, yaml_file, t); });
+  EXPECT_EQ(tally.failures, 0u);
+  EXPECT_GT(tally.loaded, tally.inputs / 50);
+  EXPECT_GT(tally.rejected - tally.rejected_by_parser, tally.inputs / 5);
+}
+
+TEST(LoaderFuzz, MapImagesLoadOrAreRejectedOnOneLine) {
+  const MapCorpus maps;
+  // Byte and line edits of the image; the YAML names the mutated copy.
+  const TextMutator mutator(Syntax::kYaml, {{"map.pgm", readFile(maps.dir() + "/map.pgm")}});
+  const std::string image = maps.dir() + "/fuzz.pgm";
+  const std::string yaml_file = maps.dir() + "/fuzz.yaml";
+  std::string yaml = maps.yamls().front().text;
+  yaml.replace(yaml.find("map.pgm"), 7, "fuzz.pgm");
+  FuzzTally tally;
+  runFuzz("map_image", mutator, inputCount() / 5, seed(), tally,
+          [&](const std::string& bytes, FuzzTally& t) {
+            std::ofstream(image, std::ios::binary | std::ios::trunc) << bytes;
+            return checkMap(yaml, yaml_file, t);
+          });
+  EXPECT_EQ(tally.failures, 0u);
+  EXPECT_GT(tally.loaded, tally.inputs / 50);
+  EXPECT_GT(tally.rejected, tally.inputs / 50);
 }

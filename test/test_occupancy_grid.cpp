@@ -136,6 +136,8 @@ TEST(OccupancyGrid, BadGridsAreNamed) {
   bad = emptyGrid(2, 2);
   bad.origin.x = NAN;
   EXPECT_NE(problem(bad).find("origin"), std::string::npos);
+  bad.origin.x = 1e308;  // where the grid's extent would round to nothing
+  EXPECT_NE(problem(bad).find("1000 km"), std::string::npos);
   bad = emptyGrid(1, 1);
   bad.width = 1 << 20;
   bad.height = 1 << 20;

@@ -10,6 +10,7 @@ namespace {
 // Walls around a map's extent, as thick as the package's worlds' walls: the laser and the
 // simulator need something there, the checker already keeps the robot inside the extent.
 constexpr double kMapWallThickness = 0.5;
+constexpr double kMaxExtent = 1e6;  // m
 
 // The runs of occupied cells in row y, in order.
 void occupiedRuns(const OccupancyGrid& grid, const GridRules& rules, const int y,
@@ -60,6 +61,11 @@ std::string gridProblem(const OccupancyGrid& grid) {
     return "resolution must be a positive number";
   }
   if (!isFinite(grid.origin)) return "origin must be finite";
+  // Farther out, a double no longer resolves a cell's edges (the extent of a grid at 1e308 m is
+  // 0): a map is metres to kilometres across, near its frame's origin.
+  if (std::abs(grid.origin.x) > kMaxExtent || std::abs(grid.origin.y) > kMaxExtent) {
+    return "origin is more than 1000 km from the map frame's origin";
+  }
   if (grid.width < 1 || grid.height < 1) return "width and height must be positive";
   if (grid.width > kMaxGridSide || grid.height > kMaxGridSide ||
       static_cast<long>(grid.width) * grid.height > kMaxGridCells) {
@@ -70,7 +76,7 @@ std::string gridProblem(const OccupancyGrid& grid) {
     return "has " + std::to_string(grid.cells.size()) + " cells, not width x height";
   }
   const double extent = std::max(grid.width, grid.height) * grid.resolution;
-  if (!std::isfinite(extent) || extent > 1e6) return "extent is larger than 1000 km";
+  if (!std::isfinite(extent) || extent > kMaxExtent) return "extent is larger than 1000 km";
   for (const std::int8_t value : grid.cells) {
     if (value < -1 || value > 100) {
       return "cell value " + std::to_string(value) + " is not -1 (unknown) or 0..100";

@@ -54,8 +54,8 @@ constexpr long kMaxGridSide = 1L << 16;
 constexpr long kMaxGridCells = 1L << 28;
 
 // "" when the grid can be used, else what is wrong with it (one line): a resolution that is not
-// a positive number, a non-finite origin, sizes that are zero, too large or do not match the
-// cells, a value outside -1..100.
+// a positive number, an origin that is not finite or over 1000 km out, sizes that are zero, too
+// large (also over 1000 km) or do not match the cells, a value outside -1..100.
 std::string gridProblem(const OccupancyGrid& grid);
 
 // The occupied cells as disjoint rectangles, none holding a free cell: each row's runs of
