@@ -2,7 +2,18 @@
 
 #include <yaml-cpp/depthguard.h>
 
+#include <fstream>
+#include <sstream>
+
 namespace rrt_replanner {
+
+std::string readTextFile(const std::string& file) {
+  std::ifstream stream(file);
+  if (!stream) throw WorldFileError(file, 0, "(file)", "cannot open");
+  std::stringstream text;
+  text << stream.rdbuf();
+  return text.str();
+}
 
 YAML::Node loadYaml(const std::string& yaml_text, const std::string& file) {
   YAML::Node root;

@@ -103,6 +103,9 @@ Enum readChoice(const FieldReader& reader, const YAML::Node& node, const std::st
   reader.fail(node, field, "expected " + expected + ", got '" + value + "'");
 }
 
+// The file's text; a WorldFileError at line 0 when it cannot be opened.
+std::string readTextFile(const std::string& file);
+
 // The document's root node; a YAML error is a WorldFileError at its line, an empty document one
 // at line 1.
 YAML::Node loadYaml(const std::string& yaml_text, const std::string& file);

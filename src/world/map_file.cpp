@@ -8,7 +8,6 @@
 #include <iomanip>
 #include <memory>
 #include <set>
-#include <sstream>
 
 #include "field_reader.h"
 
@@ -161,11 +160,7 @@ OccupancyGrid parseMapFile(const std::string& yaml_text, const std::string& yaml
 }
 
 OccupancyGrid loadMapFile(const std::string& yaml_file) {
-  std::ifstream stream(yaml_file);
-  if (!stream) throw WorldFileError(yaml_file, 0, "(file)", "cannot open");
-  std::stringstream text;
-  text << stream.rdbuf();
-  return parseMapFile(text.str(), yaml_file);
+  return parseMapFile(readTextFile(yaml_file), yaml_file);
 }
 
 void writeMapFile(const OccupancyGrid& grid, const std::string& yaml_file) {

@@ -5,7 +5,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -312,12 +311,6 @@ World parseWorld(const std::string& yaml_text, const std::string& file) {
   return world;
 }
 
-World loadWorld(const std::string& file) {
-  std::ifstream stream(file);
-  if (!stream) throw WorldFileError(file, 0, "(file)", "cannot open");
-  std::stringstream text;
-  text << stream.rdbuf();
-  return parseWorld(text.str(), file);
-}
+World loadWorld(const std::string& file) { return parseWorld(readTextFile(file), file); }
 
 }  // namespace rrt_replanner
