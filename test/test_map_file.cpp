@@ -133,7 +133,7 @@ TEST_F(MapFile, AWorldTakesItsStaticWorldFromAMap) {
   const World on_map = loadWorld(write("world.yaml", text));
   EXPECT_EQ(on_map.blocks.size(), 4u + world.blocks.size());
   EXPECT_EQ(on_map.moving_obstacles.size(), world.moving_obstacles.size());
-  EXPECT_DOUBLE_EQ(on_map.robot.start.x, world.robot.start.x);
+  EXPECT_DOUBLE_EQ(on_map.robot().start.x, world.robot().start.x);
   const Box2 interior = on_map.arena.interior();
   EXPECT_NEAR(interior.min_x, -15.5, 1e-9);
   EXPECT_NEAR(interior.max_y, 15.5, 1e-9);

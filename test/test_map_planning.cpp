@@ -48,11 +48,11 @@ std::vector<oracle::Obstacle> cellsNear(const OccupancyGrid& grid, const Pose2& 
 
 // Edges of the path that the oracle finds touching an occupied cell (margin 0).
 int misses(const std::vector<Pose2>& path, const OccupancyGrid& grid, const World& world) {
-  const double reach = world.robot.footprint.circumradius() + grid.resolution;
+  const double reach = world.robot().footprint.circumradius() + grid.resolution;
   int count = 0;
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const std::vector<oracle::Obstacle> cells = cellsNear(grid, path[i], path[i + 1], reach);
-    count += oracle::check(oracle::Edge{path[i], path[i + 1]}, world.robot.footprint, 0.0, cells,
+    count += oracle::check(oracle::Edge{path[i], path[i + 1]}, world.robot().footprint, 0.0, cells,
                            world.arena, 0.005)
                  .collides;
   }
@@ -72,10 +72,11 @@ TEST(MapPlanning, TheOptimumReferenceIsTheWorldFilesWithin2Percent) {
   for (const std::string file : {"report_static.yaml", "report.yaml"}) {
     const World world = loadWorld(kWorlds + file);
     const World map = onMap(world, rasterise(world, kResolution));
-    const Point2 start{world.robot.start.x, world.robot.start.y};
-    const Point2 goal{world.robot.goal.x, world.robot.goal.y};
-    const OptimumReference exact = optimumReference(world, world.robot.footprint, start, goal, 0.5);
-    const OptimumReference on_map = optimumReference(map, map.robot.footprint, start, goal, 0.5);
+    const Point2 start{world.robot().start.x, world.robot().start.y};
+    const Point2 goal{world.robot().goal.x, world.robot().goal.y};
+    const OptimumReference exact =
+        optimumReference(world, world.robot().footprint, start, goal, 0.5);
+    const OptimumReference on_map = optimumReference(map, map.robot().footprint, start, goal, 0.5);
     ASSERT_TRUE(std::isfinite(on_map.achievable)) << file;
     EXPECT_LE(relativeDifference(on_map.achievable, exact.achievable), kTolerance) << file;
     EXPECT_LE(relativeDifference(on_map.lower_bound, exact.lower_bound), kTolerance) << file;
@@ -86,7 +87,8 @@ TEST(MapPlanning, RrtStarCostsAreTheWorldFilesWithin2PercentAndTouchNoCell) {
   const World world = loadWorld(kWorlds + "report_static.yaml");
   const OccupancyGrid grid = rasterise(world, kResolution);
   const World map = onMap(world, grid);
-  const PlanningProblem problem{world.robot.start, Point2{world.robot.goal.x, world.robot.goal.y}};
+  const PlanningProblem problem{world.robot().start,
+                                Point2{world.robot().goal.x, world.robot().goal.y}};
   const auto costs = [&](const World& w, const OccupancyGrid* cells) {
     const auto checker = std::make_shared<const MotionChecker>(
         makeWorldChecker(w, CheckerParams{}, WorldObstacles::kStaticOnly));

@@ -18,7 +18,7 @@ World robotWorld(const PlannerSettings& settings) {
   robot.name = "robot";
   robot.urdf_file = settings.urdf;
   robot.footprint = footprintFromUrdf(settings.urdf);
-  world.robots.push_back(robot);
+  world.robots = {robot};
   return world;
 }
 
