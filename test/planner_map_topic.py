@@ -3,10 +3,7 @@
 waits for the map without planning; the test rasterises the simulated world with `experiment
 map` and publishes it, latched, as map_server does; the robot then reaches a goal behind the
 world's block with no message on collisions, its plan keeping clear of the block."""
-import os
-import subprocess
 import sys
-import tempfile
 import unittest
 
 import rospy
@@ -15,31 +12,10 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import OccupancyGrid, Path
 
 from rrt_replanner.msg import Collision
-from ros_test_helpers import StatusWatcher, start_simulation
+from ros_test_helpers import StatusWatcher, rasterised_map, start_simulation
 
 BLOCK = (-2.0, -1.0, -2.0, 0.0)  # block_1 of short_crossing.yaml: min x, max x, min y, max y
 GOAL = (4.5, -1.0)
-
-
-def read_map(yaml_file):
-    """The map `experiment map` wrote (map_saver's PGM: 0 occupied, 254 free, 205 unknown)."""
-    with open(yaml_file) as stream:
-        meta = dict(line.split(": ", 1) for line in stream.read().splitlines() if ": " in line)
-    with open(os.path.join(os.path.dirname(yaml_file), meta["image"]), "rb") as stream:
-        magic, width, height, _, pixels = stream.read().split(maxsplit=4)
-    assert magic == b"P5"
-    width, height = int(width), int(height)
-    grid = OccupancyGrid()
-    grid.header.frame_id = "map"
-    grid.info.resolution = float(meta["resolution"])
-    grid.info.width, grid.info.height = width, height
-    origin = [float(v) for v in meta["origin"].strip("[]").split(",")]
-    grid.info.origin.position.x, grid.info.origin.position.y = origin[0], origin[1]
-    grid.info.origin.orientation.w = 1.0
-    value = {0: 100, 254: 0}
-    grid.data = [value.get(pixels[(height - 1 - row) * width + column], -1)
-                 for row in range(height) for column in range(width)]
-    return grid
 
 
 class MapTopic(unittest.TestCase):
@@ -49,12 +25,8 @@ class MapTopic(unittest.TestCase):
         self.assertIsNotNone(first, "planner_node published no status")
         self.assertEqual(first.state, "waiting_for_map")
 
-        out = os.path.join(tempfile.mkdtemp(), "short_crossing.yaml")
-        subprocess.run(["rosrun", "rrt_replanner", "experiment", "map", "--world",
-                        rospy.get_param("~world"), "--out", out], check=True,
-                       stdout=subprocess.PIPE)
         maps = rospy.Publisher("map", OccupancyGrid, queue_size=1, latch=True)
-        maps.publish(read_map(out))
+        maps.publish(rasterised_map(rospy.get_param("~world")))
         self.assertIsNotNone(watcher.wait(lambda s: s.state != "waiting_for_map", 30.0),
                              "planner_node did not take the map")
 

@@ -2,12 +2,15 @@
 wait for planner states, follow the simulator's ground truth, and write goals. Names are
 relative: a test in a robot's namespace (<group ns="...">) watches that robot."""
 import math
+import os
+import subprocess
+import tempfile
 import threading
 import time
 
 import rospy
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from std_srvs.srv import SetBool
 
 from rrt_replanner.msg import PlanningStatus
@@ -96,6 +99,36 @@ def paused_clock(wall_seconds):
     if rospy.get_time() == 0.0:
         raise AssertionError("no /clock from sim_node in %.0f s" % wall_seconds)
     return rospy.get_time()
+
+
+def read_map(yaml_file):
+    """The map `experiment map` wrote, as map_server publishes it (map_saver's PGM: 0 occupied,
+    254 free, 205 unknown)."""
+    with open(yaml_file) as stream:
+        meta = dict(line.split(": ", 1) for line in stream.read().splitlines() if ": " in line)
+    with open(os.path.join(os.path.dirname(yaml_file), meta["image"]), "rb") as stream:
+        magic, width, height, _, pixels = stream.read().split(maxsplit=4)
+    assert magic == b"P5"
+    width, height = int(width), int(height)
+    grid = OccupancyGrid()
+    grid.header.frame_id = "map"
+    grid.info.resolution = float(meta["resolution"])
+    grid.info.width, grid.info.height = width, height
+    origin = [float(v) for v in meta["origin"].strip("[]").split(",")]
+    grid.info.origin.position.x, grid.info.origin.position.y = origin[0], origin[1]
+    grid.info.origin.orientation.w = 1.0
+    value = {0: 100, 254: 0}
+    grid.data = [value.get(pixels[(height - 1 - row) * width + column], -1)
+                 for row in range(height) for column in range(width)]
+    return grid
+
+
+def rasterised_map(world_file):
+    """The static part of world_file as an OccupancyGrid, through `experiment map`."""
+    out = os.path.join(tempfile.mkdtemp(), "map.yaml")
+    subprocess.run(["rosrun", "rrt_replanner", "experiment", "map", "--world", world_file,
+                    "--out", out], check=True, stdout=subprocess.PIPE)
+    return read_map(out)
 
 
 def start_simulation(watcher, wall_seconds=60.0):
