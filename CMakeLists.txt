@@ -10,14 +10,14 @@ endif()
 # ROS is for the nodes only: the cores (world/, collision/, planning/, navigation/, sim/) include no
 # ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
-  roscpp rosbag_storage rosgraph_msgs std_msgs std_srvs geometry_msgs nav_msgs sensor_msgs
-  visualization_msgs tf2 tf2_msgs tf2_ros tf2_geometry_msgs actionlib move_base_msgs
-  message_generation)
+  actionlib geometry_msgs message_generation move_base_msgs nav_msgs rosbag_storage roscpp
+  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_msgs tf2_ros
+  visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Clearance.msg Collision.msg LockstepPeriod.msg ObstacleStates.msg
   PlannerConfig.msg PlanningStatus.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 # Debian 12 and Ubuntu 20.04 both ship CMake configs for these.
 find_package(Eigen3 REQUIRED)
@@ -36,9 +36,9 @@ pkg_check_modules(STB REQUIRED stb)      # map_server's images (PGM, PNG)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-    rrt_replanner_navigation rrt_replanner_sim
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs
+  LIBRARIES ${PROJECT_NAME}_world ${PROJECT_NAME}_collision ${PROJECT_NAME}_planning
+    ${PROJECT_NAME}_navigation ${PROJECT_NAME}_sim
+  CATKIN_DEPENDS geometry_msgs message_runtime std_msgs
 )
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.
@@ -48,10 +48,10 @@ include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
 
 # --- world/: model, YAML loader, trajectories, footprint from the URDF -------------------------
-add_library(rrt_replanner_world
+add_library(${PROJECT_NAME}_world
   src/world/field_reader.cpp
-  src/world/geometry.cpp
   src/world/footprint.cpp
+  src/world/geometry.cpp
   src/world/input_resolution.cpp
   src/world/map_file.cpp
   src/world/occupancy_grid.cpp
@@ -63,17 +63,17 @@ add_library(rrt_replanner_world
   src/world/world_loader.cpp
   src/world/world_map.cpp
 )
-target_compile_options(rrt_replanner_world PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_compile_options(${PROJECT_NAME}_world PRIVATE ${RRT_REPLANNER_WARNINGS})
 # The package's urdf/ folder, where world files look for relative URDF names (an environment
 # variable, RRT_REPLANNER_URDF_DIR, overrides it for installed or relocated copies).
-target_compile_definitions(rrt_replanner_world PRIVATE
+target_compile_definitions(${PROJECT_NAME}_world PRIVATE
   RRT_REPLANNER_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
-target_include_directories(rrt_replanner_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
-target_link_libraries(rrt_replanner_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp
+target_include_directories(${PROJECT_NAME}_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp
   ${STB_LIBRARIES})
 
 # --- collision/: the motion checker (FCL broadphase, exact swept narrowphase) ------------------
-add_library(rrt_replanner_collision
+add_library(${PROJECT_NAME}_collision
   src/collision/convex_2d.cpp
   src/collision/edge_motion.cpp
   src/collision/edges_from_pose.cpp
@@ -83,12 +83,12 @@ add_library(rrt_replanner_collision
   src/collision/swept_contact.cpp
   src/collision/world_checker.cpp
 )
-target_compile_options(rrt_replanner_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_link_libraries(rrt_replanner_collision rrt_replanner_world fcl)
+target_compile_options(${PROJECT_NAME}_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_collision ${PROJECT_NAME}_world fcl)
 
 # --- planning/: the RRT family and the optimum reference; perception/: the obstacle tracker;
 # control/: the path follower -------------------------------------------------------------------
-add_library(rrt_replanner_planning
+add_library(${PROJECT_NAME}_planning
   src/control/path_follower.cpp
   src/perception/obstacle_tracker.cpp
   src/planning/dynamic_rrt.cpp
@@ -106,28 +106,28 @@ add_library(rrt_replanner_planning
   src/planning/tree_checks.cpp
   src/planning/tree_planner.cpp
 )
-target_compile_options(rrt_replanner_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_link_libraries(rrt_replanner_planning rrt_replanner_collision rrt_replanner_world)
+target_compile_options(${PROJECT_NAME}_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_planning ${PROJECT_NAME}_collision ${PROJECT_NAME}_world)
 
 # --- navigation/: the supervisor that runs planning, perception and control each cycle, and its
 # recovery behaviours ---------------------------------------------------------------------------
-add_library(rrt_replanner_navigation
+add_library(${PROJECT_NAME}_navigation
   src/navigation/cycle_context.cpp
-  src/navigation/status.cpp
-  src/navigation/supervisor.cpp
   src/navigation/recovery/back_off.cpp
   src/navigation/recovery/escape.cpp
   src/navigation/recovery/go_on.cpp
   src/navigation/recovery/recovery_behavior.cpp
   src/navigation/recovery/unstick.cpp
+  src/navigation/status.cpp
+  src/navigation/supervisor.cpp
 )
-target_compile_options(rrt_replanner_navigation PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_link_libraries(rrt_replanner_navigation rrt_replanner_planning rrt_replanner_collision
-  rrt_replanner_world)
+target_compile_options(${PROJECT_NAME}_navigation PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_link_libraries(${PROJECT_NAME}_navigation ${PROJECT_NAME}_planning ${PROJECT_NAME}_collision
+  ${PROJECT_NAME}_world)
 
 # --- sim/: the ODE simulation core --------------------------------------------------------------
 pkg_check_modules(ODE REQUIRED ode)
-add_library(rrt_replanner_sim
+add_library(${PROJECT_NAME}_sim
   src/sim/clearance_stats.cpp
   src/sim/contact_model.cpp
   src/sim/driven_robot.cpp
@@ -140,10 +140,10 @@ add_library(rrt_replanner_sim
   src/sim/vehicle.cpp
   src/sim/vehicle_model.cpp
 )
-target_compile_options(rrt_replanner_sim PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_include_directories(rrt_replanner_sim SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
+target_compile_options(${PROJECT_NAME}_sim PRIVATE ${RRT_REPLANNER_WARNINGS})
+target_include_directories(${PROJECT_NAME}_sim SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
 # sim/ may use world/ and collision/ (the ground-truth clearance's geometry), never planning/.
-target_link_libraries(rrt_replanner_sim rrt_replanner_collision rrt_replanner_world
+target_link_libraries(${PROJECT_NAME}_sim ${PROJECT_NAME}_collision ${PROJECT_NAME}_world
   ${ODE_LIBRARIES})
 
 # --- nodes: thin translators between ROS and the cores ------------------------------------------
@@ -152,40 +152,40 @@ add_executable(sim_node src/ros/connections.cpp src/ros/lockstep_server.cpp src/
   src/ros/sim_publisher.cpp)
 target_compile_options(sim_node PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(sim_node rrt_replanner_sim rrt_replanner_world ${catkin_LIBRARIES})
+target_link_libraries(sim_node ${PROJECT_NAME}_sim ${PROJECT_NAME}_world ${catkin_LIBRARIES})
 
 # The supervisor fed with ROS messages: planner_node's and `experiment replay`'s translator.
-add_library(rrt_replanner_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
+add_library(${PROJECT_NAME}_ros src/ros/planner_messages.cpp src/ros/planner_settings.cpp
   src/ros/map_source.cpp src/ros/pose_messages.cpp src/ros/robot_frames.cpp
   src/ros/ros_replanner.cpp)
-target_compile_options(rrt_replanner_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
-add_dependencies(rrt_replanner_ros ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(rrt_replanner_ros rrt_replanner_navigation rrt_replanner_planning
-  rrt_replanner_collision rrt_replanner_world ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
+add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_navigation ${PROJECT_NAME}_planning
+  ${PROJECT_NAME}_collision ${PROJECT_NAME}_world ${catkin_LIBRARIES})
 
 add_executable(planner_node src/ros/connections.cpp src/ros/move_base_server.cpp
   src/ros/planner_node.cpp)
 target_compile_options(planner_node PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_link_libraries(planner_node rrt_replanner_ros ${catkin_LIBRARIES})
+target_link_libraries(planner_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
-  src/experiment/main.cpp
   src/experiment/arguments.cpp
   src/experiment/check_command.cpp
   src/experiment/episode_command.cpp
   src/experiment/episode_runner.cpp
   src/experiment/json_writer.cpp
+  src/experiment/main.cpp
   src/experiment/map_command.cpp
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
   src/experiment/plan_command.cpp
   src/experiment/replay_command.cpp
   src/experiment/replay_recording.cpp
+  src/experiment/sim_bench_command.cpp
   src/experiment/static_planning.cpp
   src/experiment/statistics.cpp
   src/experiment/statistics_json.cpp
-  src/experiment/sim_bench_command.cpp
   src/experiment/sweep.cpp
   src/experiment/table1_command.cpp
 )
@@ -193,18 +193,19 @@ target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_include_directories(experiment SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS} ${CAIRO_INCLUDE_DIRS})
 # replay: planner_node's translator on a bag (rosbag_storage reads it; no node, no master).
 add_dependencies(experiment ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(experiment rrt_replanner_ros rrt_replanner_navigation rrt_replanner_planning
-  rrt_replanner_collision rrt_replanner_sim rrt_replanner_world ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES} ${catkin_LIBRARIES})
+target_link_libraries(experiment ${PROJECT_NAME}_ros ${PROJECT_NAME}_navigation
+  ${PROJECT_NAME}_planning ${PROJECT_NAME}_collision ${PROJECT_NAME}_sim ${PROJECT_NAME}_world
+  ${OMPL_LIBRARIES} ${CAIRO_LIBRARIES} ${catkin_LIBRARIES})
 
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
 target_compile_options(check_benchmark PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(check_benchmark rrt_replanner_collision rrt_replanner_world)
+target_link_libraries(check_benchmark ${PROJECT_NAME}_collision ${PROJECT_NAME}_world)
 
-install(TARGETS rrt_replanner_world rrt_replanner_collision rrt_replanner_planning
-  rrt_replanner_navigation rrt_replanner_sim rrt_replanner_ros sim_node planner_node experiment
-  check_benchmark
+install(TARGETS check_benchmark experiment planner_node ${PROJECT_NAME}_collision
+    ${PROJECT_NAME}_navigation ${PROJECT_NAME}_planning ${PROJECT_NAME}_ros ${PROJECT_NAME}_sim
+    ${PROJECT_NAME}_world sim_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -234,7 +235,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_world PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(test_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
-  target_link_libraries(test_world rrt_replanner_world ${STB_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(test_world ${PROJECT_NAME}_world ${STB_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_collision
     test/oracle.cpp
@@ -246,7 +247,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_options(test_collision PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_collision PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_collision rrt_replanner_collision rrt_replanner_world
+  target_link_libraries(test_collision ${PROJECT_NAME}_collision ${PROJECT_NAME}_world
     ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_planning
@@ -262,15 +263,15 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_planning PRIVATE test)
   target_compile_definitions(test_planning PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_planning rrt_replanner_planning rrt_replanner_collision
-    rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(test_planning ${PROJECT_NAME}_planning ${PROJECT_NAME}_collision
+    ${PROJECT_NAME}_world ${GTEST_MAIN_LIBRARIES})
 
   catkin_add_gtest(test_simulation test/test_sim_clock.cpp test/test_sim_parts.cpp
     test/test_simulation.cpp test/test_simulation_robots.cpp)
   target_compile_options(test_simulation PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_compile_definitions(test_simulation PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_link_libraries(test_simulation rrt_replanner_sim rrt_replanner_world
+  target_link_libraries(test_simulation ${PROJECT_NAME}_sim ${PROJECT_NAME}_world
     ${GTEST_MAIN_LIBRARIES})
 
   # rostests: sim_node under a master.
@@ -302,8 +303,8 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_options(test_${layer} PRIVATE ${RRT_REPLANNER_WARNINGS})
     target_compile_definitions(test_${layer} PRIVATE
       RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_link_libraries(test_${layer} rrt_replanner_navigation rrt_replanner_planning
-      rrt_replanner_sim rrt_replanner_collision rrt_replanner_world ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(test_${layer} ${PROJECT_NAME}_navigation ${PROJECT_NAME}_planning
+      ${PROJECT_NAME}_sim ${PROJECT_NAME}_collision ${PROJECT_NAME}_world ${GTEST_MAIN_LIBRARIES})
   endforeach()
 
   # Python unit test, no master: requirements.list names a package for every import, include,
