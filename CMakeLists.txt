@@ -38,7 +38,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_world ${PROJECT_NAME}_collision ${PROJECT_NAME}_planning
     ${PROJECT_NAME}_navigation ${PROJECT_NAME}_sim
-  CATKIN_DEPENDS geometry_msgs message_runtime std_msgs
+  CATKIN_DEPENDS actionlib geometry_msgs message_runtime move_base_msgs nav_msgs roscpp
+    rosgraph_msgs sensor_msgs std_msgs std_srvs visualization_msgs
 )
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.

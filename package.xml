@@ -41,7 +41,14 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
+  <!-- What the launch files start and the installed Python programs import. -->
   <exec_depend>robot_state_publisher</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
