@@ -57,6 +57,7 @@ add_library(${PROJECT_NAME}_world
   src/world/map_file.cpp
   src/world/occupancy_grid.cpp
   src/world/one_line.cpp
+  src/world/package_share.cpp
   src/world/path_trajectory.cpp
   src/world/urdf_footprint.cpp
   src/world/urdf_robot.cpp
@@ -65,13 +66,22 @@ add_library(${PROJECT_NAME}_world
   src/world/world_map.cpp
 )
 target_compile_options(${PROJECT_NAME}_world PRIVATE ${RRT_REPLANNER_WARNINGS})
-# The package's urdf/ folder, where world files look for relative URDF names (an environment
-# variable, RRT_REPLANNER_URDF_DIR, overrides it for installed or relocated copies).
+# The programs find the package's data (world files' relative URDF names, the benchmark's default
+# world) in the share directory beside the world library's lib/ folder (package_share.h), the
+# same way in the devel and in an install space: the devel space gets links to the sources' data.
+file(RELATIVE_PATH RRT_REPLANNER_LIB_TO_SHARE
+  ${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_LIB_DESTINATION}
+  ${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
 target_compile_definitions(${PROJECT_NAME}_world PRIVATE
-  RRT_REPLANNER_URDF_DIR="${PROJECT_SOURCE_DIR}/urdf")
+  RRT_REPLANNER_LIB_TO_SHARE="${RRT_REPLANNER_LIB_TO_SHARE}")
+file(MAKE_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION})
+foreach(data_folder urdf worlds)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data_folder}
+    ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/${data_folder} SYMBOLIC)
+endforeach()
 target_include_directories(${PROJECT_NAME}_world SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_world ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp
-  ${STB_LIBRARIES})
+  ${STB_LIBRARIES} ${CMAKE_DL_LIBS})
 
 # --- collision/: the motion checker (FCL broadphase, exact swept narrowphase) ------------------
 add_library(${PROJECT_NAME}_collision
@@ -201,7 +211,6 @@ target_link_libraries(experiment ${PROJECT_NAME}_ros ${PROJECT_NAME}_navigation
 # Benchmark of the swept checks (not a test: it measures, the tests assert).
 add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
 target_compile_options(check_benchmark PRIVATE ${RRT_REPLANNER_WARNINGS})
-target_compile_definitions(check_benchmark PRIVATE RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(check_benchmark ${PROJECT_NAME}_collision ${PROJECT_NAME}_world)
 
 install(TARGETS check_benchmark experiment planner_node ${PROJECT_NAME}_collision

@@ -21,6 +21,7 @@
 #include "oracle.h"
 #include "rrt_replanner/collision/world_checker.h"
 #include "rrt_replanner/world/occupancy_grid.h"
+#include "rrt_replanner/world/package_share.h"
 #include "rrt_replanner/world/world_loader.h"
 
 using namespace rrt_replanner;
@@ -72,9 +73,8 @@ World randomMapWorld(const int cells, const int blocks, std::mt19937_64& rng) {
       std::fill_n(grid.cells.begin() + static_cast<long>(y) * cells + x0, x1 - x0, 100);
     }
   }
-  World world =
-      withStaticMap(loadWorld(std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report_static.yaml"),
-                    staticMapFromGrid(grid, GridRules{}, kMapObstacleHeight));
+  World world = withStaticMap(loadWorld(packageShareDirectory() + "/worlds/report_static.yaml"),
+                              staticMapFromGrid(grid, GridRules{}, kMapObstacleHeight));
   world.name = "random_map_" + std::to_string(cells);
   return world;
 }
@@ -91,7 +91,7 @@ Spread spreadOf(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string world_file = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/report.yaml";
+  std::string world_file = packageShareDirectory() + "/worlds/report.yaml";
   size_t edges_per_run = 200000, runs = 7, oracle_edges = 20000;
   int map_cells = 0, map_blocks = 3000;
   unsigned long seed = 1;

@@ -11,6 +11,7 @@
 
 #include "field_reader.h"
 #include "rrt_replanner/world/one_line.h"
+#include "rrt_replanner/world/package_share.h"
 #include "rrt_replanner/world/urdf_footprint.h"
 #include "world_map.h"
 
@@ -282,7 +283,7 @@ WorldFileError::WorldFileError(const std::string& file, const int line, const st
 std::string urdfDirectory() {
   const char* override_dir = std::getenv("RRT_REPLANNER_URDF_DIR");
   if (override_dir != nullptr && override_dir[0] != '\0') return override_dir;
-  return RRT_REPLANNER_URDF_DIR;
+  return packageShareDirectory() + "/urdf";
 }
 
 World parseWorld(const std::string& yaml_text, const std::string& file) {

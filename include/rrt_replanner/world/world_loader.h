@@ -25,14 +25,14 @@ class WorldFileError : public std::runtime_error {
   std::string field_;
 };
 
-// Loads and validates a world file. Relative URDF names resolve against the package's urdf/
-// folder (or $RRT_REPLANNER_URDF_DIR when set).
+// Loads and validates a world file. Relative URDF names resolve against urdfDirectory().
 World loadWorld(const std::string& file);
 
 // The same from YAML text; `file` only names the source in errors and in World::source_file.
 World parseWorld(const std::string& yaml_text, const std::string& file);
 
-// The folder relative URDF names resolve against.
+// The folder relative URDF names resolve against: $RRT_REPLANNER_URDF_DIR when set, else the
+// urdf/ folder of the package's share directory (package_share.h).
 std::string urdfDirectory();
 
 }  // namespace rrt_replanner
