@@ -213,6 +213,8 @@ add_executable(check_benchmark test/check_benchmark.cpp test/oracle.cpp)
 target_compile_options(check_benchmark PRIVATE ${RRT_REPLANNER_WARNINGS})
 target_link_libraries(check_benchmark ${PROJECT_NAME}_collision ${PROJECT_NAME}_world)
 
+# --- install space: everything the nodes, experiment and the launch files use, so that an install
+# (catkin_make install, colcon build) runs without the sources.
 install(TARGETS check_benchmark experiment planner_node ${PROJECT_NAME}_collision
     ${PROJECT_NAME}_navigation ${PROJECT_NAME}_planning ${PROJECT_NAME}_ros ${PROJECT_NAME}_sim
     ${PROJECT_NAME}_world sim_node
@@ -220,7 +222,24 @@ install(TARGETS check_benchmark experiment planner_node ${PROJECT_NAME}_collisio
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY urdf worlds DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The folders' contents ("urdf/."): setup.sh's workspace links the checkout's folders, and CMake
+# installs a link as a link.
+foreach(data_folder launch rviz urdf worlds)
+  install(DIRECTORY ${data_folder}/. DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/${data_folder})
+endforeach()
+# The Python programs: the monitor demo.launch starts, the soak's driver node, and the tools that
+# sum up bags and runs.
+catkin_install_python(PROGRAMS launch_free_scripts/monitor.py launch_free_scripts/plot_bag.py
+  launch_free_scripts/ros_vs_episode_summary.py launch_free_scripts/soak_driver.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The shell scripts beside them are not: they drive the checkout's own workspace (setup.sh builds
+# it, the others source it through env.sh). From an install space, roslaunch does their jobs
+# (demo.launch, sim.launch, planner.launch, record.launch). catkin_lint cannot tell the two kinds
+# apart, and its check runs on the whole package, after this file: the pragma holds for all of it.
+#catkin_lint: ignore uninstalled_script
+# Last: the package.xml catkin_package() has installed is such a link too; it becomes a copy.
+install(CODE "set(share_destination ${CATKIN_PACKAGE_SHARE_DESTINATION})")
+install(SCRIPT cmake/copy_linked_share.cmake)
 
 # --- tests -------------------------------------------------------------------------------------
 if(CATKIN_ENABLE_TESTING)
