@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test of rrt_replanner: sets up if needed, checks that every requirement is there
-# (setup.sh --check), builds, runs all gtests and rostests (catkin_make run_tests), sums them
-# with catkin_test_results, checks that the package also builds with colcon, and ends with one
-# line "N passed, N failed" (test cases). Exits non-zero on any failure.
+# (setup.sh --check), lints the package (catkin_lint -W2) and the C++ style (clang-format), builds,
+# runs all gtests and rostests (catkin_make run_tests), sums them with catkin_test_results,
+# installs the package with catkin_make install and with colcon and runs the demo from each
+# install space alone (test/install_space_demo.py), and ends with one line "N passed, N failed"
+# (test cases; each check of this script's own is one). Exits non-zero on any failure.
 #   launch_free_scripts/test.sh [--sanitize]
 # --sanitize: instead, builds the package in build/ws_sanitize with AddressSanitizer and
 # UndefinedBehaviorSanitizer (RelWithDebInfo) and runs the gtests and the closed-loop rostest
@@ -63,7 +65,8 @@ run_tests() {
     grep -vE "^Skipping" "$WS/test_results.txt" | tail -n 20 >&2
     status=1
   }
-  read -r tests failures < <(/usr/bin/python3 - "$WS/build/test_results" <<'PY'
+  local cases failed
+  read -r cases failed < <(/usr/bin/python3 - "$WS/build/test_results" <<'PY'
 import glob, sys, xml.etree.ElementTree as ET
 cases = failed = 0
 for path in glob.glob(sys.argv[1] + "/**/*.xml", recursive=True):
@@ -79,8 +82,71 @@ for path in glob.glob(sys.argv[1] + "/**/*.xml", recursive=True):
 print(cases, failed)
 PY
   )
-  tests=${tests:-0}; failures=${failures:-0}
-  [ "$tests" -gt 0 ] || { echo "[test] no test results found" >&2; status=1; }
+  cases=${cases:-0}; failed=${failed:-0}
+  [ "$cases" -gt 0 ] || { echo "[test] no test results found" >&2; status=1; }
+  tests=$((tests + cases)); failures=$((failures + failed))
+}
+
+# One check of this script's own, NAME, by a command: one test case, and on a failure the end of
+# its log and a false status.
+run_check() {
+  local name="$1" log="$WS/checks/$1.log"
+  shift
+  mkdir -p "$WS/checks"
+  echo "[test] $name" >&2
+  tests=$((tests + 1))
+  if ! "$@" >"$log" 2>&1; then
+    tail -n 40 "$log" >&2
+    echo "[test] $name failed (full log: $log)" >&2
+    failures=$((failures + 1))
+    status=1
+    return 1
+  fi
+}
+
+# The command in the environment of a new login: the system's ROS, no workspace. Built with the
+# devel space sourced, an install space would overlay it, and so lead back to the sources.
+in_clean_environment() {
+  env -i HOME="$HOME" PATH=/usr/bin:/bin LANG=C.UTF-8 bash -c \
+    '[ ! -f /opt/ros/noetic/setup.bash ] || source /opt/ros/noetic/setup.bash; exec "$@"' bash "$@"
+}
+
+# catkin_lint -W2, every notice an error (--strict), offline (no download of ROS's package index).
+# It sees the checkout through a link named after the package, as catkin sees it in setup.sh's
+# workspace: the checkout's own folder is named as it was cloned.
+lint_package() (
+  dir="$(mktemp -d)"
+  trap 'rm -rf "$dir"' EXIT
+  ln -s "$REPO" "$dir/rrt_replanner"
+  catkin_lint -W2 --strict --offline "$dir/rrt_replanner"
+)
+
+# The C++ sources in the style of the committed .clang-format.
+check_format() (
+  cd "$REPO" && find src include test -name '*.cpp' -o -name '*.h' | sort |
+    xargs -r clang-format --dry-run -Werror
+)
+
+# catkin_make install into the workspace's install/, afresh (no file left from an older source).
+install_with_catkin_make() {
+  rm -rf "$WS/install"
+  in_clean_environment catkin_make -C "$WS" --force-cmake install \
+    -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 -j"$(nproc)"
+}
+
+# colcon build (ROS 1 support from Debian) into build/colcon/install, afresh.
+COLCON="$REPO/build/colcon"
+install_with_colcon() {
+  rm -rf "$COLCON/install"
+  (cd "$REPO" && in_clean_environment colcon --log-base "$COLCON/log" build \
+    --base-paths "$REPO" --build-base "$COLCON/build" --install-base "$COLCON/install" \
+    --cmake-args -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF \
+    -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
+}
+
+# The demo from the install space whose setup file is $1, with nothing of the checkout.
+demo_from_install_space() {
+  /usr/bin/python3 "$REPO/test/install_space_demo.py" "$1" --checkout "$REPO"
 }
 
 if [ "$SANITIZE" -eq 1 ]; then
@@ -101,20 +167,13 @@ if [ "$SANITIZE" -eq 1 ]; then
     other_failed=${#reports[@]}
   fi
 else
+  run_check catkin_lint lint_package
+  run_check clang_format check_format
   run_tests run_tests
-  # The package must also build with colcon (ROS 1 support from Debian): compile check only.
-  echo "[test] colcon build (compile check)" >&2
-  COLCON="$REPO/build/colcon"
-  if ! (cd "$REPO" && colcon --log-base "$COLCON/log" build --base-paths "$REPO" \
-    --build-base "$COLCON/build" --install-base "$COLCON/install" \
-    --cmake-args -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF \
-    -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
-    >"$COLCON.log" 2>&1); then
-    tail -n 40 "$COLCON.log" >&2
-    echo "[test] colcon build failed (full log: $COLCON.log)" >&2
-    status=1
-    other_failed=1
-  fi
+  run_check catkin_make_install install_with_catkin_make &&
+    run_check demo_from_catkin_make_install demo_from_install_space "$WS/install/setup.bash"
+  run_check colcon_build install_with_colcon &&
+    run_check demo_from_colcon_install demo_from_install_space "$COLCON/install/setup.sh"
 fi
 
 failed=$((failures + ${other_failed:-0}))
