@@ -256,6 +256,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_loader_regressions.cpp
     test/test_map_file.cpp
     test/test_occupancy_grid.cpp
+    test/test_package_share.cpp
     test/test_trajectory.cpp
     test/test_world_loader.cpp
   )

@@ -15,7 +15,8 @@ const int kLibraryAnchor = 0;
 std::string packageShareDirectory() {
   Dl_info library{};
   if (dladdr(&kLibraryAnchor, &library) == 0 || library.dli_fname == nullptr) {
-    return RRT_REPLANNER_LIB_TO_SHARE;  // relative to the working directory: still a clear error
+    // dladdr fails only for an address in no loaded object; the loaders' errors name this path.
+    return RRT_REPLANNER_LIB_TO_SHARE;
   }
   const std::filesystem::path lib_dir = std::filesystem::absolute(library.dli_fname).parent_path();
   return (lib_dir / RRT_REPLANNER_LIB_TO_SHARE).lexically_normal().string();
