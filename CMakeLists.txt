@@ -232,12 +232,20 @@ endforeach()
 catkin_install_python(PROGRAMS launch_free_scripts/monitor.py launch_free_scripts/plot_bag.py
   launch_free_scripts/ros_vs_episode_summary.py launch_free_scripts/soak_driver.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The shell scripts beside them are not: they drive the checkout's own workspace (setup.sh builds
-# it, the others source it through env.sh). From an install space, roslaunch does their jobs
-# (demo.launch, sim.launch, planner.launch, record.launch). catkin_lint cannot tell the two kinds
-# apart, and its check runs on the whole package, after this file: the pragma holds for all of it.
+# sim.launch runs prefix_urdf.py by path, $(find rrt_replanner)/launch_free_scripts/: the source
+# folder in the devel space, and so this one in an install space (catkin_lint would have every
+# program in lib/).
+#catkin_lint: ignore_once wrong_bin_install_destination
+install(PROGRAMS launch_free_scripts/prefix_urdf.py
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch_free_scripts)
+# The shell scripts of launch_free_scripts/ are not: they drive the checkout's own workspace
+# (setup.sh builds it, the others source it through env.sh). From an install space, roslaunch
+# does their jobs (demo.launch, sim.launch, planner.launch, record.launch). catkin_lint cannot tell
+# them from programs, and its check runs on the whole package, after this file: the pragma holds
+# for all of it.
 #catkin_lint: ignore uninstalled_script
-# Last: the package.xml catkin_package() has installed is such a link too; it becomes a copy.
+# Last: catkin_package() has installed package.xml, a link in setup.sh's workspace, as a link; it
+# becomes a copy.
 install(CODE "set(share_destination ${CATKIN_PACKAGE_SHARE_DESTINATION})")
 install(SCRIPT cmake/copy_linked_share.cmake)
 
