@@ -119,9 +119,10 @@ def package_path_problems(setup, checkout, prefix, env, home):
 
 
 def demo_problems(setup, env, home, time_limit):
-    """What went wrong in the demo: roslaunch demo.launch on WORLD, the monitor's JSON verdict."""
-    command = ('roslaunch %s demo.launch seed:=1 world:="$(rospack find %s)/worlds/%s"'
-               % (PACKAGE, PACKAGE, WORLD))
+    """What went wrong in the demo: roslaunch demo.launch on WORLD, the monitor's JSON verdict.
+    The robot is in a namespace, its frames prefixed: sim.launch then runs prefix_urdf.py too."""
+    command = ('roslaunch %s demo.launch seed:=1 ns:=husky_a frame_prefix:=husky_a/ '
+               'world:="$(rospack find %s)/worlds/%s"' % (PACKAGE, PACKAGE, WORLD))
     status, out, err = in_install_space(setup, command, env, time_limit, home)
     summaries = [line for line in out.splitlines() if line.startswith('{"')]
     if not summaries:
