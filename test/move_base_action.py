@@ -71,6 +71,7 @@ class MoveBaseActionTest(unittest.TestCase):
                         TOLERANCE + 0.1)
         self.assert_status("reached", goal)
         # Feedback: the robot's pose in the map frame, from its start up to the goal.
+        self.assertTrue(self.first.wait_feedback_complete(), "the last feedback did not come")
         feedback = self.first.feedback
         self.assertGreater(len(feedback), 50)
         self.assertTrue(all(f.header.frame_id == "map" for f in feedback))

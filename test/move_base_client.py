@@ -3,7 +3,8 @@ goal's feedback, and goals for it."""
 import actionlib
 import rospy
 from actionlib_msgs.msg import GoalStatus
-from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from move_base_msgs.msg import MoveBaseAction, MoveBaseActionFeedback, MoveBaseActionResult
+from move_base_msgs.msg import MoveBaseGoal
 
 from ros_test_helpers import goal_pose, wait_for
 
@@ -16,18 +17,44 @@ def target(x, y, frame="map"):
 
 
 class Client:
-    """A SimpleActionClient on the action, with the feedback of its current goal."""
+    """A SimpleActionClient on the action, with the feedback of its current goal.
+
+    The feedback is read from the action's feedback topic itself: the client's own feedback
+    callback stops at the result, which travels on another connection and can overtake the
+    last feedback messages when the test runs behind the simulation."""
 
     def __init__(self):
         self.client = actionlib.SimpleActionClient(ACTION, MoveBaseAction)
-        self.feedback = []
+        self._goal_id = None
+        self._feedback = []  # MoveBaseActionFeedback of every goal, as they come
+        self._results = []   # MoveBaseActionResult of every goal
+        rospy.Subscriber(ACTION + "/feedback", MoveBaseActionFeedback, self._feedback.append,
+                         queue_size=10000)
+        rospy.Subscriber(ACTION + "/result", MoveBaseActionResult, self._results.append,
+                         queue_size=100)
         ready = wait_for(lambda: self.client.wait_for_server(rospy.Duration(0.2)), 60.0)
         if not ready:
             raise AssertionError("no %s action server in 60 s" % ACTION)
 
     def send(self, goal):
-        self.feedback = []
-        self.client.send_goal(goal, feedback_cb=lambda f: self.feedback.append(f.base_position))
+        self.client.send_goal(goal)
+        self._goal_id = self.client.gh.comm_state_machine.action_goal.goal_id.id
+
+    @property
+    def feedback(self):
+        """The robot's poses the server sent as feedback for the current goal."""
+        return [f.feedback.base_position for f in list(self._feedback)
+                if f.status.goal_id.id == self._goal_id]
+
+    def wait_feedback_complete(self, wall_seconds=10.0):
+        """Waits until the feedback sent before the goal's result is in (the last within one
+        control period of the result's stamp); False after wall_seconds."""
+        def complete():
+            results = [r for r in list(self._results) if r.status.goal_id.id == self._goal_id]
+            feedback = self.feedback
+            return bool(results and feedback) and (
+                feedback[-1].header.stamp.to_sec() >= results[-1].header.stamp.to_sec() - 0.051)
+        return wait_for(complete, wall_seconds)
 
     def state(self):
         return self.client.get_state()
