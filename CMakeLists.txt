@@ -166,9 +166,9 @@ add_dependencies(sim_node ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(sim_node ${PROJECT_NAME}_sim ${PROJECT_NAME}_world ${catkin_LIBRARIES})
 
 # The supervisor fed with ROS messages: planner_node's and `experiment replay`'s translator.
-add_library(${PROJECT_NAME}_ros src/ros/map_source.cpp src/ros/planner_messages.cpp
-  src/ros/planner_settings.cpp src/ros/pose_messages.cpp src/ros/robot_frames.cpp
-  src/ros/ros_replanner.cpp)
+add_library(${PROJECT_NAME}_ros src/ros/goal_lifecycle.cpp src/ros/map_source.cpp
+  src/ros/planner_messages.cpp src/ros/planner_settings.cpp src/ros/pose_messages.cpp
+  src/ros/robot_frames.cpp src/ros/ros_replanner.cpp)
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${RRT_REPLANNER_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_navigation ${PROJECT_NAME}_planning

@@ -13,5 +13,8 @@ float64 max_linear      # m/s
 float64 max_angular     # rad/s
 uint64 seed
 float64 control_rate    # Hz
-bool use_world_goal     # the world's goal, else goals on /move_base_simple/goal
+bool use_world_goal     # the world's goal first, else the first goal of the move_base action
 bool lockstep           # cycles on lockstep/period
+# Fields some older recordings lack (`experiment replay` reads them as empty or zero):
+string robot            # the world's robot it drives (World robots' name; its seed robotSeed)
+float64 planner_patience  # s (~planner_patience; 0: for ever)

@@ -2,11 +2,9 @@
 
 #include <move_base_msgs/MoveBaseActionGoal.h>
 
-#include <cmath>
-#include <cstdio>
-#include <stdexcept>
+#include <optional>
+#include <string>
 #include <utility>
-#include <vector>
 
 #include "pose_messages.h"
 
@@ -17,14 +15,12 @@ constexpr char kActionName[] = "move_base";
 
 }  // namespace
 
-MoveBaseServer::MoveBaseServer(ros::NodeHandle& nh, const ros::NodeHandle& pnh, RosReplanner& core,
+MoveBaseServer::MoveBaseServer(ros::NodeHandle& nh, RosReplanner& core, const double patience,
                                std::function<void()> on_change)
     : core_(core),
+      lifecycle_(core, patience),
       on_change_(std::move(on_change)),
-      patience_(pnh.param("planner_patience", 0.0)),
       server_(nh, kActionName, false) {
-  if (!std::isfinite(patience_) || patience_ < 0.0)
-    throw std::invalid_argument("~planner_patience must be a finite number of seconds >= 0");
   server_.registerGoalCallback([this] { onNewGoal(); });
   server_.registerPreemptCallback([this] { onPreempt(); });
   server_.start();
@@ -45,17 +41,12 @@ void MoveBaseServer::sendGoal(const geometry_msgs::PoseStamped& goal) {
 }
 
 void MoveBaseServer::onNewGoal() {
-  const bool was_driving = server_.isActive();
   const geometry_msgs::PoseStamped target = server_.acceptNewGoal()->target_pose;
-  const std::string error = core_.onGoal(target);
-  outcomes_seen_ = core_.hasStaticMap() ? core_.supervisor().stats().replan_outcomes.size() : 0;
-  failing_since_ = ros::Time();
+  const std::string error = lifecycle_.start(target);
   if (error.empty()) {
     ROS_INFO("planner_node: new goal (%.2f, %.2f) in frame '%s'", target.pose.position.x,
              target.pose.position.y, target.header.frame_id.c_str());
   } else {
-    // The goal it replaced is preempted: the robot stands still rather than drive on to it.
-    if (was_driving) core_.clearGoal();
     ROS_ERROR("planner_node: aborted %s", error.c_str());
     server_.setAborted(move_base_msgs::MoveBaseResult(), error);
   }
@@ -65,27 +56,20 @@ void MoveBaseServer::onNewGoal() {
 void MoveBaseServer::onPreempt() {
   // A new goal preempts too: onNewGoal, called next, accepts it and preempts this one.
   if (!server_.isActive() || server_.isNewGoalAvailable()) return;
-  core_.clearGoal();
+  lifecycle_.cancel();
   ROS_INFO("planner_node: goal cancelled");
   server_.setPreempted(move_base_msgs::MoveBaseResult(), "cancelled: the robot stops");
   on_change_();
 }
 
 void MoveBaseServer::onCycle(const ControlCycle& cycle) {
-  if (!server_.isActive() || !core_.hasStaticMap()) return;  // a goal waits for the map
-  const Supervisor& supervisor = core_.supervisor();
-  if (supervisor.state() == SupervisorState::kReached) {
-    server_.setSucceeded(move_base_msgs::MoveBaseResult(), "reached the goal");
-  } else if (supervisor.state() == SupervisorState::kFailed) {
-    server_.setAborted(move_base_msgs::MoveBaseResult(),
-                       "the goal failed: " + supervisor.stats().last_reason.toString());
-  } else if (outOfPatience(cycle.stamp)) {
-    core_.giveUp();
-    char waited[64];
-    std::snprintf(waited, sizeof waited,
-                  "no path found for %.1f s (~planner_patience): ", patience_);
-    server_.setAborted(move_base_msgs::MoveBaseResult(),
-                       waited + supervisor.stats().last_reason.toString());
+  if (!server_.isActive()) return;
+  if (const std::optional<GoalEnd> end = lifecycle_.onCycle(cycle)) {
+    if (end->succeeded) {
+      server_.setSucceeded(move_base_msgs::MoveBaseResult(), end->text);
+    } else {
+      server_.setAborted(move_base_msgs::MoveBaseResult(), end->text);
+    }
   } else if (cycle.pose) {
     move_base_msgs::MoveBaseFeedback feedback;
     feedback.base_position.header.stamp = cycle.stamp;
@@ -93,19 +77,6 @@ void MoveBaseServer::onCycle(const ControlCycle& cycle) {
     feedback.base_position.pose = toPoseMsg(*cycle.pose);
     server_.publishFeedback(feedback);
   }
-}
-
-bool MoveBaseServer::outOfPatience(const ros::Time& now) {
-  if (patience_ <= 0.0) return false;
-  const std::vector<ReplanOutcome>& outcomes = core_.supervisor().stats().replan_outcomes;
-  for (; outcomes_seen_ < outcomes.size(); ++outcomes_seen_) {
-    if (outcomes[outcomes_seen_] != ReplanOutcome::kFailed) {
-      failing_since_ = ros::Time();
-    } else if (failing_since_.isZero()) {
-      failing_since_ = now;
-    }
-  }
-  return !failing_since_.isZero() && (now - failing_since_).toSec() > patience_;
 }
 
 }  // namespace rrt_replanner

@@ -9,11 +9,12 @@
 // The names are move_base's, relative to the node's namespace: move_base/{goal,cancel,feedback,
 // status,result} and move_base_simple/goal.
 //
-// The supervisor fails a goal for good only when nothing can change that (in a block, outside
-// the arena, provably walled off); a plan that finds no path in its budget is tried again, with
-// recoveries between, as long as traffic may clear the way. ~planner_patience (s, 0: for ever,
-// the default) bounds that, as move_base's parameter does: a goal whose searches have found no
-// path for longer aborts, and the robot stands still.
+// What each goal does to the supervisor is GoalLifecycle's (goal_lifecycle.h), which
+// `experiment replay` runs too. The supervisor fails a goal for good only when nothing can change
+// that (in a block, outside the arena, provably walled off); a plan that finds no path in its
+// budget is tried again, with recoveries between, as long as traffic may clear the way.
+// ~planner_patience (s, 0: for ever, the default) bounds that, as move_base's parameter does: a
+// goal whose searches have found no path for longer aborts, and the robot stands still.
 //
 // Threading: a SimpleActionServer without an execute callback starts no thread of its own; its
 // goal and cancel callbacks, like its status timer, run on the node's callback queue, which
@@ -27,9 +28,9 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
 
-#include <cstddef>
 #include <functional>
 
+#include "goal_lifecycle.h"
 #include "ros_replanner.h"
 
 namespace rrt_replanner {
@@ -37,9 +38,8 @@ namespace rrt_replanner {
 class MoveBaseServer {
  public:
   // `on_change` runs whenever a goal starts or ends outside a cycle (planner_node then publishes
-  // its status at once). Reads ~planner_patience from `pnh`; throws std::invalid_argument for a
-  // bad one.
-  MoveBaseServer(ros::NodeHandle& nh, const ros::NodeHandle& pnh, RosReplanner& core,
+  // its status at once). `patience`: PlannerSettings::planner_patience.
+  MoveBaseServer(ros::NodeHandle& nh, RosReplanner& core, double patience,
                  std::function<void()> on_change);
   MoveBaseServer(const MoveBaseServer&) = delete;
   MoveBaseServer& operator=(const MoveBaseServer&) = delete;
@@ -54,14 +54,10 @@ class MoveBaseServer {
 
   void onNewGoal();
   void onPreempt();
-  // Whether the searches since the goal began have found no path for longer than the patience.
-  bool outOfPatience(const ros::Time& now);
 
   RosReplanner& core_;
+  GoalLifecycle lifecycle_;
   std::function<void()> on_change_;
-  double patience_;               // s; 0: for ever
-  std::size_t outcomes_seen_{0};  // of the supervisor's replan outcomes
-  ros::Time failing_since_;       // the first failed search in a row; zero: none
   Server server_;
   ros::Publisher shortcut_;      // into the server's own goal topic
   ros::Subscriber simple_goal_;  // move_base_simple/goal

@@ -60,7 +60,7 @@ class PlannerNode {
         robot_world_(robot_world),
         unknown_cells_(settings.unknown_cells),
         core_(makeCore(initial, withoutWorldGoal(settings), frames, robot)),
-        goals_(nh, pnh, core_, [this] { publishStatus(ros::Time::now()); }) {
+        goals_(nh, core_, settings.planner_patience, [this] { publishStatus(ros::Time::now()); }) {
     if (!initial) {
       map_ = nh.subscribe("map", 1, &PlannerNode::onMap, this);
       ROS_INFO("planner_node: waiting for a map on %s", map_.getTopic().c_str());
@@ -295,9 +295,10 @@ int main(int argc, char** argv) {
 
   std::unique_ptr<PlannerNode> node;
   try {
-    const PlannerSettings settings = readPlannerSettings(pnh);
+    PlannerSettings settings = readPlannerSettings(pnh);
     const World robot_world = robotWorld(settings);
     const std::size_t robot = robotIndex(robot_world, settings, ros::this_node::getNamespace());
+    settings.robot = robot_world.robots[robot].name;  // in the config: which robot a replay drives
     const RobotFrames frames = inNamespace(readRobotFrames(pnh), robot_world.robots[robot].ns);
     node = std::make_unique<PlannerNode>(nh, pnh, robot_world, initialWorld(robot_world, settings),
                                          settings, frames, robot);

@@ -70,6 +70,8 @@ void PlannerSettings::validate() const {
   }
   requirePositive(control_rate, "control_rate");
   if (use_world_goal && world.empty()) throw std::invalid_argument("~use_world_goal needs ~world");
+  if (!std::isfinite(planner_patience) || planner_patience < 0.0)
+    throw std::invalid_argument("~planner_patience must be a finite number of seconds >= 0");
 }
 
 PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
@@ -92,6 +94,7 @@ PlannerSettings readPlannerSettings(const ros::NodeHandle& pnh) {
   s.use_world_goal = param(pnh, "use_world_goal", s.use_world_goal);
   s.lockstep = param(pnh, "lockstep", s.lockstep);
   s.robot = param(pnh, "robot", s.robot);
+  s.planner_patience = param(pnh, "planner_patience", s.planner_patience);
   s.validate();
   return s;
 }
@@ -133,6 +136,8 @@ rrt_replanner::PlannerConfig toConfigMsg(const PlannerSettings& s) {
   msg.control_rate = s.control_rate;
   msg.use_world_goal = s.use_world_goal;
   msg.lockstep = s.lockstep;
+  msg.robot = s.robot;
+  msg.planner_patience = s.planner_patience;
   return msg;
 }
 
@@ -153,6 +158,8 @@ PlannerSettings fromConfigMsg(const rrt_replanner::PlannerConfig& msg) {
   s.control_rate = msg.control_rate;
   s.use_world_goal = msg.use_world_goal;
   s.lockstep = msg.lockstep;
+  s.robot = msg.robot;
+  s.planner_patience = msg.planner_patience;
   s.validate();
   return s;
 }

@@ -36,6 +36,8 @@ struct PlannerSettings {
   // Which of the world's robots this planner drives (~robot, a World::robots name; "": the only
   // one, or in a world of several the one whose namespace the node runs in).
   std::string robot;
+  // s a goal's searches may find no path before the goal aborts (~planner_patience; 0: for ever).
+  double planner_patience{0.0};
 
   // Throws std::invalid_argument naming the first bad parameter (as ~name). The rest is
   // validated by the core (PlannerParams::validate, Supervisor).
