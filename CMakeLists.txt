@@ -191,7 +191,10 @@ add_executable(experiment
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
   src/experiment/plan_command.cpp
+  src/experiment/recorded_config.cpp
   src/experiment/replay_command.cpp
+  src/experiment/replay_cycles.cpp
+  src/experiment/replay_goals.cpp
   src/experiment/replay_recording.cpp
   src/experiment/sim_bench_command.cpp
   src/experiment/static_planning.cpp

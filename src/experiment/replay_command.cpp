@@ -12,30 +12,22 @@
 #include <set>
 
 #include "../ros/planner_settings.h"
+#include "../ros/pose_messages.h"
 #include "../ros/ros_replanner.h"
 #include "arguments.h"
 #include "commands.h"
 #include "json_writer.h"
+#include "replay_cycles.h"
+#include "replay_goals.h"
 #include "replay_recording.h"
 #include "rrt_replanner/world/world_loader.h"
 
 namespace rrt_replanner::experiment {
 namespace {
 
-// A replayed command differs from the recorded one beyond this, relative to the larger of 1 and
-// the recorded value: the same inputs give the same bits, so any difference is a different run.
-constexpr double kTolerance = 1e-9;
-
 const std::set<std::string> kFlags{"compare", "world-goal"};
-const std::set<std::string> kOptions{"world", "algorithm",    "iterations",
-                                     "seed",  "control-rate", "namespace"};
-
-// An exact stamp: seconds with all nine decimals, a JSON number.
-std::string stampJson(const ros::Time& stamp) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%u.%09u", stamp.sec, stamp.nsec);
-  return buffer;
-}
+const std::set<std::string> kOptions{"world",        "algorithm", "iterations", "seed",
+                                     "control-rate", "namespace", "robot"};
 
 // The one positional argument (the bag) out of `args`; the rest stays for Arguments.
 std::string takeBag(std::vector<std::string>& args) {
@@ -113,6 +105,7 @@ PlannerSettings replaySettings(const Recording& r, const Arguments& arguments, s
     s.control_rate = arguments.number("control-rate");
     if (!(s.control_rate > 0.0)) throw UsageError("--control-rate must be positive");
   }
+  if (arguments.has("robot")) s.robot = arguments.text("robot");
   if (arguments.flag("world-goal")) s.use_world_goal = true;
   try {
     s.validate();
@@ -137,123 +130,14 @@ void requireInputs(const Recording& recording, const PlannerSettings& settings,
   }
 }
 
-// What the replay came to, compared with what was recorded.
-struct Tally {
-  long cycles{0}, compared{0}, mismatches{0};
-  double max_linear{0.0}, max_angular{0.0};
-  ros::Time last_cycle;
-  std::set<ros::Time> replayed;  // stamps of the cycles run
-  long replans{0};
-  double first_plan_ms{0.0};
-};
-
-bool differs(const double replayed, const double recorded) {
-  return std::abs(replayed - recorded) > kTolerance * std::max(1.0, std::abs(recorded));
-}
-
-// The cycle's line: its command, and the one recorded for its stamp, if any, with the difference.
-std::string cycleJson(const ControlCycle& cycle, const RosReplanner& core,
-                      const Recording& recording, Tally& tally) {
-  const geometry_msgs::TwistStamped command = toTwistMsg(cycle);
-  JsonObject line;
-  line.add("type", "cycle")
-      .addRaw("stamp", stampJson(cycle.stamp))
-      .add("t", core.coreTime(cycle.stamp))
-      .add("linear", command.twist.linear.x)
-      .add("angular", command.twist.angular.z)
-      .add("has_pose", cycle.pose.has_value())
-      .add("state", toString(core.supervisor().state()));
-  const auto recorded = recording.commands.find(cycle.stamp);
-  if (recorded == recording.commands.end()) {
-    return line.addNull("recorded_linear")
-        .addNull("recorded_angular")
-        .addNull("diff_linear")
-        .addNull("diff_angular")
-        .str();
-  }
-  const geometry_msgs::Twist& r = recorded->second.twist;
-  const double linear = command.twist.linear.x - r.linear.x;
-  const double angular = command.twist.angular.z - r.angular.z;
-  ++tally.compared;
-  tally.max_linear = std::max(tally.max_linear, std::abs(linear));
-  tally.max_angular = std::max(tally.max_angular, std::abs(angular));
-  // Every other field of the command is zero in both: planner_node sends toTwistMsg too.
-  if (differs(command.twist.linear.x, r.linear.x) ||
-      differs(command.twist.angular.z, r.angular.z) || r.linear.y != 0.0 || r.linear.z != 0.0 ||
-      r.angular.x != 0.0 || r.angular.y != 0.0) {
-    ++tally.mismatches;
-  }
-  return line.add("recorded_linear", r.linear.x)
-      .add("recorded_angular", r.angular.z)
-      .add("diff_linear", linear)
-      .add("diff_angular", angular)
-      .str();
-}
-
-// The searches the cycle made: the first for a goal, then the replans, with the reason.
-void printSearches(const ControlCycle& cycle, const RosReplanner& core, Tally& tally) {
-  const Supervisor& supervisor = core.supervisor();
-  const SupervisorStats& stats = supervisor.stats();
-  if (stats.first_plan_ms != tally.first_plan_ms && stats.first_plan_ms > 0.0) {
-    std::cout << JsonObject()
-                     .add("type", "plan")
-                     .addRaw("stamp", stampJson(cycle.stamp))
-                     .add("t", core.coreTime(cycle.stamp))
-                     .add("ms", stats.first_plan_ms)
-                     .add("state", toString(supervisor.state()))
-                     .str()
-              << '\n';
-  }
-  tally.first_plan_ms = stats.first_plan_ms;
-  for (long i = tally.replans; i < stats.replans; ++i) {
-    const size_t at = static_cast<size_t>(i);
-    std::cout << JsonObject()
-                     .add("type", "replan")
-                     .addRaw("stamp", stampJson(cycle.stamp))
-                     .add("t", core.coreTime(cycle.stamp))
-                     .add("replan", i + 1)
-                     .add("outcome", at < stats.replan_outcomes.size()
-                                         ? toString(stats.replan_outcomes[at])
-                                         : "")
-                     .add("ms", at < stats.replan_ms.size() ? stats.replan_ms[at] : 0.0)
-                     .add("reason", stats.last_reason.toString())
-                     .str()
-              << '\n';
-  }
-  tally.replans = stats.replans;
-}
-
-void onCycle(const ControlCycle& cycle, const RosReplanner& core, const Recording& recording,
-             Tally& tally) {
-  ++tally.cycles;
-  tally.last_cycle = cycle.stamp;
-  tally.replayed.insert(cycle.stamp);
-  std::cout << cycleJson(cycle, core, recording, tally) << '\n';
-  printSearches(cycle, core, tally);
-}
-
-// A goal given to the replay, and whether it was taken (`error`: why not).
-void printGoal(const Input& input, const geometry_msgs::PoseStamped& goal,
-               const std::string& error) {
-  std::cout << JsonObject()
-                   .add("type", "goal")
-                   .addRaw("received", stampJson(input.key))
-                   .add("x", goal.pose.position.x)
-                   .add("y", goal.pose.position.y)
-                   .add("frame", goal.header.frame_id)
-                   .add("taken", error.empty())
-                   .add("error", error)
-                   .str()
-            << '\n';
-}
-
 // How many inputs went to the core, and how many of them were lockstep periods.
 struct Fed {
   long inputs{0}, periods{0};
 };
 
 // The inputs in the replay's order, those planner_node listens to in this mode.
-Fed feed(RosReplanner& core, const Recording& recording, const bool lockstep) {
+Fed feed(RosReplanner& core, ReplayedActionServer& goals, const Recording& recording,
+         const bool lockstep) {
   Fed fed;
   for (const size_t index : recording.order) {
     const Input& input = recording.inputs[index];
@@ -265,7 +149,12 @@ Fed feed(RosReplanner& core, const Recording& recording, const bool lockstep) {
     } else if (const auto* scan = std::get_if<sensor_msgs::LaserScan::ConstPtr>(&message)) {
       core.onScan(**scan);
     } else if (const auto* goal = std::get_if<geometry_msgs::PoseStamped::ConstPtr>(&message)) {
-      printGoal(input, **goal, core.onGoal(**goal));
+      goals.onGoal(kGoal + 1, input.goal_id, ros::Time(), **goal);
+    } else if (const auto* action =
+                   std::get_if<move_base_msgs::MoveBaseActionGoal::ConstPtr>(&message)) {
+      goals.onGoal("action", input.goal_id, (*action)->goal_id.stamp, (*action)->goal.target_pose);
+    } else if (const auto* cancel = std::get_if<actionlib_msgs::GoalID::ConstPtr>(&message)) {
+      goals.onCancel(**cancel);
     } else if (const auto* clock = std::get_if<rosgraph_msgs::Clock::ConstPtr>(&message)) {
       if (lockstep) continue;  // planner_node in lockstep does not listen to the clock
       core.onClock((*clock)->clock);
@@ -282,15 +171,23 @@ Fed feed(RosReplanner& core, const Recording& recording, const bool lockstep) {
 
 // Recorded commands the replay did not reproduce: before its last cycle, a period it skipped;
 // after it, the recording's end (the recorder stops before the nodes).
+// And the goals' ends on move_base/result the replay did not come to.
 struct Unreproduced {
-  long missing_cycles{0}, after_end{0};
+  long missing_cycles{0}, after_end{0}, goal_ends{0};
 };
 
-Unreproduced unreproduced(const Recording& recording, const Tally& tally) {
+Unreproduced unreproduced(const Recording& recording, const Tally& tally,
+                          const std::vector<GoalResult>& ends) {
   Unreproduced result;
   for (const auto& [stamp, command] : recording.commands) {
     if (tally.replayed.count(stamp) > 0) continue;
     (stamp < tally.last_cycle ? result.missing_cycles : result.after_end) += 1;
+  }
+  for (const GoalResult& recorded : recording.results) {
+    const bool reproduced = std::any_of(ends.begin(), ends.end(), [&](const GoalResult& end) {
+      return end.id == recorded.id && end.status == recorded.status;
+    });
+    if (!reproduced) ++result.goal_ends;
   }
   return result;
 }
@@ -307,6 +204,7 @@ std::string summaryJson(const std::string& bag, const std::string& settings_from
       .add("algorithm", settings.supervisor.algorithm)
       .add("iterations", settings.supervisor.iterations)
       .add("seed", static_cast<long>(settings.seed))
+      .add("robot", settings.robot)
       .add("lockstep", settings.lockstep)
       .add("inputs", fed.inputs)
       .add("periods", fed.periods)
@@ -316,6 +214,8 @@ std::string summaryJson(const std::string& bag, const std::string& settings_from
       .add("mismatches", tally.mismatches)
       .add("missing_cycles", unreproduced.missing_cycles)
       .add("recorded_after_last_cycle", unreproduced.after_end)
+      .add("recorded_goal_ends", static_cast<long>(recording.results.size()))
+      .add("goal_ends_not_reproduced", unreproduced.goal_ends)
       .add("max_abs_diff_linear", tally.max_linear)
       .add("max_abs_diff_angular", tally.max_angular)
       .add("replans", supervisor.stats().replans)
@@ -337,17 +237,43 @@ int compareStatus(const Tally& tally, const Unreproduced& unreproduced) {
               << "has them)" << std::endl;
     return 1;
   }
-  if (tally.mismatches > 0 || unreproduced.missing_cycles > 0) {
+  if (tally.mismatches > 0 || unreproduced.missing_cycles > 0 || unreproduced.goal_ends > 0) {
     std::cerr << "replay: " << tally.mismatches << " of " << tally.compared
               << " commands differ from the recorded ones (max |diff| linear " << tally.max_linear
               << ", angular " << tally.max_angular << "), " << unreproduced.missing_cycles
-              << " recorded periods not replayed" << std::endl;
+              << " recorded periods not replayed, " << unreproduced.goal_ends
+              << " goal results not reproduced" << std::endl;
     return 1;
   }
   return 0;
 }
 
 }  // namespace
+
+// The index of the world's robot the recorded planner drove: the one its config names, else (a
+// config older than its robot field) the one planner_node picks in the recording's namespace, else
+// the first. `settings.robot` is then its name.
+std::size_t replayedRobot(const World& world, PlannerSettings& settings, const std::string& ns) {
+  std::string node_namespace = "/" + ns;
+  while (node_namespace.size() > 1 && node_namespace.back() == '/') node_namespace.pop_back();
+  std::size_t robot = 0;
+  try {
+    robot = robotIndex(world, settings, node_namespace);
+  } catch (const std::invalid_argument& error) {
+    if (!settings.robot.empty()) throw UsageError(std::string("replay: ") + error.what());
+  }
+  settings.robot = world.robots.at(robot).name;
+  return robot;
+}
+
+// The world's goal, as planner_node sends it to its action server at start.
+void sendWorldGoal(const World& world, const std::size_t robot, const RosReplanner& core,
+                   const Recording& recording, ReplayedActionServer& goals) {
+  geometry_msgs::PoseStamped goal;
+  goal.header.frame_id = core.frames().global;
+  goal.pose = toPoseMsg(world.robots[robot].goal);
+  goals.onGoal("world", recording.world_goal_id, ros::Time(), goal);
+}
 
 int runReplay(const std::vector<std::string>& all_args) {
   std::vector<std::string> args = all_args;
@@ -356,18 +282,27 @@ int runReplay(const std::vector<std::string>& all_args) {
   // rosconsole's throttled warnings ask ros::Time; no node, no master: wall time.
   ros::Time::init();
 
-  const Recording recording =
-      readRecording(bag, arguments.has("namespace") ? arguments.text("namespace") : "/");
+  const std::string ns = arguments.has("namespace") ? arguments.text("namespace") : "/";
+  const Recording recording = readRecording(bag, ns);
   std::string settings_from;
-  const PlannerSettings settings = replaySettings(recording, arguments, settings_from);
+  PlannerSettings settings = replaySettings(recording, arguments, settings_from);
   const World world = loadWorld(settings.world);
   requireInputs(recording, settings, bag);
+  const std::size_t robot = replayedRobot(world, settings, ns);
 
-  RosReplanner core(world, settings, recording.frames);
+  // As planner_node: the world's goal comes in through the action server, as any goal does.
+  PlannerSettings without_world_goal = settings;
+  without_world_goal.use_world_goal = false;
+  RosReplanner core(world, without_world_goal, recording.frames, robot);
+  ReplayedActionServer goals(core, settings.planner_patience);
   Tally tally;
-  core.setHandler([&](const ControlCycle& cycle) { onCycle(cycle, core, recording, tally); });
-  const Fed fed = feed(core, recording, settings.lockstep);
-  const Unreproduced missed = unreproduced(recording, tally);
+  core.setHandler([&](const ControlCycle& cycle) {
+    reportCycle(cycle, core, recording, tally);
+    goals.onCycle(cycle);
+  });
+  if (settings.use_world_goal) sendWorldGoal(world, robot, core, recording, goals);
+  const Fed fed = feed(core, goals, recording, settings.lockstep);
+  const Unreproduced missed = unreproduced(recording, tally, goals.ends());
   std::cout << summaryJson(bag, settings_from, settings, fed, tally, recording, missed,
                            core.supervisor())
             << std::endl;

@@ -1,12 +1,17 @@
 #include "replay_recording.h"
 
+#include <move_base_msgs/MoveBaseActionFeedback.h>
+#include <move_base_msgs/MoveBaseActionResult.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 #include "arguments.h"
+#include "recorded_config.h"
+#include "replay_goals.h"
 
 namespace rrt_replanner::experiment {
 namespace {
@@ -17,7 +22,8 @@ std::pair<std::string, std::string> typeOf() {
 }
 
 // What a topic the replay reads must carry, so that a bag of something else is named, not
-// misread. (The recorded /planner/status, only reported, is skipped when it is of another version.)
+// misread. (The recorded /planner/status, only reported, is skipped when it is of another version;
+// /planner/config may be of an older one, recorded_config.h.)
 void requireType(const rosbag::ConnectionInfo& connection, const std::string& bag) {
   static const std::map<std::string, std::pair<std::string, std::string>> kTypes{
       {kTf, typeOf<tf2_msgs::TFMessage>()},
@@ -28,7 +34,10 @@ void requireType(const rosbag::ConnectionInfo& connection, const std::string& ba
       {kClock, typeOf<rosgraph_msgs::Clock>()},
       {kPeriod, typeOf<rrt_replanner::LockstepPeriod>()},
       {kCommand, typeOf<geometry_msgs::TwistStamped>()},
-      {kConfig, typeOf<rrt_replanner::PlannerConfig>()},
+      {kActionGoal, typeOf<move_base_msgs::MoveBaseActionGoal>()},
+      {kActionCancel, typeOf<actionlib_msgs::GoalID>()},
+      {kActionFeedback, typeOf<move_base_msgs::MoveBaseActionFeedback>()},
+      {kActionResult, typeOf<move_base_msgs::MoveBaseActionResult>()},
   };
   const auto it = kTypes.find(connection.topic);
   if (it == kTypes.end()) return;
@@ -51,12 +60,12 @@ ros::Time tfStamp(const tf2_msgs::TFMessage& msg, const ros::Time& fallback) {
 // `m` as an input of planner_node, with its place in the replay's order; nothing for the topics
 // the replay only compares with. `topic`: m's, named as in the root namespace.
 std::optional<Input> inputOf(const rosbag::MessageInstance& m, const std::string& topic) {
-  Input input{m.getTime(), 2, false, {}};
+  Input input{m.getTime(), kInputRank, false, {}, {}};
   if (topic == kTf || topic == kTfStatic) {
     const auto msg = m.instantiate<tf2_msgs::TFMessage>();
     input.is_static = topic == kTfStatic;
     input.key = input.is_static ? ros::Time() : tfStamp(*msg, m.getTime());
-    input.rank = input.is_static ? 0 : 2;
+    input.rank = input.is_static ? kStaticRank : kInputRank;
     input.message = tf2_msgs::TFMessage::ConstPtr(msg);
   } else if (topic == kOdom) {
     const auto msg = m.instantiate<nav_msgs::Odometry>();
@@ -67,18 +76,28 @@ std::optional<Input> inputOf(const rosbag::MessageInstance& m, const std::string
     input.key = msg->header.stamp;
     input.message = sensor_msgs::LaserScan::ConstPtr(msg);
   } else if (topic == kGoal) {
-    // Sent by someone outside the loop: taken when the recorder got it.
+    // Sent by someone outside the loop: when the recorder got it, unless placeGoals knows better.
     input.message =
         geometry_msgs::PoseStamped::ConstPtr(m.instantiate<geometry_msgs::PoseStamped>());
+  } else if (topic == kActionGoal) {
+    const auto msg = m.instantiate<move_base_msgs::MoveBaseActionGoal>();
+    // Without an id: planner_node's own, of a goal the replay takes from its source.
+    if (msg->goal_id.id.empty()) return std::nullopt;
+    input.goal_id = msg->goal_id.id;
+    input.message = move_base_msgs::MoveBaseActionGoal::ConstPtr(msg);
+  } else if (topic == kActionCancel) {
+    const auto msg = m.instantiate<actionlib_msgs::GoalID>();
+    input.goal_id = msg->id;
+    input.message = actionlib_msgs::GoalID::ConstPtr(msg);
   } else if (topic == kClock) {
     const auto msg = m.instantiate<rosgraph_msgs::Clock>();
     input.key = msg->clock;
-    input.rank = 1;
+    input.rank = kClockRank;
     input.message = rosgraph_msgs::Clock::ConstPtr(msg);
   } else if (topic == kPeriod) {
     const auto msg = m.instantiate<rrt_replanner::LockstepPeriod>();
     input.key = msg->header.stamp;
-    input.rank = 3;
+    input.rank = kPeriodRank;
     input.message = rrt_replanner::LockstepPeriod::ConstPtr(msg);
   } else {
     return std::nullopt;
@@ -92,7 +111,17 @@ void takeAnswer(const rosbag::MessageInstance& m, const std::string& topic, Reco
     const auto msg = m.instantiate<geometry_msgs::TwistStamped>();
     if (!msg->header.stamp.isZero()) r.commands.emplace(msg->header.stamp, *msg);
   } else if (topic == kConfig) {
-    if (r.configs++ == 0) r.config = *m.instantiate<rrt_replanner::PlannerConfig>();
+    if (r.configs++ == 0) r.config = recordedConfig(m);
+  } else if (topic == kActionFeedback) {
+    const auto msg = m.instantiate<move_base_msgs::MoveBaseActionFeedback>();
+    const ros::Time stamp = msg->feedback.base_position.header.stamp;
+    const auto [span, added] =
+        r.feedback.try_emplace(msg->status.goal_id.id, FeedbackSpan{stamp, stamp});
+    if (!added) span->second.last = std::max(span->second.last, stamp);
+  } else if (topic == kActionResult) {
+    const auto msg = m.instantiate<move_base_msgs::MoveBaseActionResult>();
+    r.results.push_back(
+        {msg->status.goal_id.id, goalStatusName(msg->status.status), msg->status.text});
   } else if (topic == kStatus && m.isType<rrt_replanner::PlanningStatus>()) {
     r.last_status = *m.instantiate<rrt_replanner::PlanningStatus>();
   }
@@ -112,7 +141,8 @@ std::map<std::string, std::string> topicsIn(const std::string& ns) {
   }
   std::map<std::string, std::string> names;
   for (const char* global : {kTf, kTfStatic, kClock}) names.emplace(global, global);
-  for (const char* own : {kOdom, kScan, kGoal, kPeriod, kCommand, kConfig, kStatus}) {
+  for (const char* own : {kOdom, kScan, kGoal, kPeriod, kCommand, kConfig, kStatus, kActionGoal,
+                          kActionCancel, kActionFeedback, kActionResult}) {
     names.emplace(prefix + (own + 1), own);
   }
   return names;
@@ -139,6 +169,12 @@ std::vector<size_t> replayOrder(const std::vector<Input>& inputs) {
 }
 
 }  // namespace
+
+std::string stampJson(const ros::Time& stamp) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%u.%09u", stamp.sec, stamp.nsec);
+  return buffer;
+}
 
 Recording readRecording(const std::string& path, const std::string& ns) {
   const std::map<std::string, std::string> names = topicsIn(ns);
@@ -170,6 +206,7 @@ Recording readRecording(const std::string& path, const std::string& ns) {
   if (r.last_status && !r.last_status->header.frame_id.empty()) {
     r.frames.global = r.last_status->header.frame_id;
   }
+  placeGoals(r);
   r.order = replayOrder(r.inputs);
   return r;
 }
