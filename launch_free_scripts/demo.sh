@@ -65,7 +65,7 @@ rrt_start_sim "$WORLD" _real_time_factor:="$SPEED" _seed:="$SEED" _paused:=true 
 rrt_start_planner "$WORLD" _algorithm:="$ALGORITHM" _iterations:="$ITERATIONS" _seed:="$SEED" \
   _use_world_goal:=true _lockstep:="$LOCKSTEP"
 if [ -n "$BAG" ]; then
-  rrt_start_bag "$BAG"
+  rrt_start_bag "$BAG" "$WORLD"
   rrt_say "recording to $BAG"
 fi
 if [ "$RVIZ" -eq 1 ]; then

@@ -230,23 +230,39 @@ rrt_monitor_robots() {
 }
 
 # The closed loop's topics, into FILE: what plot_bag.py draws, and everything planner_node takes
-# in (its settings, goals and lockstep periods too), with the commands it answered them with, so
-# that `experiment replay FILE` can run the planner again on the recording. The robot's topics
-# are relative (in ROS_NAMESPACE; `experiment replay --namespace`), the clock and tf global.
-RRT_BAG_TOPICS=(/clock /tf /tf_static odom ground_truth/odom scan cmd_vel plan
-  planner/status planner/obstacles world/markers collisions planner/config
-  move_base_simple/goal lockstep/period lockstep/cmd_vel)
+# in (its settings, goals from move_base_simple/goal and the move_base action, lockstep periods),
+# with what it answered (its commands, the action's status, feedback and results), so that
+# `experiment replay FILE` can run the planner again on the recording. sim_node's world topics are
+# in ROS_NAMESPACE, each robot's in its namespace within it (`experiment replay --namespace`), the
+# clock and tf global.
+RRT_BAG_GLOBAL_TOPICS=(/clock /tf /tf_static)
+RRT_BAG_WORLD_TOPICS=(world/markers)
+RRT_BAG_ROBOT_TOPICS=(odom ground_truth/odom scan cmd_vel plan planner/status planner/obstacles
+  collisions planner/config move_base_simple/goal move_base/goal move_base/cancel
+  move_base/status move_base/result move_base/feedback lockstep/period lockstep/cmd_vel)
+# The absolute prefix of the names in NS within ROS_NAMESPACE: "/", "/husky_1/".
+rrt_name_prefix() {
+  local path
+  path="$(rrt_within "$1")"
+  path="/${path#"${path%%[!/]*}"}"
+  echo "${path%/}/"
+}
+
+# Records into FILE ($1) the topics above of every robot of WORLD ($2; none: the one robot in
+# ROS_NAMESPACE itself) until stopped.
 rrt_start_bag() {
   # Resolved here: rosbag record subscribes in its namespace but names a topic in the bag as it
   # was given, and a bag's names must be absolute (/odom, /husky_a/odom) for its readers.
-  local ns="/${ROS_NAMESPACE:-}" topic topics=()
-  ns="/${ns#"${ns%%[!/]*}"}"
-  ns="${ns%/}/"
-  for topic in "${RRT_BAG_TOPICS[@]}"; do
-    case "$topic" in
-      /*) topics+=("$topic") ;;
-      *) topics+=("$ns$topic") ;;
-    esac
+  local prefix topic name ns urdf namespaces=("") topics=("${RRT_BAG_GLOBAL_TOPICS[@]}")
+  if [ -n "${2:-}" ]; then
+    namespaces=()
+    while IFS='|' read -r name ns urdf; do namespaces+=("$ns"); done < <(rrt_world_robots "$2")
+  fi
+  prefix="$(rrt_name_prefix "")"
+  for topic in "${RRT_BAG_WORLD_TOPICS[@]}"; do topics+=("$prefix$topic"); done
+  for ns in "${namespaces[@]}"; do
+    prefix="$(rrt_name_prefix "$ns")"
+    for topic in "${RRT_BAG_ROBOT_TOPICS[@]}"; do topics+=("$prefix$topic"); done
   done
   # rosrun execs the recorder itself (the rosbag wrapper would not pass a SIGINT on to it).
   rosrun rosbag record -O "$1" "${topics[@]}" >"$RRT_LOG_DIR/rosbag.log" 2>&1 &
