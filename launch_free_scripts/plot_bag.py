@@ -1,13 +1,16 @@
 #!/usr/bin/python3
 """Draws one closed-loop run from its bag (demo.sh --bag, record.sh) into a PNG and prints its
-summary figures as one JSON line.
+summary figures as one JSON line per robot drawn.
 
-The picture: walls and blocks (from /world/markers), the moving obstacles' tracks (their markers
-over time), the robot's driven trajectory (/ground_truth/odom), the first plan (/plan), where
-the planner replanned (/planner/status), and contacts (/collisions).
+The picture: walls and blocks (from world/markers), the moving obstacles' tracks (their markers
+over time), the robot's driven trajectory (ground_truth/odom), the first plan (plan), where
+the planner replanned (planner/status), and contacts (collisions).
 
-The robot's topics are read in --namespace NS (default the root: /ground_truth/odom; with
-husky_a: /husky_a/ground_truth/odom), as recorded from a robot in that namespace.
+The robots are those the bag has a ground_truth/odom of: /ground_truth/odom for a robot in the
+root namespace, /husky_a/ground_truth/odom for one in husky_a. Every robot is drawn, or with
+--namespace NS only the one in NS (the others' trajectories thin, as it met them). The world's
+markers are sim_node's, in the robot's namespace or the nearest one above it that has them (a
+world of several robots: sim_node's, above the robots').
 
     plot_bag.py BAG [-o OUT.png] [--title TEXT] [--namespace NS]
 """
@@ -39,40 +42,76 @@ def box(ax, marker, **style):
     ax.add_patch(patches.Rectangle((x, y), lx, ly, angle=math.degrees(yaw), **style))
 
 
-TOPICS = ["world/markers", "ground_truth/odom", "plan", "planner/status", "collisions"]
+ROBOT_TOPICS = ["ground_truth/odom", "plan", "planner/status", "collisions"]
+WORLD_TOPIC = "world/markers"
+COLORS = ["tab:blue", "tab:purple", "tab:cyan", "tab:brown", "tab:olive"]
 
 
-def read(bag_file, namespace="/"):
-    run = {"static": {}, "tracks": {}, "trajectory": [], "plans": [], "replans": [],
-           "collisions": [], "status": None, "reached_at": None}
-    prefix = "/" + namespace.strip("/") + "/" if namespace.strip("/") else "/"
-    names = {prefix + name: "/" + name for name in TOPICS}  # as recorded: as in the root
+def prefix_of(namespace):
+    """The absolute prefix of names in `namespace`: "/", "/husky_a/"."""
+    return "/" + namespace.strip("/") + "/" if namespace.strip("/") else "/"
+
+
+def robot_prefixes(topics):
+    """The prefixes of the robots in a bag's topics (those with a ground_truth/odom), sorted."""
+    ending = "ground_truth/odom"
+    return sorted(t[:-len(ending)] for t in topics if t.endswith("/" + ending))
+
+
+def world_prefix(topics, robot):
+    """The prefix of the world's markers for the robot at prefix `robot`: its own or the nearest
+    above it that the bag has them in."""
+    prefix = robot
+    while prefix != "/" and prefix + WORLD_TOPIC not in topics:
+        prefix = prefix[:prefix.rstrip("/").rfind("/") + 1]
+    return prefix
+
+
+def new_run(prefix):
+    return {"prefix": prefix, "trajectory": [], "plans": [], "replans": [], "collisions": [],
+            "status": None, "reached_at": None}
+
+
+def take_world(world, msg):
+    for m in msg.markers:
+        if m.ns in ("walls", "blocks"):
+            world["static"][(m.ns, m.id)] = m
+        elif m.ns == "moving_obstacles":
+            world["tracks"].setdefault(m.id, []).append((m.pose.position.x, m.pose.position.y))
+
+
+def take_robot(run, topic, msg):
+    if topic == "ground_truth/odom":
+        p = msg.pose.pose.position
+        run["trajectory"].append((msg.header.stamp.to_sec(), p.x, p.y))
+    elif topic == "plan":
+        if msg.poses:
+            run["plans"].append([(q.pose.position.x, q.pose.position.y) for q in msg.poses])
+    elif topic == "planner/status":
+        last = run["status"]
+        if last is not None and msg.replans > last.replans and run["trajectory"]:
+            run["replans"].append(run["trajectory"][-1][1:])
+        if msg.state == "reached" and run["reached_at"] is None:
+            run["reached_at"] = msg.header.stamp.to_sec()
+        run["status"] = msg
+    elif topic == "collisions":
+        run["collisions"].append((msg.position.x, msg.position.y, msg.obstacle))
+
+
+def read(bag_file):
+    """The world (static markers, moving obstacles' tracks) and every robot's run, by prefix."""
     with rosbag.Bag(bag_file) as bag:
-        for recorded, msg, _ in bag.read_messages(topics=list(names)):
-            topic = names[recorded]
-            if topic == "/world/markers":
-                for m in msg.markers:
-                    if m.ns in ("walls", "blocks"):
-                        run["static"][(m.ns, m.id)] = m
-                    elif m.ns == "moving_obstacles":
-                        run["tracks"].setdefault(m.id, []).append(
-                            (m.pose.position.x, m.pose.position.y))
-            elif topic == "/ground_truth/odom":
-                p = msg.pose.pose.position
-                run["trajectory"].append((msg.header.stamp.to_sec(), p.x, p.y))
-            elif topic == "/plan":
-                if msg.poses:
-                    run["plans"].append([(q.pose.position.x, q.pose.position.y) for q in msg.poses])
-            elif topic == "/planner/status":
-                last = run["status"]
-                if last is not None and msg.replans > last.replans and run["trajectory"]:
-                    run["replans"].append(run["trajectory"][-1][1:])
-                if msg.state == "reached" and run["reached_at"] is None:
-                    run["reached_at"] = msg.header.stamp.to_sec()
-                run["status"] = msg
-            elif topic == "/collisions":
-                run["collisions"].append((msg.position.x, msg.position.y, msg.obstacle))
-    return run
+        topics = set(bag.get_type_and_topic_info().topics)
+        runs = {prefix: new_run(prefix) for prefix in robot_prefixes(topics)}
+        world = {"static": {}, "tracks": {}}
+        world_topics = {world_prefix(topics, prefix) + WORLD_TOPIC for prefix in runs}
+        names = {prefix + name: (runs[prefix], name) for prefix in runs for name in ROBOT_TOPICS}
+        for recorded, msg, _ in bag.read_messages(topics=list(names) + list(world_topics)):
+            if recorded in world_topics:
+                take_world(world, msg)
+            else:
+                take_robot(names[recorded][0], names[recorded][1], msg)
+    return world, runs
 
 
 def summary(run):
@@ -95,37 +134,52 @@ def summary(run):
     }
 
 
-def draw(run, figures, out, title):
+def draw_run(ax, run, color, label):
+    """One robot's first plan, trajectory, replans, contacts and goal."""
+    if run["plans"]:
+        xs, ys = zip(*run["plans"][0])
+        ax.plot(xs, ys, "--", color=color, linewidth=1.0, alpha=0.6, label="first plan" + label)
+    if run["trajectory"]:
+        _, xs, ys = zip(*run["trajectory"])
+        ax.plot(xs, ys, "-", color=color, linewidth=2.0, label="driven" + label)
+        ax.plot(xs[0], ys[0], "o", color=color, markersize=8)
+    if run["replans"]:
+        xs, ys = zip(*run["replans"])
+        ax.plot(xs, ys, "x", color="tab:red", markersize=6)
+    if run["collisions"]:
+        xs, ys, _ = zip(*run["collisions"])
+        ax.plot(xs, ys, "*", color="magenta", markersize=12)
+    if run["status"] is not None and run["status"].has_goal:
+        g = run["status"].goal
+        ax.plot(g.x, g.y, "*", color=color, markeredgecolor="k", markersize=16)
+
+
+def draw(world, runs, others, figures, out, title):
+    """`runs` drawn in full, `others` (robots not chosen) as thin trajectories."""
     fig, ax = plt.subplots(figsize=(7, 7))
-    for (ns, _), m in sorted(run["static"].items()):
+    for (ns, _), m in sorted(world["static"].items()):
         box(ax, m, facecolor="0.25" if ns == "walls" else "0.55", edgecolor="none")
-    for i, track in sorted(run["tracks"].items()):
+    for i, track in sorted(world["tracks"].items()):
         xs, ys = zip(*track)
         ax.plot(xs, ys, ".", color="tab:orange", markersize=1.5, alpha=0.4,
                 label="moving obstacles" if i == 0 else None)
-    if run["plans"]:
-        xs, ys = zip(*run["plans"][0])
-        ax.plot(xs, ys, "--", color="tab:green", linewidth=1.2, label="first plan")
-    if run["trajectory"]:
+    for i, run in enumerate(others):
         _, xs, ys = zip(*run["trajectory"])
-        ax.plot(xs, ys, "-", color="tab:blue", linewidth=2.0, label="driven")
-        ax.plot(xs[0], ys[0], "o", color="tab:blue", markersize=8, label="start")
-    if run["replans"]:
-        xs, ys = zip(*run["replans"])
-        ax.plot(xs, ys, "x", color="tab:red", markersize=6, label="replans")
-    if run["collisions"]:
-        xs, ys, _ = zip(*run["collisions"])
-        ax.plot(xs, ys, "*", color="magenta", markersize=12, label="contacts")
-    if run["status"] is not None and run["status"].has_goal:
-        g = run["status"].goal
-        ax.plot(g.x, g.y, "*", color="gold", markeredgecolor="k", markersize=16, label="goal")
+        ax.plot(xs, ys, "-", color="0.4", linewidth=0.8,
+                label="other robots" if i == 0 else None)
+    for i, run in enumerate(runs):
+        label = "" if len(runs) == 1 else " " + run["prefix"].strip("/")
+        draw_run(ax, run, COLORS[i % len(COLORS)], label)
+    ax.plot([], [], "x", color="tab:red", label="replans")
+    ax.plot([], [], "*", color="0.8", markeredgecolor="k", markersize=12, label="goal")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(title or "%s: %s in %s s, %d replans, %d contacts" % (
-        figures["algorithm"], "reached" if figures["reached_goal"] else figures["final_state"],
-        figures["time_to_goal_s"], figures["replans"], figures["collisions"]))
-    ax.legend(loc="lower right", fontsize=8)
+    ax.set_title(title or "\n".join("%s%s: %s in %s s, %d replans, %d contacts" % (
+        f["robot"] + " " if f["robot"] else "", f["algorithm"],
+        "reached" if f["reached_goal"] else f["final_state"], f["time_to_goal_s"], f["replans"],
+        f["collisions"]) for f in figures), fontsize=10 if len(figures) > 1 else 12)
+    ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 
@@ -135,22 +189,26 @@ def main():
     parser.add_argument("bag")
     parser.add_argument("-o", "--output", help="PNG file (default: BAG with .png)")
     parser.add_argument("--title")
-    parser.add_argument("--namespace", default="/", help="the robot's (default: the root)")
+    parser.add_argument("--namespace", help="the one robot's to draw (default: every robot)")
     args = parser.parse_args()
     try:
-        run = read(args.bag, args.namespace)
+        world, runs = read(args.bag)
     except (OSError, rosbag.ROSBagException) as error:
         print("plot_bag.py: cannot read %s: %s" % (args.bag, error), file=sys.stderr)
         return 2
-    if not run["trajectory"]:
-        print("plot_bag.py: %s has no ground_truth/odom in namespace %s"
-              % (args.bag, args.namespace), file=sys.stderr)
+    chosen = [p for p in runs if args.namespace is None or p == prefix_of(args.namespace)]
+    if not chosen or not all(runs[p]["trajectory"] for p in chosen):
+        print("plot_bag.py: %s has no ground_truth/odom %s (robots in: %s)"
+              % (args.bag, "in namespace %s" % args.namespace if args.namespace else "at all",
+                 ", ".join(runs) or "none"), file=sys.stderr)
         return 2
-    figures = summary(run)
+    others = [runs[p] for p in runs if p not in chosen]
+    figures = [dict(robot=p.strip("/"), **summary(runs[p])) for p in chosen]
     out = args.output or (args.bag[:-4] if args.bag.endswith(".bag") else args.bag) + ".png"
-    draw(run, figures, out, args.title)
-    figures["picture"] = out
-    print(json.dumps(figures))
+    draw(world, [runs[p] for p in chosen], others, figures, out, args.title)
+    for f in figures:
+        f["picture"] = out
+        print(json.dumps(f))
     return 0
 
 
