@@ -10,9 +10,9 @@ endif()
 # ROS is for the nodes only: the cores (world/, collision/, planning/, navigation/, sim/) include no
 # ROS header.
 set(RRT_REPLANNER_ROS_COMPONENTS
-  actionlib geometry_msgs message_generation move_base_msgs nav_msgs rosbag_storage roscpp
-  rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs tf2_msgs tf2_ros
-  visualization_msgs)
+  actionlib actionlib_msgs geometry_msgs message_generation move_base_msgs nav_msgs
+  rosbag_storage roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2 tf2_geometry_msgs
+  tf2_msgs tf2_ros visualization_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RRT_REPLANNER_ROS_COMPONENTS})
 
 add_message_files(FILES Clearance.msg Collision.msg LockstepPeriod.msg ObstacleStates.msg
@@ -38,8 +38,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_world ${PROJECT_NAME}_collision ${PROJECT_NAME}_planning
     ${PROJECT_NAME}_navigation ${PROJECT_NAME}_sim
-  CATKIN_DEPENDS actionlib geometry_msgs message_runtime move_base_msgs nav_msgs roscpp
-    rosgraph_msgs sensor_msgs std_msgs std_srvs visualization_msgs
+  CATKIN_DEPENDS actionlib actionlib_msgs geometry_msgs message_runtime move_base_msgs nav_msgs
+    roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs visualization_msgs
 )
 
 # Warnings apply to our targets only; third-party headers come in as SYSTEM.

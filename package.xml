@@ -41,6 +41,7 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
+  <depend>actionlib_msgs</depend>
   <!-- What the launch files start and the installed Python programs import. -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbag</exec_depend>
@@ -53,5 +54,4 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roswtf</test_depend>
-  <test_depend>actionlib_msgs</test_depend>
 </package>
