@@ -89,13 +89,18 @@ verbs:
                                      required)
             [--namespace NS]         the planner's namespace in the bag (/husky_a/odom,
                                      /husky_a/planner/config...; default the root)
+            [--robot NAME]           the world's robot it drove (default the config's; a
+                                     config without one: the robot in NS, else the first)
             [--compare]              exit 1 unless every recorded command was reproduced
-                                     (within 1e-9, relative) and at least one was compared
+                                     (within 1e-9, relative), at least one was compared, and
+                                     every recorded move_base/result reproduced
             -> per cycle {"type": "cycle", "stamp", "t", "linear", "angular", "has_pose",
                "state", "recorded_linear", "recorded_angular", "diff_linear", "diff_angular"};
-               {"type": "plan"|"replan", ..., "outcome", "reason"}; {"type": "goal", ...}; last
-               {"type": "summary", "cycles", "cycles_compared", "mismatches", "missing_cycles",
-                "max_abs_diff_linear", "max_abs_diff_angular", "replans", ...}
+               {"type": "plan"|"replan", ..., "outcome", "reason"}; {"type": "goal", "source",
+               "id", ..., "taken", "error"}; {"type": "goal_end", "id", "status", "text"}; last
+               {"type": "summary", "robot", "cycles", "cycles_compared", "mismatches",
+                "missing_cycles", "goal_ends_not_reproduced", "max_abs_diff_linear",
+                "max_abs_diff_angular", "replans", ...}
 
   map      the world's static part (arena, walls, blocks) as a map_server map: a cell is
            occupied where its centre is in a wall or block; a world file's `map:` takes it back
