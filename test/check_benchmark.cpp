@@ -14,7 +14,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -88,43 +91,65 @@ Spread spreadOf(std::vector<double> v) {
   return Spread{v[v.size() / 2], v.front(), v.back()};
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   std::string world_file = packageShareDirectory() + "/worlds/report.yaml";
-  size_t edges_per_run = 200000, runs = 7, oracle_edges = 20000;
-  int map_cells = 0, map_blocks = 3000;
-  unsigned long seed = 1;
+  size_t edges_per_run{200000};
+  size_t runs{7};
+  size_t oracle_edges{20000};
+  int map_cells{0};
+  int map_blocks{3000};
+  unsigned long seed{1};
+};
+
+constexpr char kUsage[] =
+    "usage: check_benchmark [WORLD] [--edges N] [--runs R] [--seed S] [--oracle-edges M]\n"
+    "                       [--map-cells N] [--map-blocks B]\n";
+
+// A count the option needs, or std::invalid_argument naming the option.
+unsigned long countOf(const std::string& option, const char* text) {
+  if (text == nullptr) throw std::invalid_argument(option + " needs a value");
+  char* end = nullptr;
+  const long long value = std::strtoll(text, &end, 10);
+  if (*text == '\0' || *end != '\0' || value < 0) {
+    throw std::invalid_argument(option + " must be a non-negative integer, not '" + text + "'");
+  }
+  return static_cast<unsigned long>(value);
+}
+
+// The options, or std::invalid_argument naming the one that is wrong; nullopt after --help.
+std::optional<Options> parseOptions(const int argc, char** argv) {
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    const auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
-    if (arg == "--edges") {
-      edges_per_run = std::stoul(next());
+    const auto value = [&]() { return countOf(arg, i + 1 < argc ? argv[++i] : nullptr); };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return std::nullopt;
+    } else if (arg == "--edges") {
+      o.edges_per_run = value();
     } else if (arg == "--runs") {
-      runs = std::stoul(next());
+      o.runs = value();
     } else if (arg == "--seed") {
-      seed = std::stoul(next());
+      o.seed = value();
     } else if (arg == "--oracle-edges") {
-      oracle_edges = std::stoul(next());
+      o.oracle_edges = value();
     } else if (arg == "--map-cells") {
-      map_cells = std::stoi(next());
+      o.map_cells = static_cast<int>(value());
     } else if (arg == "--map-blocks") {
-      map_blocks = std::stoi(next());
+      o.map_blocks = static_cast<int>(value());
+    } else if (arg.rfind("--", 0) == 0) {
+      throw std::invalid_argument("unknown option '" + arg + "' (try --help)");
     } else {
-      world_file = arg;
+      o.world_file = arg;
     }
   }
-  std::mt19937_64 rng(seed);
-  const World world =
-      map_cells > 0 ? randomMapWorld(map_cells, map_blocks, rng) : loadWorld(world_file);
-  if (map_cells > 0) {
-    std::printf(
-        "{\"benchmark\": \"map\", \"world\": \"%s\", \"cells\": [%d, %d], "
-        "\"resolution_m\": 0.05, \"blocks\": %d, \"rectangles\": %zu}\n",
-        world.name.c_str(), map_cells, map_cells, map_blocks, world.blocks.size());
-  }
-  const std::vector<Edge> edges = randomEdges(world, edges_per_run, rng);
+  if (o.edges_per_run == 0 || o.runs == 0)
+    throw std::invalid_argument("--edges and --runs must be positive");
+  return o;
+}
 
+// Checks per second with each narrowphase, one JSON line each.
+void timeNarrowphases(const World& world, const std::vector<Edge>& edges, const Options& o) {
   for (const Narrowphase narrowphase : {Narrowphase::kSeparatingAxes, Narrowphase::kFclGjk}) {
     CheckerParams params;
     params.narrowphase = narrowphase;
@@ -135,25 +160,30 @@ int main(int argc, char** argv) {
                                                       : edges.end());
     std::vector<double> rates;
     size_t colliding = 0;
-    for (size_t r = 0; r < runs; ++r) rates.push_back(checksPerSecond(checker, subset, colliding));
+    for (size_t r = 0; r < o.runs; ++r) {
+      rates.push_back(checksPerSecond(checker, subset, colliding));
+    }
     const Spread s = spreadOf(rates);
     std::printf(
         "{\"benchmark\": \"check\", \"world\": \"%s\", \"narrowphase\": \"%s\", \"edges\": %zu, "
         "\"runs\": %zu, \"seed\": %lu, \"margin\": %.2f, \"colliding_fraction\": %.4f, "
         "\"checks_per_second\": {\"median\": %.0f, \"min\": %.0f, \"max\": %.0f}}\n",
         world.name.c_str(), narrowphase == Narrowphase::kFclGjk ? "fcl" : "sat", subset.size(),
-        runs, seed, params.margin, static_cast<double>(colliding) / subset.size(), s.median, s.min,
-        s.max);
+        o.runs, o.seed, params.margin, static_cast<double>(colliding) / subset.size(), s.median,
+        s.min, s.max);
     std::fflush(stdout);
   }
+}
 
-  // False alarms and misses at margin 0 against the oracle.
+// False alarms and misses at margin 0 against the oracle, one JSON line; the number of misses.
+size_t compareWithOracle(const World& world, const std::vector<Edge>& edges, const Options& o) {
   CheckerParams params;
   params.margin = 0.0;
   const MotionChecker checker = makeWorldChecker(world, params, WorldObstacles::kWithMoving);
   const std::vector<oracle::Obstacle> obstacles = oracle::obstaclesOf(world, true);
+  const size_t count = std::min(o.oracle_edges, edges.size());
   size_t free_edges = 0, false_alarms = 0, misses = 0;
-  for (size_t i = 0; i < std::min(oracle_edges, edges.size()); ++i) {
+  for (size_t i = 0; i < count; ++i) {
     const Edge& e = edges[i];
     const bool collides = checker.checkEdge(e.from, e.to, e.t0).collides;
     const oracle::Result truth =
@@ -170,7 +200,35 @@ int main(int argc, char** argv) {
       "{\"benchmark\": \"false_alarms\", \"world\": \"%s\", \"edges\": %zu, \"seed\": %lu, "
       "\"margin\": 0, \"oracle_resolution_m\": 0.001, \"free_edges\": %zu, \"false_alarms\": %zu, "
       "\"false_alarm_rate\": %.5f, \"misses\": %zu}\n",
-      world.name.c_str(), std::min(oracle_edges, edges.size()), seed, free_edges, false_alarms,
+      world.name.c_str(), count, o.seed, free_edges, false_alarms,
       free_edges > 0 ? static_cast<double>(false_alarms) / free_edges : 0.0, misses);
-  return misses == 0 ? 0 : 1;
+  return misses;
+}
+
+// Exit status 0, 1 when the checker missed a contact the oracle found, 2 on bad input.
+int run(const Options& o) {
+  std::mt19937_64 rng(o.seed);
+  const World world =
+      o.map_cells > 0 ? randomMapWorld(o.map_cells, o.map_blocks, rng) : loadWorld(o.world_file);
+  if (o.map_cells > 0) {
+    std::printf(
+        "{\"benchmark\": \"map\", \"world\": \"%s\", \"cells\": [%d, %d], "
+        "\"resolution_m\": 0.05, \"blocks\": %d, \"rectangles\": %zu}\n",
+        world.name.c_str(), o.map_cells, o.map_cells, o.map_blocks, world.blocks.size());
+  }
+  const std::vector<Edge> edges = randomEdges(world, o.edges_per_run, rng);
+  timeNarrowphases(world, edges, o);
+  return compareWithOracle(world, edges, o) == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const std::optional<Options> options = parseOptions(argc, argv);
+    return options ? run(*options) : 0;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "check_benchmark: %s\n", error.what());
+    return 2;
+  }
 }
