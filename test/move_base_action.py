@@ -47,6 +47,13 @@ class MoveBaseActionTest(unittest.TestCase):
         linear, angular = self.truth.speed()
         return linear < STOPPED and angular < STOPPED
 
+    def time_to_rest(self, stamp):
+        """Seconds of sim time from `stamp` until the ground truth shows the robot at rest."""
+        self.assertTrue(wait_for(
+            lambda: self.truth.first_stopped_after(stamp, STOPPED) is not None, 30.0),
+            "the robot did not stop")
+        return self.truth.first_stopped_after(stamp, STOPPED) - stamp
+
     def assert_status(self, state, goal=None):
         def holds(s):  # a goal from tf: as close as its transform's rounding
             return s.state == state and (goal is None or math.hypot(s.goal.x - goal[0],
@@ -95,14 +102,19 @@ class MoveBaseActionTest(unittest.TestCase):
                         sum(distances[:half]) / half, "no closer in the second half")
 
     def test_2_cancel_stops_the_robot_within_a_second(self):
+        # Timed by the simulation's clock: from the server's preempted result (stamped when the
+        # cancel reached planner_node) to the first ground truth at rest. The simulation runs
+        # many times faster than real time, so the test's own clock, read after polling, would
+        # add however long this process waited for the CPU.
         self.drive_until_moving(self.first, (-4.5, 3.5))
         self.first.client.cancel_goal()
-        cancelled = rospy.get_time()
-        self.assertTrue(wait_for(self.stopped, 30.0), "the robot did not stop")
-        stopping = rospy.get_time() - cancelled
+        self.assertEqual(self.first.wait_done(10.0), GoalStatus.PREEMPTED, self.first.text())
+        self.assertTrue(wait_for(lambda: self.first.result_stamp() is not None, 10.0),
+                        "no result for the cancelled goal")
+        stopping = self.time_to_rest(self.first.result_stamp())
         rospy.loginfo("stopped %.2f s of sim time after the cancel", stopping)
         self.assertLess(stopping, 1.0, "stopped later than 1 s after the cancel")
-        self.assertEqual(self.first.wait_done(10.0), GoalStatus.PREEMPTED, self.first.text())
+        self.assertTrue(wait_for(self.stopped, 30.0), "the robot did not stay stopped")
         self.assert_status("idle")
         self.assertFalse(self.watcher.latest.has_goal)
         # And it stays stopped: a second of sim time later it has not moved.
@@ -119,7 +131,10 @@ class MoveBaseActionTest(unittest.TestCase):
             self.first.send(goal)
             self.assertEqual(self.first.wait_done(30.0), GoalStatus.ABORTED, reason)
             self.assertIn(reason, self.first.text())
-        self.assertTrue(self.stopped())
+        # Nothing drives the robot once they are refused. It may be moving as they come in: a
+        # goal taken up before it is refused lets the robot step out of a Husky's way first.
+        self.assertTrue(wait_for(lambda: self.first.result_stamp() is not None, 10.0))
+        self.assertLess(self.time_to_rest(self.first.result_stamp()), 1.0)
 
     def test_4_new_goals_preempt_the_current_one(self):
         # From another client: the first goal is preempted, the second reached.

@@ -56,6 +56,11 @@ class Client:
                 feedback[-1].header.stamp.to_sec() >= results[-1].header.stamp.to_sec() - 0.051)
         return wait_for(complete, wall_seconds)
 
+    def result_stamp(self):
+        """When the server gave the current goal its result (its clock), or None."""
+        results = [r for r in list(self._results) if r.status.goal_id.id == self._goal_id]
+        return results[-1].header.stamp.to_sec() if results else None
+
     def state(self):
         return self.client.get_state()
 

@@ -24,11 +24,14 @@ class Patience(unittest.TestCase):
         client = Client()
         self.assertTrue(wait_for(lambda: truth.latest is not None, 30.0), "no ground truth")
 
-        sent = rospy.get_time()
         client.send(target(4.2, 0.0))  # in the room
         self.assertEqual(client.wait_done(DRIVE_WALL), GoalStatus.ABORTED, client.text())
-        waited = rospy.get_time() - sent
-        self.assertGreater(waited, PATIENCE, "aborted before the patience ran out")
+        # Timed by the server's clock, from its first feedback on the goal (the cycle it took the
+        # goal up) to its result: the test's own clock runs behind a simulation many times
+        # faster than real time by however long this process waits for the CPU.
+        self.assertTrue(client.wait_feedback_complete(), "no feedback or result for the goal")
+        waited = client.result_stamp() - client.feedback[0].header.stamp.to_sec()
+        self.assertGreater(waited, PATIENCE - 0.1, "aborted before the patience ran out")
         self.assertLess(waited, PATIENCE + 2.0, "aborted long after the patience ran out")
         self.assertIn("planner_patience", client.text())
         self.assertIn("no_solution_yet", client.text())

@@ -53,10 +53,19 @@ class GroundTruth:
 
     def __init__(self):
         self.latest = None
-        rospy.Subscriber("ground_truth/odom", Odometry, self._on_truth, queue_size=10)
+        self.history = []  # (stamp s, linear m/s, angular rad/s) of every message, as they come
+        rospy.Subscriber("ground_truth/odom", Odometry, self._on_truth, queue_size=1000)
 
     def _on_truth(self, msg):
         self.latest = msg
+        self.history.append((msg.header.stamp.to_sec(),) + self._speed_of(msg))
+
+    def first_stopped_after(self, stamp, limit):
+        """The stamp of the first message at or after `stamp` whose speeds are both below
+        `limit`, or None: when the robot stopped, in the simulation's own time, however far the
+        test's process runs behind the simulation."""
+        return next((t for t, linear, angular in list(self.history)
+                     if t >= stamp and linear < limit and angular < limit), None)
 
     def position(self):
         p = self.latest.pose.pose.position
@@ -64,7 +73,11 @@ class GroundTruth:
 
     def speed(self):
         """(linear m/s, angular rad/s), both >= 0."""
-        twist = self.latest.twist.twist
+        return self._speed_of(self.latest)
+
+    @staticmethod
+    def _speed_of(msg):
+        twist = msg.twist.twist
         return math.hypot(twist.linear.x, twist.linear.y), abs(twist.angular.z)
 
 
