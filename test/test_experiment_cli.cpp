@@ -376,6 +376,8 @@ TEST(ExperimentCli, Table2RowsPerBudget) {
   EXPECT_NE(run.out.find("\"episodes_with_collisions\": "), std::string::npos);
   EXPECT_NE(run.out.find("\"min_clearance_m\": {\"min\": "), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("\"time_within_0.3m_s\": {\"median\": "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"path_length_median\": "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("\"replan_ms_max\": "), std::string::npos) << run.out;
 }
 
 TEST(ExperimentCli, ReplayOfWhatIsNoBagIsOneLineAndExitTwo) {

@@ -81,7 +81,8 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
 
 // What the episodes of one (algorithm, budget) came to over the seeds.
 struct EpisodeSamples {
-  std::vector<double> times, replan_ms, clearances, times_near;
+  std::vector<double> times, path_lengths;  // of the episodes that reached the goal
+  std::vector<double> replan_ms, clearances, times_near;
   std::vector<ReplanOutcome> outcomes;
   long reached{0}, collisions{0}, with_collisions{0};
 
@@ -89,7 +90,10 @@ struct EpisodeSamples {
     reached += r.reached_goal;
     collisions += r.collisions;
     with_collisions += r.collisions > 0;
-    if (r.reached_goal) times.push_back(r.sim_time);
+    if (r.reached_goal) {
+      times.push_back(r.sim_time);
+      path_lengths.push_back(r.path_length);
+    }
     clearances.push_back(r.clearance.minDistance());
     times_near.push_back(r.clearance.timeNear());
     replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
@@ -144,11 +148,14 @@ std::string table2Row(const std::string& world, const std::string& algorithm, co
       .addRaw("min_clearance_m",
               quantilesJson(s.clearances, {{"min", 0.0}, {"p10", 0.1}, {"median", 0.5}}))
       .addRaw("time_within_0.3m_s", quantilesJson(s.times_near, {{"median", 0.5}, {"max", 1.0}}));
-  addStatistics(row, "time_to_goal", summarize(s.times),
-                {Statistic::kMean, Statistic::kSd, Statistic::kMedian})
+  const std::initializer_list<Statistic> spread{Statistic::kMean, Statistic::kSd,
+                                                Statistic::kMedian};
+  addStatistics(row, "time_to_goal", summarize(s.times), spread);
+  addStatistics(row, "path_length", summarize(s.path_lengths), spread)
       .add("replans", static_cast<long>(s.replan_ms.size()))
       .add("replan_ms_median", quantile(s.replan_ms, 0.5))
       .add("replan_ms_p99", quantile(s.replan_ms, 0.99))
+      .add("replan_ms_max", quantile(s.replan_ms, 1.0))
       .addRaw("replans_by_outcome", byOutcome(s.replan_ms, s.outcomes));
   return row.str();
 }

@@ -76,8 +76,9 @@ verbs:
   table2   the report's Table 2: episodes at each iteration budget per plan, over K seeds
             --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]
             [--algorithms drrt,modified_rrt_star] (the default) and episode's options
-            -> one line per (algorithm, iterations): reached, collisions, time to goal
-               mean/sd/median, replan latency median/p99 and by outcome (as episode's)
+            -> one line per (algorithm, iterations): reached, collisions, time to goal and
+               path length mean/sd/median (reached goals), replan latency median/p99/max and
+               by outcome (as episode's)
 
   replay   planner_node run again on a bag of it (demo.sh --bag, record.sh), no master: its
            inputs in the order the simulator published them, each control cycle's command set
