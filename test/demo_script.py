@@ -65,8 +65,9 @@ class DemoScript(unittest.TestCase):
         elapsed = time.monotonic() - begin
         self.assertEqual(proc.returncode, 2, err[-2000:])
         self.assertIn("planner_node exited: planner_node: unknown replanning algorithm 'foo'", err)
-        # roscore's start-up and the cleanup take a few seconds; the monitor's time-out is 60 s.
-        self.assertLess(elapsed, 20.0, err[-2000:])
+        # roscore's start-up and the cleanup take a few seconds, several times that on a loaded
+        # machine; what must not happen is waiting for the monitor's 60 s time-out.
+        self.assertLess(elapsed, 40.0, err[-2000:])
         self.assert_nothing_left(proc)
 
     def test_ctrl_c_leaves_no_process_and_a_readable_bag(self):
