@@ -114,6 +114,7 @@ add_library(${PROJECT_NAME}_planning
   src/planning/rrt_star_step.cpp
   src/planning/rrtx_graph.cpp
   src/planning/rrtx_queue.cpp
+  src/planning/rrtx_rewiring.cpp
   src/planning/sampler.cpp
   src/planning/tree.cpp
   src/planning/tree_checks.cpp

@@ -71,10 +71,14 @@ class RrtxGraph {
   int addNode(const Point2& position, const std::vector<RrtxNeighbour>& out,
               const std::vector<RrtxNeighbour>& in, double radius);
   // The paper's updateObstacles with the edges (from, to) whose blocked flag changes: freed edges
-  // first (removeObstacle), then blocked ones (addNewObstacle, propagateDescendants), each followed
-  // by reduceInconsistency. An edge listed in both ends up blocked.
+  // first (removeObstacle, then reduceInconsistency), then blocked ones (addNewObstacle,
+  // propagateDescendants, verifyQueue(v_bot), reduceInconsistency). An edge listed in both ends
+  // up blocked; an edge already in the state asked for is left alone. Throws
+  // std::invalid_argument, changing nothing, if the graph has no such edge.
   void updateEdges(const std::vector<std::pair<int, int>>& blocked,
                    const std::vector<std::pair<int, int>>& freed);
+  // The same with edge ids (outEdges / inEdges), for a caller that walks the edge lists.
+  void updateEdgeIds(const std::vector<int>& blocked, const std::vector<int>& freed);
 
   // v_bot: reduceInconsistency stops once this node is consistent and no queued key is below its
   // own; -1 (the default) runs it to an empty queue.
@@ -94,10 +98,12 @@ class RrtxGraph {
   int size() const { return static_cast<int>(nodes_.size()); }
   const RrtxNode& node(int v) const;
   const std::vector<int>& children(int v) const;
-  // Edge ids of v's out-edges (N0+ and Nr+) and in-edges (N0- and Nr-), for edge().
+  // Edge ids of v's out-edges (N0+ and Nr+) and in-edges (N0- and Nr-), for edge(). An id stays
+  // valid until its edge is culled; ids are never reused.
   const std::vector<int>& outEdges(int v) const;
   const std::vector<int>& inEdges(int v) const;
   const RrtxEdge& edge(int id) const;
+  int edgeCount() const { return edge_count_; }  // edges in the graph (culled ones not counted)
   // The id of the edge from -> to, or -1 if the graph has none.
   int findEdge(int from, int to) const;
   bool blocked(int from, int to) const;
@@ -112,14 +118,15 @@ class RrtxGraph {
   };
 
   void checkNode(int v, const char* what) const;
+  void checkNeighbours(const std::vector<RrtxNeighbour>& neighbours, const char* which);
+  void checkEdgeIds(const std::vector<int>& ids) const;
   RrtxKey key(int v) const;
-  bool inconsistent(int v) const;
-  int addEdge(int from, int to, double length, bool blocked);
+  void addEdge(int from, int to, const RrtxNeighbour& found);
   void removeEdge(int id);
-  int requireEdge(const std::pair<int, int>& ends) const;
+  void detachFromParent(int v);
 
   // The paper's procedures.
-  void findParent(int v);
+  int findParent(const std::vector<RrtxNeighbour>& out) const;
   void cullNeighbours(int v);
   void rewireNeighbours(int v);
   void updateLmc(int v);
@@ -127,8 +134,8 @@ class RrtxGraph {
   void verifyQueue(int v);
   void verifyOrphan(int v);
   void propagateDescendants();
-  void removeObstacle(const std::vector<std::pair<int, int>>& freed);
-  void addNewObstacle(const std::vector<std::pair<int, int>>& blocked);
+  void removeObstacle(const std::vector<int>& freed);
+  bool addNewObstacle(const std::vector<int>& blocked);
   bool robotSettled() const;
 
   double epsilon_;
@@ -136,11 +143,16 @@ class RrtxGraph {
   int robot_{-1};
   std::vector<RrtxNode> nodes_;
   std::vector<NodeLinks> links_;
-  std::vector<RrtxEdge> edges_;
-  std::vector<int> free_edges_;  // ids of removed edges, reused by addEdge
+  std::vector<RrtxEdge> edges_;  // by id; a culled edge keeps its slot with from = to = -1
+  int edge_count_{0};
   RrtxQueue queue_;
   std::vector<char> orphan_;  // per node: in V_T^c, the orphans of the current update
-  std::vector<int> orphans_;  // the same, as a list in the order they were found
+  std::vector<int> orphans_;  // the same, in the order they were found
+  // Scratch reused by every call, so that the per-cycle updates do not allocate.
+  std::vector<char> mark_;  // per node
+  std::vector<int> marked_;
+  std::vector<int> blocked_ids_;
+  std::vector<int> freed_ids_;
 };
 
 }  // namespace rrt_replanner
