@@ -48,9 +48,9 @@ int RrtxGraph::addNode(const Point2& position, const std::vector<RrtxNeighbour>&
   if (!(std::isfinite(position.x) && std::isfinite(position.y))) {
     throw std::invalid_argument("RrtxGraph::addNode: the position must be finite");
   }
-  setRadius(radius);
   checkNeighbours(out, "out");
   checkNeighbours(in, "in");
+  setRadius(radius);
   const int best = findParent(out);
   if (best < 0) {
     return -1;
@@ -129,10 +129,14 @@ const std::vector<int>& RrtxGraph::inEdges(const int v) const {
 }
 
 const RrtxEdge& RrtxGraph::edge(const int id) const {
-  if (id < 0 || id >= static_cast<int>(edges_.size()) || edges_[id].from < 0) {
+  if (!hasEdge(id)) {
     throw std::out_of_range("RrtxGraph::edge: no edge " + std::to_string(id));
   }
   return edges_[id];
+}
+
+bool RrtxGraph::hasEdge(const int id) const {
+  return id >= 0 && id < static_cast<int>(edges_.size()) && edges_[id].from >= 0;
 }
 
 int RrtxGraph::findEdge(const int from, const int to) const {

@@ -134,13 +134,15 @@ void RrtxGraph::updateEdges(const std::vector<std::pair<int, int>>& blocked,
   const auto to_ids = [this](const std::vector<std::pair<int, int>>& ends, std::vector<int>& ids) {
     ids.clear();
     for (const auto& [from, to] : ends) {
-      const int id =
-          (from >= 0 && from < size() && to >= 0 && to < size()) ? findEdge(from, to) : -1;
-      if (id < 0) {
+      if (from < 0 || from >= size() || to < 0 || to >= size()) {
         throw std::invalid_argument("RrtxGraph::updateEdges: no edge " + std::to_string(from) +
-                                    " -> " + std::to_string(to));
+                                    " -> " + std::to_string(to) + " (the graph has " +
+                                    std::to_string(size()) + " nodes)");
       }
-      ids.push_back(id);
+      const int id = findEdge(from, to);
+      if (id >= 0) {
+        ids.push_back(id);
+      }
     }
   };
   to_ids(blocked, blocked_ids_);
@@ -166,7 +168,7 @@ void RrtxGraph::updateEdgeIds(const std::vector<int>& blocked, const std::vector
 
 void RrtxGraph::checkEdgeIds(const std::vector<int>& ids) const {
   for (const int id : ids) {
-    if (id < 0 || id >= static_cast<int>(edges_.size()) || edges_[id].from < 0) {
+    if (id < 0 || id >= static_cast<int>(edges_.size())) {
       throw std::invalid_argument("RrtxGraph::updateEdgeIds: no edge " + std::to_string(id));
     }
   }
@@ -178,7 +180,7 @@ void RrtxGraph::removeObstacle(const std::vector<int>& freed) {
   marked_.clear();
   for (const int id : freed) {
     RrtxEdge& e = edges_[id];
-    if (!e.blocked) {
+    if (e.from < 0 || !e.blocked) {
       continue;
     }
     e.blocked = false;
@@ -202,7 +204,7 @@ bool RrtxGraph::addNewObstacle(const std::vector<int>& blocked) {
   bool changed = false;
   for (const int id : blocked) {
     RrtxEdge& e = edges_[id];
-    if (e.blocked) {
+    if (e.from < 0 || e.blocked) {
       continue;
     }
     e.blocked = true;

@@ -73,11 +73,13 @@ class RrtxGraph {
   // The paper's updateObstacles with the edges (from, to) whose blocked flag changes: freed edges
   // first (removeObstacle, then reduceInconsistency), then blocked ones (addNewObstacle,
   // propagateDescendants, verifyQueue(v_bot), reduceInconsistency). An edge listed in both ends
-  // up blocked; an edge already in the state asked for is left alone. Throws
-  // std::invalid_argument, changing nothing, if the graph has no such edge.
+  // up blocked; an edge already in the state asked for is left alone, and so is a pair of nodes
+  // with no edge between them (it may have been culled since the caller saw it). Throws
+  // std::invalid_argument, changing nothing, for a node the graph does not have.
   void updateEdges(const std::vector<std::pair<int, int>>& blocked,
                    const std::vector<std::pair<int, int>>& freed);
-  // The same with edge ids (outEdges / inEdges), for a caller that walks the edge lists.
+  // The same with edge ids (outEdges / inEdges), for a caller that walks the edge lists: the id of
+  // a culled edge is skipped, an id never handed out throws std::invalid_argument.
   void updateEdgeIds(const std::vector<int>& blocked, const std::vector<int>& freed);
 
   // v_bot: reduceInconsistency stops once this node is consistent and no queued key is below its
@@ -103,6 +105,7 @@ class RrtxGraph {
   const std::vector<int>& outEdges(int v) const;
   const std::vector<int>& inEdges(int v) const;
   const RrtxEdge& edge(int id) const;
+  bool hasEdge(int id) const;                    // false once the edge is culled
   int edgeCount() const { return edge_count_; }  // edges in the graph (culled ones not counted)
   // The id of the edge from -> to, or -1 if the graph has none.
   int findEdge(int from, int to) const;
