@@ -302,6 +302,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_dynamic_rrt.cpp
     test/test_planners.cpp
     test/test_rrt_star_step.cpp
+    test/rrtx_graph_checks.cpp
+    test/test_rrtx_graph.cpp
   )
   target_compile_options(test_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_include_directories(test_planning PRIVATE test)
