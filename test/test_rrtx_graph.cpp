@@ -11,6 +11,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <tuple>
 
 #include "rrt_replanner/planning/rrtx_graph.h"
 #include "rrtx_graph_checks.h"
@@ -258,8 +259,38 @@ TEST(RrtxGraph, TheSameSeedGivesTheSameGraphAndAnotherSeedAnother) {
   EXPECT_NE(obstacleCycles(9, 40, false), first);
 }
 
+TEST(RrtxGraph, CullingKeepsTheParentEdgeHoweverLong) {
+  // a's original edge to the root is blocked, so a hangs from b, added later, by a running edge
+  // of 1.5 m; the ball then shrinks to 1 m and a culls when c, hanging from a, is cut off.
+  RrtxGraph graph(0.0);
+  graph.addRoot(Point2{0, 0});
+  const auto both_ways = [&](const Point2& p, const std::vector<int>& neighbours) {
+    std::vector<RrtxNeighbour> edges;
+    for (const int u : neighbours) {
+      edges.push_back({u, planarDistance(p, graph.node(u).position)});
+    }
+    return graph.addNode(p, edges, edges, 3.5);
+  };
+  const int a = both_ways(Point2{3, 0}, {0});
+  graph.updateEdges({{a, 0}}, {});
+  const int b = both_ways(Point2{1.5, 0}, {0, a});
+  const int c = both_ways(Point2{4, 0}, {a});
+  const int d = both_ways(Point2{3, 1.2}, {a, b});
+  ASSERT_EQ(graph.node(a).parent, b);
+  ASSERT_EQ(graph.node(c).parent, a);
+  graph.setRadius(1.0);
+  graph.updateEdges({{c, a}}, {});
+  EXPECT_EQ(shortestPathTreeViolation(graph), "");
+  EXPECT_EQ(graph.node(a).parent, b);
+  EXPECT_GE(graph.findEdge(a, b), 0) << "the parent edge stays";
+  EXPECT_EQ(graph.findEdge(a, d), -1) << "a running edge of 1.2 m goes";
+  EXPECT_GE(graph.findEdge(d, a), 0) << "d's original edge stays";
+  EXPECT_GE(graph.findEdge(a, c), 0) << "a running edge of 1 m stays";
+}
+
 TEST(RrtxGraph, CullingDropsLongRunningEdgesButNeverTheParentOrTheOriginalOnes) {
-  // The planner's shrinking ball: each insertion with a smaller radius, culling as it goes.
+  // The planner's shrinking ball: each sample steered to within 1 m of its nearest node, as an
+  // RRT steers, and inserted with a radius that shrinks as the graph grows, culling as it goes.
   std::mt19937_64 rng(17);
   std::uniform_real_distribution<double> coordinate(0.0, 20.0);
   RrtxGraph graph(0.0);
@@ -267,23 +298,40 @@ TEST(RrtxGraph, CullingDropsLongRunningEdgesButNeverTheParentOrTheOriginalOnes) 
   long edges_offered = 0;
   std::vector<size_t> original_out(1, 0);  // per node: its out-edges when it was added
   for (int i = 0; i < 400; ++i) {
-    const double radius = 4.0 * std::pow(std::log(i + 2.0) / (i + 2.0), 0.5) + 1.0;
-    const int before = graph.edgeCount();
+    const double n = graph.size() + 1.0;
+    const double radius = 6.0 * std::sqrt(std::log(n) / n) + 1.05;
     const double x = coordinate(rng);
-    const int v = insertWithin(graph, Point2{x, coordinate(rng)}, radius);
-    if (v >= 0) {
-      edges_offered += graph.edgeCount() - before;
-      original_out.push_back(graph.outEdges(v).size());
+    Point2 sample{x, coordinate(rng)};
+    int nearest = 0;
+    for (int u = 1; u < graph.size(); ++u) {
+      if (planarDistance(sample, graph.node(u).position) <
+          planarDistance(sample, graph.node(nearest).position)) {
+        nearest = u;
+      }
+    }
+    const Point2& from = graph.node(nearest).position;
+    const double reach = planarDistance(from, sample);
+    if (reach > 1.0) {
+      sample = Point2{from.x + (sample.x - from.x) / reach, from.y + (sample.y - from.y) / reach};
+    }
+    const int before = graph.edgeCount();
+    const int v = insertWithin(graph, sample, radius);
+    ASSERT_GE(v, 0);
+    edges_offered += graph.edgeCount() - before;
+    original_out.push_back(graph.outEdges(v).size());
+  }
+  // Then a smaller ball, and obstacles sweeping the whole graph, so that every node updates its
+  // lmc and culls, many of them with a long running edge to their parent.
+  graph.setRadius(1.2);
+  for (int i = 0; i <= 10; ++i) {
+    for (int j = 0; j <= 10; ++j) {
+      const std::vector<int> disc = edgesNearDisc(graph, Point2{2.0 * i, 2.0 * j}, 1.5);
+      graph.updateEdgeIds(disc, {});
+      graph.updateEdgeIds({}, disc);
     }
   }
-  // Obstacles sweep the graph, so that most nodes update their lmc and cull.
-  for (int k = 0; k < 20; ++k) {
-    const std::vector<int> disc = edgesNearDisc(graph, Point2{1.0 * k, 1.0 * k}, 2.0);
-    graph.updateEdgeIds(disc, {});
-    graph.updateEdgeIds({}, disc);
-  }
   EXPECT_EQ(shortestPathTreeViolation(graph), "");
-  EXPECT_LT(graph.edgeCount(), edges_offered) << "some edges were culled";
+  EXPECT_LT(graph.edgeCount(), edges_offered * 3 / 4) << "a quarter of the edges were culled";
   for (int v = 0; v < graph.size(); ++v) {
     size_t original = 0;
     for (const int id : graph.outEdges(v)) {
@@ -345,8 +393,11 @@ TEST(RrtxQueue, PopsInKeyOrderThroughUpdatesAndRemovals) {
     queued[v] = false;
     EXPECT_EQ(key.first, keys[v].first);
     if (previous >= 0) {
-      const RrtxKey& last = keys[previous];
-      EXPECT_TRUE(last < key || (!(key < last) && previous < v)) << "out of order at " << v;
+      // The order spelled out independently of the queue's own comparison.
+      const auto order = [&](const int u) {
+        return std::make_tuple(keys[u].first, keys[u].second, u);
+      };
+      EXPECT_LT(order(previous), order(v)) << "out of order at " << v;
     }
     previous = v;
   }
