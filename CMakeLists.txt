@@ -304,6 +304,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_rrt_star_step.cpp
     test/rrtx_graph_checks.cpp
     test/test_rrtx_graph.cpp
+    test/test_rrtx_queue.cpp
   )
   target_compile_options(test_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
   target_include_directories(test_planning PRIVATE test)

@@ -21,6 +21,23 @@ int insertWithin(RrtxGraph& graph, const Point2& point, const double radius,
   return graph.addNode(point, out, in, radius);
 }
 
+Point2 steer(const RrtxGraph& graph, const Point2& sample, const double step) {
+  int nearest = 0;
+  for (int u = 1; u < graph.size(); ++u) {
+    if (planarDistance(sample, graph.node(u).position) <
+        planarDistance(sample, graph.node(nearest).position)) {
+      nearest = u;
+    }
+  }
+  const Point2& from = graph.node(nearest).position;
+  const double reach = planarDistance(from, sample);
+  if (reach <= step) {
+    return sample;
+  }
+  return Point2{from.x + (sample.x - from.x) * step / reach,
+                from.y + (sample.y - from.y) * step / reach};
+}
+
 namespace {
 
 // Inserts the points in passes, each one as soon as it touches the graph, until a pass adds none

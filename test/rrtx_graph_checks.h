@@ -19,6 +19,9 @@ namespace rrt_replanner::rrtx_test {
 int insertWithin(RrtxGraph& graph, const Point2& point, double radius,
                  const std::function<bool(const Point2&, const Point2&)>& blocked_now = {});
 
+// The sample moved to within `step` of the graph's nearest node, as an RRT steers.
+Point2 steer(const RrtxGraph& graph, const Point2& sample, double step);
+
 // A side x side grid of spacing 1 m, the root at its corner (0, 0), with the 8-neighbour edges:
 // the nodes are inserted in a shuffled order (from `seed`), each as soon as it touches the graph.
 void buildGrid(RrtxGraph& graph, int side, unsigned seed);

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
-#include <tuple>
 
 #include "rrt_replanner/planning/rrtx_graph.h"
 #include "rrtx_graph_checks.h"
@@ -301,19 +300,7 @@ TEST(RrtxGraph, CullingDropsLongRunningEdgesButNeverTheParentOrTheOriginalOnes) 
     const double n = graph.size() + 1.0;
     const double radius = 6.0 * std::sqrt(std::log(n) / n) + 1.05;
     const double x = coordinate(rng);
-    Point2 sample{x, coordinate(rng)};
-    int nearest = 0;
-    for (int u = 1; u < graph.size(); ++u) {
-      if (planarDistance(sample, graph.node(u).position) <
-          planarDistance(sample, graph.node(nearest).position)) {
-        nearest = u;
-      }
-    }
-    const Point2& from = graph.node(nearest).position;
-    const double reach = planarDistance(from, sample);
-    if (reach > 1.0) {
-      sample = Point2{from.x + (sample.x - from.x) / reach, from.y + (sample.y - from.y) / reach};
-    }
+    const Point2 sample = steer(graph, Point2{x, coordinate(rng)}, 1.0);
     const int before = graph.edgeCount();
     const int v = insertWithin(graph, sample, radius);
     ASSERT_GE(v, 0);
@@ -321,7 +308,7 @@ TEST(RrtxGraph, CullingDropsLongRunningEdgesButNeverTheParentOrTheOriginalOnes) 
     original_out.push_back(graph.outEdges(v).size());
   }
   // Then a smaller ball, and obstacles sweeping the whole graph, so that every node updates its
-  // lmc and culls, many of them with a long running edge to their parent.
+  // lmc and culls.
   graph.setRadius(1.2);
   for (int i = 0; i <= 10; ++i) {
     for (int j = 0; j <= 10; ++j) {
@@ -363,43 +350,4 @@ TEST(RrtxGraph, TheRobotsNodeIsRightWhenTheBoundedQueueStops) {
   EXPECT_EQ(graph.node(robot).g, dijkstra(graph).cost[robot]);
   graph.reduceInconsistencyFully();
   EXPECT_EQ(shortestPathTreeViolation(graph), "");
-}
-
-TEST(RrtxQueue, PopsInKeyOrderThroughUpdatesAndRemovals) {
-  std::mt19937_64 rng(13);
-  std::uniform_real_distribution<double> cost(0.0, 10.0);
-  std::uniform_int_distribution<int> node(0, 199), action(0, 3);
-  RrtxQueue queue;
-  std::vector<RrtxKey> keys(200);
-  std::vector<bool> queued(200, false);
-  for (int step = 0; step < 5000; ++step) {
-    const int v = node(rng);
-    if (action(rng) == 0) {
-      queue.remove(v);
-      queued[v] = false;
-    } else {
-      // Few distinct values, so that equal keys are common.
-      keys[v] = RrtxKey{std::floor(cost(rng)), std::floor(cost(rng))};
-      queue.insertOrUpdate(v, keys[v]);
-      queued[v] = true;
-    }
-    ASSERT_EQ(queue.contains(v), queued[v]);
-  }
-  int previous = -1;
-  while (!queue.empty()) {
-    const RrtxKey key = queue.topKey();
-    const int v = queue.pop();
-    ASSERT_TRUE(queued[v]);
-    queued[v] = false;
-    EXPECT_EQ(key.first, keys[v].first);
-    if (previous >= 0) {
-      // The order spelled out independently of the queue's own comparison.
-      const auto order = [&](const int u) {
-        return std::make_tuple(keys[u].first, keys[u].second, u);
-      };
-      EXPECT_LT(order(previous), order(v)) << "out of order at " << v;
-    }
-    previous = v;
-  }
-  EXPECT_EQ(std::count(queued.begin(), queued.end(), true), 0);
 }
