@@ -216,11 +216,10 @@ void RrtxGraph::addEdge(const int from, const int to, const RrtxNeighbour& found
   ++edge_count_;
 }
 
-// Takes the edge out of both its ends' lists, keeping the order of the others.
-void RrtxGraph::removeEdge(const int id) {
+// Takes the edge out of its head's in-list and out of the table; the caller, walking the tail's
+// out-list, takes it out of that.
+void RrtxGraph::retireEdge(const int id) {
   RrtxEdge& e = edges_[id];
-  std::vector<int>& out = links_[e.from].out;
-  out.erase(std::find(out.begin(), out.end(), id));
   std::vector<int>& in = links_[e.to].in;
   in.erase(std::find(in.begin(), in.end(), id));
   e.from = -1;

@@ -39,16 +39,12 @@ void RrtxGraph::cullNeighbours(const int v) {
   std::vector<int>& out = links_[v].out;
   size_t kept = 0;
   for (const int id : out) {
-    RrtxEdge& e = edges_[id];
+    const RrtxEdge& e = edges_[id];
     if (e.to < v || e.length <= radius_ || e.to == nodes_[v].parent) {
       out[kept++] = id;
-      continue;
+    } else {
+      retireEdge(id);
     }
-    std::vector<int>& in = links_[e.to].in;
-    in.erase(std::find(in.begin(), in.end(), id));
-    e.from = -1;
-    e.to = -1;
-    --edge_count_;
   }
   out.resize(kept);
 }

@@ -65,9 +65,11 @@ class RrtxGraph {
   // Starts the graph at the goal (node 0, g = lmc = 0). Clears what was there.
   int addRoot(const Point2& goal);
   // The paper's extend(v, r) once the caller has found the statically free edges between the new
-  // node and its neighbours within the ball of `radius`: `out` new -> u, `in` u -> new. The node
-  // is kept only if one of its out-edges gives it a parent (findParent); then its in-neighbours
-  // are rewired through it and reduceInconsistency runs. Returns its index, or -1.
+  // node and its neighbours within the ball of `radius` (which becomes the graph's radius):
+  // `out` new -> u, `in` u -> new, each node at most once per list, each length positive and
+  // finite. The node is kept only if one of its unblocked out-edges gives it a parent
+  // (findParent); then its in-neighbours are rewired through it and reduceInconsistency runs.
+  // Returns its index, or -1. Throws std::invalid_argument, changing nothing, on bad input.
   int addNode(const Point2& position, const std::vector<RrtxNeighbour>& out,
               const std::vector<RrtxNeighbour>& in, double radius);
   // The paper's updateObstacles with the edges (from, to) whose blocked flag changes: freed edges
@@ -125,7 +127,7 @@ class RrtxGraph {
   void checkEdgeIds(const std::vector<int>& ids) const;
   RrtxKey key(int v) const;
   void addEdge(int from, int to, const RrtxNeighbour& found);
-  void removeEdge(int id);
+  void retireEdge(int id);
   void detachFromParent(int v);
 
   // The paper's procedures.
