@@ -1,5 +1,5 @@
-// RRTX's rewiring cascade (Otte & Frazzoli, IJRR 2016, Algorithms 3-14): how a change of cost
-// travels through the graph, in the order of the queue of inconsistent nodes.
+// RRTX's rewiring cascade (Otte & Frazzoli, IJRR 2016): how a change of cost travels
+// through the graph, in the order of the queue of inconsistent nodes.
 //
 // Invariant between calls, for every edge w -> u: lmc(w) <= d(w, u) + g(u), and
 // lmc(v) >= d(v, p+(v)) + lmc(p+(v)). A node whose lmc drops by more than epsilon below its g is
