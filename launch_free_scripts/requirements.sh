@@ -156,7 +156,7 @@ rrt_check_requirements() {
   if [ "$missing" -gt 0 ]; then
     echo "$missing of $total requirements missing"
     [ -f /opt/ros/noetic/setup.bash ] &&
-      echo "(Debian 12 package names; on Ubuntu 20.04 see the README's Noetic section)"
+      echo "(Debian 12 package names; on Ubuntu 20.04 see doc/design.md, Set-up)"
     return 1
   fi
   echo "all $total requirements present"

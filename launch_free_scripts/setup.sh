@@ -7,7 +7,7 @@
 #      crawls the workspace from the repository;
 #   3. builds it, Release, with the system python (a pyenv python3 lacks catkin_pkg).
 # On Ubuntu 20.04 with ROS Noetic it sources /opt/ros/noetic/setup.bash and installs nothing
-# (the README lists the packages to install there).
+# (doc/design.md, "Set-up", lists the packages to install there).
 #   launch_free_scripts/setup.sh [--check | -DNAME=VALUE ...]
 # --check: changes nothing; prints each requirement of requirements.list that is missing, with
 # its Debian package, and exits 1, or prints "all N requirements present" and exits 0.
