@@ -49,6 +49,25 @@ bool StartTreeChecks::subtreeFreeFrom(const int node, const Pose2& pose, const d
   return true;
 }
 
+std::vector<Box2> predictedSweeps(const MotionChecker& checker, const double now,
+                                  const double horizon) {
+  const double robot_radius = checker.robotRect().circumradius();
+  std::vector<Box2> sweeps;
+  std::vector<double> times;
+  for (const MovingObstacleModel& obstacle : checker.movingObstacles()) {
+    times = {now, now + horizon};
+    obstacle.trajectory->breakpoints(now, now + horizon, times);
+    const Pose2 first = obstacle.trajectory->pose(now);
+    Box2 box = Box2::around(Point2{first.x, first.y});
+    for (const double t : times) {
+      const Pose2 p = obstacle.trajectory->pose(t);
+      box = box.including(Point2{p.x, p.y});
+    }
+    sweeps.push_back(box.grown(obstacle.footprint.circumradius() + robot_radius));
+  }
+  return sweeps;
+}
+
 GoalTreeChecks::GoalTreeChecks(const Tree& tree, const MotionChecker& checker, const Point2& robot,
                                const double now, const double horizon)
     : tree_(tree), checker_(checker), robot_(robot), now_(now), horizon_(horizon) {}
@@ -94,21 +113,7 @@ bool GoalTreeChecks::blockedAt(const Point2& p) const {
 std::vector<int> GoalTreeChecks::collidingEdges() const {
   std::vector<int> colliding;
   if (checker_.movingObstacles().empty()) return colliding;
-  // Where each obstacle may be over the horizon, grown by what the robot covers around an edge.
-  const double robot_radius = checker_.robotRect().circumradius();
-  std::vector<Box2> sweeps;
-  std::vector<double> times;
-  for (const MovingObstacleModel& obstacle : checker_.movingObstacles()) {
-    times = {now_, now_ + horizon_};
-    obstacle.trajectory->breakpoints(now_, now_ + horizon_, times);
-    const Pose2 first = obstacle.trajectory->pose(now_);
-    Box2 box = Box2::around(Point2{first.x, first.y});
-    for (const double t : times) {
-      const Pose2 p = obstacle.trajectory->pose(t);
-      box = box.including(Point2{p.x, p.y});
-    }
-    sweeps.push_back(box.grown(obstacle.footprint.circumradius() + robot_radius));
-  }
+  const std::vector<Box2> sweeps = predictedSweeps(checker_, now_, horizon_);
   for (int n = 1; n < tree_.size(); ++n) {
     const TreeNode& node = tree_.node(n);
     const Pose2& parent = tree_.node(node.parent).pose;

@@ -56,6 +56,11 @@ class StartTreeChecks : public EdgeChecks {
   bool screen_poses_;
 };
 
+// Where each moving obstacle may be between now and now + horizon (the box of its predicted
+// positions), grown by its circumradius and the robot's (with the margin): an edge whose box
+// misses every sweep cannot meet the predictions, whenever it is driven.
+std::vector<Box2> predictedSweeps(const MotionChecker& checker, double now, double horizon);
+
 // A goal-rooted tree (TreeDirection::kToRoot) for a robot at `robot` at time `now`, trusting
 // predictions `horizon` seconds ahead: every edge is driven from the child to its parent.
 class GoalTreeChecks : public EdgeChecks {
