@@ -41,4 +41,16 @@ CheckResult EdgesFromPose::check(const Pose2& to) {
   return result;
 }
 
+std::vector<Pose2> shortFirstMoves(const Pose2& from, const double length, const int directions) {
+  std::vector<Pose2> moves;
+  for (const double fraction : {1.0, 0.5}) {
+    for (int k = 0; k < directions; ++k) {
+      const int side = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2, ...
+      const double yaw = wrapAngle(from.yaw + side * 2.0 * M_PI / directions);
+      moves.push_back(ahead(Pose2{from.x, from.y, yaw}, fraction * length));
+    }
+  }
+  return moves;
+}
+
 }  // namespace rrt_replanner

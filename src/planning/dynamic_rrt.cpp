@@ -112,19 +112,14 @@ bool DynamicRrt::connect(const int only) {
   if (only >= 0 || any_edge_free) return false;
   // No tree node is reachable straight from the robot (turning on the spot next to a block, say):
   // try one short first move in each direction, the robot's heading first, then the tree.
-  for (const int half : {2, 1}) {
-    const double fraction = 0.5 * half;
-    for (int k = 0; k < kBridgeDirections; ++k) {
-      const int side = (k + 1) / 2 * (k % 2 == 0 ? 1 : -1);  // 0, -1, 1, -2, 2, ...
-      const double yaw = wrapAngle(robot_.yaw + side * 2.0 * M_PI / kBridgeDirections);
-      const double d = fraction * params_.step_length;
-      const Pose2 via = ahead(Pose2{robot_.x, robot_.y, yaw}, d);
-      if (from_robot.check(via).collides) continue;
-      std::optional<EdgesFromPose>& from_via = from_bridge_[(half - 1) * kBridgeDirections + k];
-      if (!from_via) from_via.emplace(*checker_, via, now_ + checker_->edgeDuration(robot_, via));
-      bool unused = false;
-      if (connectFrom({robot_, via}, *from_via, -1, kBridgeCandidates, unused)) return true;
-    }
+  const std::vector<Pose2> moves = shortFirstMoves(robot_, params_.step_length, kBridgeDirections);
+  for (size_t k = 0; k < moves.size(); ++k) {
+    const Pose2& via = moves[k];
+    if (from_robot.check(via).collides) continue;
+    std::optional<EdgesFromPose>& from_via = from_bridge_[k];
+    if (!from_via) from_via.emplace(*checker_, via, now_ + checker_->edgeDuration(robot_, via));
+    bool unused = false;
+    if (connectFrom({robot_, via}, *from_via, -1, kBridgeCandidates, unused)) return true;
   }
   return false;
 }

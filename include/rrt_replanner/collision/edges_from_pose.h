@@ -46,4 +46,9 @@ class EdgesFromPose {
   std::vector<std::pair<Pose2, CheckResult>> answers_;  // few: a linear search beats hashing
 };
 
+// The short first moves a robot may try when no edge from `from` is free (turning on the spot next
+// to a block, say): straight drives of `length` in `directions` directions, its heading first, then
+// alternately to its right and left, and then the same of half the length.
+std::vector<Pose2> shortFirstMoves(const Pose2& from, double length, int directions);
+
 }  // namespace rrt_replanner
