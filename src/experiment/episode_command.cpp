@@ -82,7 +82,7 @@ void readCommon(const Arguments& arguments, EpisodeSettings& settings) {
 // What the episodes of one (algorithm, budget) came to over the seeds.
 struct EpisodeSamples {
   std::vector<double> times, path_lengths;  // of the episodes that reached the goal
-  std::vector<double> replan_ms, clearances, times_near;
+  std::vector<double> replan_ms, clearances, times_near, improve_ms;
   std::vector<ReplanOutcome> outcomes;
   long reached{0}, collisions{0}, with_collisions{0};
 
@@ -98,6 +98,7 @@ struct EpisodeSamples {
     times_near.push_back(r.clearance.timeNear());
     replan_ms.insert(replan_ms.end(), r.replan_ms.begin(), r.replan_ms.end());
     outcomes.insert(outcomes.end(), r.replan_outcomes.begin(), r.replan_outcomes.end());
+    improve_ms.insert(improve_ms.end(), r.improve_ms.begin(), r.improve_ms.end());
   }
 };
 
@@ -128,6 +129,9 @@ JsonObject& episodeJson(JsonObject& line, const EpisodeResult& r, const EpisodeS
       .addRaw("replan_ms",
               quantilesJson(r.replan_ms, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}}))
       .addRaw("replans_by_outcome", byOutcome(r.replan_ms, r.replan_outcomes))
+      .addRaw("improve_ms",
+              quantilesJson(r.improve_ms, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}}))
+      .add("improvements", r.improvements)
       .add("algorithm", settings.supervisor.algorithm)
       .add("seed", static_cast<long>(settings.seed))
       .add("last_replan_reason", r.last_reason.toString());
@@ -156,7 +160,9 @@ std::string table2Row(const std::string& world, const std::string& algorithm, co
       .add("replan_ms_median", quantile(s.replan_ms, 0.5))
       .add("replan_ms_p99", quantile(s.replan_ms, 0.99))
       .add("replan_ms_max", quantile(s.replan_ms, 1.0))
-      .addRaw("replans_by_outcome", byOutcome(s.replan_ms, s.outcomes));
+      .addRaw("replans_by_outcome", byOutcome(s.replan_ms, s.outcomes))
+      .add("improve_ms_median", quantile(s.improve_ms, 0.5))
+      .add("improve_ms_p99", quantile(s.improve_ms, 0.99));
   return row.str();
 }
 

@@ -53,6 +53,8 @@ void takeStats(const SupervisorStats& stats, EpisodeResult& result) {
   result.first_plan_ms = stats.first_plan_ms;
   result.replan_ms = stats.replan_ms;
   result.replan_outcomes = stats.replan_outcomes;
+  result.improve_ms = stats.improve_ms;
+  result.improvements = stats.improvements;
   result.last_reason = stats.last_reason;
 }
 

@@ -33,6 +33,8 @@ struct EpisodeResult {
   double first_plan_ms{0.0};
   std::vector<double> replan_ms;
   std::vector<ReplanOutcome> replan_outcomes;  // of each replan, in the same order
+  std::vector<double> improve_ms;              // SupervisorStats::improve_ms
+  long improvements{0};
   ReplanReason last_reason;
   ClearanceStats clearance;  // the safety margin over the episode
 };

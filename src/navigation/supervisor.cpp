@@ -125,8 +125,11 @@ FollowerCommand Supervisor::decide(const Pose2& pose, const double now) {
       if (!manoeuvre) return stop;
       if (!manoeuvre->followsPath()) return FollowerCommand{manoeuvre->linear, 0.0, false};
       follower_.setPath(manoeuvre->path);
+      path_planned_ = false;
       path_caution_ = Caution::kTight;  // replanned with full caution once it is safe again
     }
+  } else {
+    improve(context);
   }
   return follow(context);
 }
@@ -159,11 +162,7 @@ bool Supervisor::plan(const CycleContext& context) {
   PlannerStatus status = search(context, samples);
   // Part of the plan, and of its latency: the path the robot will drive.
   std::vector<Pose2> path;
-  if (status == PlannerStatus::kSolved) {
-    path = params_.shortcut ? shortcutPath(context.checker(path_caution_), planner_->path(),
-                                           context.now(), params_.horizon)
-                            : planner_->path();
-  }
+  if (status == PlannerStatus::kSolved) path = pathToDrive(context);
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   recordSearch(status, samples, ms);
@@ -180,7 +179,33 @@ bool Supervisor::plan(const CycleContext& context) {
     return false;
   }
   follower_.setPath(path);
+  path_planned_ = true;
   return true;
+}
+
+void Supervisor::improve(const CycleContext& context) {
+  // A recovery's manoeuvre is nothing the planner knows of; the path it replaces is replanned.
+  if (!path_planned_) return;
+  const auto begin = std::chrono::steady_clock::now();
+  const PlanningProblem problem{context.pose(), goal_, context.now()};
+  if (planner_->improve(problem, context.sharedChecker(path_caution_),
+                        Termination{params_.iterations})) {
+    std::vector<Pose2> path = pathToDrive(context);
+    const double driving =
+        remainingLength(context.pose(), follower_.path(), follower_.segment() + 1);
+    if (remainingLength(context.pose(), path, 1) < driving - kMinImprovement) {
+      follower_.setPath(path);
+      ++stats_.improvements;
+    }
+  }
+  stats_.improve_ms.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
+}
+
+std::vector<Pose2> Supervisor::pathToDrive(const CycleContext& context) const {
+  return params_.shortcut ? shortcutPath(context.checker(path_caution_), planner_->path(),
+                                         context.now(), params_.horizon)
+                          : planner_->path();
 }
 
 PlannerStatus Supervisor::search(const CycleContext& context, long& samples) {

@@ -70,4 +70,14 @@ std::vector<Pose2> shortcutPath(const MotionChecker& checker, const std::vector<
   return result;
 }
 
+double remainingLength(const Pose2& pose, const std::vector<Pose2>& waypoints, const size_t first) {
+  double length = 0.0;
+  const Pose2* from = &pose;
+  for (size_t i = first; i < waypoints.size(); ++i) {
+    length += planarDistance(*from, waypoints[i]);
+    from = &waypoints[i];
+  }
+  return length;
+}
+
 }  // namespace rrt_replanner

@@ -6,6 +6,8 @@
 //   3. the replan, when there is no path or a check failed: the replanning algorithm (Modified
 //      RRT* or Dynamic RRT, replanning_planner.h) from where the robot is, at the current time,
 //      against the same predictions, with less caution while the start is in collision;
+//      or else, on a path the planner found, the planner's improvement of it (a planner that keeps
+//      a graph hands out a shorter path when its graph found one);
 //   4. when that finds no path, the recovery behaviours in order (recovery/): escape, go on,
 //      unstick, back off; the first that proposes a manoeuvre drives it;
 //   5. following the path (pure pursuit, or the path's edges where pursuit would cut into
@@ -35,6 +37,10 @@ struct SupervisorStats {
   std::vector<double> replan_ms;  // wall time of every later search (a problem rejected at once
                                   // is none)
   std::vector<ReplanOutcome> replan_outcomes;  // of each, in the same order
+  // Wall time of every cycle that asked the planner to improve its path instead of replanning
+  // (ReplanningPlanner::improve), and how many of them gave the robot a shorter path.
+  std::vector<double> improve_ms;
+  long improvements{0};
   long rejected{0};          // plans rejected before any search (start in collision, ...)
   ReplanReason last_reason;  // why the robot last left its path, or why planning failed
 };
@@ -48,6 +54,9 @@ inline unsigned long robotSeed(const unsigned long seed, const std::size_t robot
 class Supervisor {
  public:
   static constexpr double kPathEndTolerance = 0.1;  // m: where the follower stops on a path
+  // m: how much shorter an improved path must be than the rest of the path being driven. Less is
+  // within what pure pursuit cuts off a corner, and a switch may cost a turn on the spot.
+  static constexpr double kMinImprovement = 0.25;
 
   // `rng` is the caller's and must outlive the supervisor. Throws std::invalid_argument for bad
   // parameters.
@@ -82,6 +91,10 @@ class Supervisor {
   std::optional<ReplanReason> replanTrigger(const CycleContext& context) const;
   // Stage 3: plans from the context's pose and time; false without a path.
   bool plan(const CycleContext& context);
+  // Stage 3 without a replan: the planner's shorter path, when it has one, replaces the path.
+  void improve(const CycleContext& context);
+  // The planner's path as the robot will drive it (shortened when params_.shortcut).
+  std::vector<Pose2> pathToDrive(const CycleContext& context) const;
   // The planner's search from the start at the first caution it is free at (see Caution), or
   // at a lower one when it is wedged against a block at full caution.
   PlannerStatus search(const CycleContext& context, long& samples);
@@ -114,6 +127,7 @@ class Supervisor {
   SupervisorStats stats_;
   long plans_{0};
   Caution path_caution_{Caution::kFull};  // how the current path was planned and is checked
+  bool path_planned_{false};              // the path is the planner's (not a recovery's)
   FollowerCommand last_command_;          // what the robot is doing, as far as the rollout knows
 };
 

@@ -24,6 +24,10 @@ PathContact firstContactOnPath(const MotionChecker& checker, const Pose2& pose, 
                                const std::vector<Pose2>& waypoints, size_t first, double horizon,
                                Against against = Against::kEverything);
 
+// How far a robot at `pose` drives to waypoints[first], waypoints[first + 1], ... in the plane (0
+// when first is past the end).
+double remainingLength(const Pose2& pose, const std::vector<Pose2>& waypoints, size_t first);
+
 // The path with the waypoints skipped that a straight edge can skip: from each waypoint kept,
 // straight on to the next waypoints as long as the edge to them is free at the time the robot
 // gets there (driving from path[0] at t0, timed by the checker's speeds; edges that start after

@@ -35,6 +35,15 @@ class ReplanningPlanner {
   // Samples the last replan drew: 0 when it answered from what it kept (Dynamic RRT reconnecting
   // to its repaired tree), the whole budget for a planner that starts from scratch.
   virtual long lastSamples() const = 0;
+  // On a control cycle without a replan (the robot's path is still free): a planner that keeps
+  // a graph may go on improving it within `budget` (a share of it, so the cycle stays short) and
+  // return true when path() is then a shorter path from problem.start, checked as replan()'s
+  // paths are, that the robot should drive instead. The default does nothing.
+  virtual bool improve(const PlanningProblem& /*problem*/,
+                       std::shared_ptr<const MotionChecker> /*checker*/,
+                       const Termination& /*budget*/) {
+    return false;
+  }
 };
 
 // Builds a replanning algorithm by name (replanningPlannerNames); throws std::invalid_argument for
@@ -46,7 +55,7 @@ std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algo
 
 // "rrt" (RRT planned again from scratch), "rrt_star" and "modified_rrt_star" (the same: the
 // report's Modified RRT*), "modified_informed_rrt_star" (informed RRT* for each plan), "drrt"
-// (Dynamic RRT).
+// (Dynamic RRT), "rrtx" (RRTX).
 std::vector<std::string> replanningPlannerNames();
 
 }  // namespace rrt_replanner
