@@ -112,7 +112,9 @@ add_library(${PROJECT_NAME}_planning
   src/planning/rrt.cpp
   src/planning/rrt_star.cpp
   src/planning/rrt_star_step.cpp
+  src/planning/rrtx.cpp
   src/planning/rrtx_graph.cpp
+  src/planning/rrtx_obstacles.cpp
   src/planning/rrtx_queue.cpp
   src/planning/rrtx_rewiring.cpp
   src/planning/sampler.cpp

@@ -188,15 +188,12 @@ void Supervisor::improve(const CycleContext& context) {
   if (!path_planned_) return;
   const auto begin = std::chrono::steady_clock::now();
   const PlanningProblem problem{context.pose(), goal_, context.now()};
+  const double driving = remainingLength(context.pose(), follower_.path(), follower_.segment() + 1);
   if (planner_->improve(problem, context.sharedChecker(path_caution_),
-                        Termination{params_.iterations})) {
-    std::vector<Pose2> path = pathToDrive(context);
-    const double driving =
-        remainingLength(context.pose(), follower_.path(), follower_.segment() + 1);
-    if (remainingLength(context.pose(), path, 1) < driving - kMinImprovement) {
-      follower_.setPath(path);
-      ++stats_.improvements;
-    }
+                        Termination{params_.iterations}, driving - kMinImprovement)) {
+    // Shortening only shortens it.
+    follower_.setPath(pathToDrive(context));
+    ++stats_.improvements;
   }
   stats_.improve_ms.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());

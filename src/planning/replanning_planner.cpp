@@ -4,11 +4,12 @@
 
 #include "rrt_replanner/planning/dynamic_rrt.h"
 #include "rrt_replanner/planning/modified_rrt_star.h"
+#include "rrt_replanner/planning/rrtx.h"
 
 namespace rrt_replanner {
 
 std::vector<std::string> replanningPlannerNames() {
-  return {"rrt", "rrt_star", "modified_rrt_star", "modified_informed_rrt_star", "drrt"};
+  return {"rrt", "rrt_star", "modified_rrt_star", "modified_informed_rrt_star", "drrt", "rrtx"};
 }
 
 std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algorithm,
@@ -25,6 +26,7 @@ std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algo
     return std::make_unique<ModifiedRrtStar>(algorithm, "informed_rrt_star", params, rng);
   }
   if (algorithm == "drrt") return std::make_unique<DynamicRrt>(params, horizon, rng);
+  if (algorithm == "rrtx") return std::make_unique<Rrtx>(params, horizon, rng);
   std::string known;
   for (const std::string& name : replanningPlannerNames()) {
     known += (known.empty() ? "" : ", ") + name;

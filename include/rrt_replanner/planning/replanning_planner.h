@@ -37,11 +37,11 @@ class ReplanningPlanner {
   virtual long lastSamples() const = 0;
   // On a control cycle without a replan (the robot's path is still free): a planner that keeps
   // a graph may go on improving it within `budget` (a share of it, so the cycle stays short) and
-  // return true when path() is then a shorter path from problem.start, checked as replan()'s
-  // paths are, that the robot should drive instead. The default does nothing.
+  // return true when path() is then a path from problem.start shorter than `to_beat` (m), checked
+  // as replan()'s paths are, that the robot should drive instead. The default does nothing.
   virtual bool improve(const PlanningProblem& /*problem*/,
                        std::shared_ptr<const MotionChecker> /*checker*/,
-                       const Termination& /*budget*/) {
+                       const Termination& /*budget*/, double /*to_beat*/) {
     return false;
   }
 };
