@@ -333,9 +333,9 @@ if(CATKIN_ENABLE_TESTING)
   # roswtf on the loop, the map from the map topic, the demo script (one robot and two),
   # `experiment replay` on a demo's bag, and the move_base action.
   foreach(test_file planner_closed_loop_drrt planner_closed_loop_modified_rrt_star
-      planner_namespace planner_goals planner_map_topic planner_node_rates roswtf_clean
-      demo_script demo_two_robots rviz_loads replay_bag move_base_action move_base_patience
-      husky_remap)
+      planner_closed_loop_rrtx planner_namespace planner_goals planner_map_topic
+      planner_node_rates roswtf_clean demo_script demo_two_robots rviz_loads replay_bag
+      move_base_action move_base_patience husky_remap)
     add_rostest(test/${test_file}.test DEPENDENCIES sim_node planner_node experiment
       ${PROJECT_NAME}_generate_messages_py)
   endforeach()

@@ -56,9 +56,9 @@ verbs:
                 "collisions", "healthy"}
 
   episode  the simulator and the replanner in one process at sim time (no master): perception
-           from the laser, replanning (Modified RRT* or Dynamic RRT), path following
+           from the laser, replanning (Modified RRT*, Dynamic RRT or RRTX), path following
             --world FILE [--algorithm drrt|modified_rrt_star|modified_informed_rrt_star|
-                                      rrt|rrt_star] (default modified_rrt_star)
+                                      rrtx|rrt|rrt_star] (default modified_rrt_star)
             [--iterations N] (per plan, default 1000) [--seed S] [--max-sim-time S] (300)
             [--margin M] [--horizon S] (8 s of path checked against predictions)
             [--latency measured|zero] (planning time passes in the sim, or not: zero is
@@ -70,15 +70,18 @@ verbs:
             -> {"reached_goal", "collisions", "sim_time_s", "wall_time_s", "path_length",
                 "replans", "first_plan_ms", "replan_ms": {"median", "p99", "max"},
                 "replans_by_outcome": {"reused"|"searched"|"failed": {"replans", "ms_median"}},
-                ...} (reused: a path without drawing a sample); in a world of several
+                "improve_ms": {"median", "p99", "max"}, "improvements", ...} (reused: a path
+               without drawing a sample; improve: the planner's work on the cycles between
+               replans, rrtx's growth and shorter paths); in a world of several
                robots, one line per robot, each with its "robot" and "namespace" first
 
   table2   the report's Table 2: episodes at each iteration budget per plan, over K seeds
             --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]
-            [--algorithms drrt,modified_rrt_star] (the default) and episode's options
+            [--algorithms drrt,modified_rrt_star] (the default; also rrtx, ...) and episode's
+            options
             -> one line per (algorithm, iterations): reached, collisions, time to goal and
                path length mean/sd/median (reached goals), replan latency median/p99/max and
-               by outcome (as episode's)
+               by outcome (as episode's), improve_ms_median/p99
 
   replay   planner_node run again on a bag of it (demo.sh --bag, record.sh), no master: its
            inputs in the order the simulator published them, each control cycle's command set
