@@ -305,6 +305,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_planners.cpp
     test/test_rrt_star_step.cpp
     test/rrtx_graph_checks.cpp
+    test/test_rrtx.cpp
     test/test_rrtx_graph.cpp
     test/test_rrtx_queue.cpp
   )

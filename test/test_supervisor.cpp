@@ -234,6 +234,11 @@ TEST(Supervisor, EveryAlgorithmDrivesToTheGoalAndBadGoalsFail) {
     }
     EXPECT_TRUE(reached) << "at " << sim.robotPose().x << ", " << sim.robotPose().y;
     EXPECT_LE(std::hypot(sim.robotPose().x - 5.0, sim.robotPose().y - 1.0), params.goal_tolerance);
+    // Between replans the planner was asked to improve its path; only RRTX keeps a graph to.
+    EXPECT_FALSE(supervisor.stats().improve_ms.empty());
+    if (algorithm != "rrtx") {
+      EXPECT_EQ(supervisor.stats().improvements, 0);
+    }
 
     // A goal inside the block: failed, with the reason, and the robot told to stand still.
     supervisor.setGoal(Point2{0.0, 0.5});

@@ -101,6 +101,7 @@ bool Rrtx::improve(const PlanningProblem& problem, std::shared_ptr<const MotionC
     return false;
   }
   prepare(problem, std::move(checker));
+  max_size_ = maxGraphSize(budget);
   graph_.setRobotNode(nodeAhead());
   const long share = std::max(1L, static_cast<long>(kImproveShare * budget.iterations));
   growGraph(Termination{share, budget.seconds});
@@ -148,7 +149,13 @@ int Rrtx::extend() {
   const Pose2 steered = steer(Pose2{nearest.x, nearest.y, 0.0}, target, params_.step_length);
   const Point2 at{steered.x, steered.y};
   if (!checker_->scene().arena().contains(at) || !turnFree(at)) return -1;
-  const double radius = shrinkingRadius(params_, sampler_->measure(), graph_.size());
+  // The paper's ball, min(gamma (log n / n)^(1/2), delta) with the steering distance as delta.
+  // Capped at 2 m or at the report's 5 m instead, a graph of thousands of nodes has twenty to
+  // thirty edges each, and near the traffic its obstacle updates and cascades cost milliseconds
+  // per cycle: on traffic.yaml (20 seeds) replans took 1.0-1.2 ms median and 7-9 ms p99, against
+  // 0.4 and 3.3 ms, for under a second less to the goal.
+  const double radius =
+      std::min(shrinkingRadius(params_, sampler_->measure(), graph_.size()), params_.step_length);
   std::vector<int> near;
   nodes_.withinRadius(at, radius, near);
   if (near.empty()) near.push_back(nodes_.nearest(at));
@@ -175,7 +182,7 @@ int Rrtx::extend() {
 }
 
 void Rrtx::updateObstacles() {
-  const RobotMoment robot{Point2{robot_.x, robot_.y}, now_, horizon_};
+  const RobotMoment robot{Point2{robot_.x, robot_.y}, now_, horizon_, params_.search_radius};
   report_.update = obstacles_.update(graph_, nodes_, *checker_, robot, max_edge_);
   shown_.reset();
 }
@@ -223,7 +230,8 @@ bool Rrtx::connectFrom(const std::vector<Pose2>& prefix, EdgesFromPose& edges,
       any_edge_free = true;
       std::vector<int> nodes;
       std::vector<Pose2> path = pathThrough(prefix, v, nodes);
-      if (path.empty()) continue;
+      // Cost-to-go is exact to within the graph's epsilon only.
+      if (path.empty() || remainingLength(robot_, path, 1) >= max_length) continue;
       const PathContact contact =
           firstContactOnPath(*checker_, robot_, now_, path, 1, horizon_, Against::kMoving);
       if (!contact.result.collides) {

@@ -8,15 +8,38 @@
 namespace rrt_replanner {
 namespace {
 
-// The parent edges of `nodes` that are not blocked yet and meet the predictions.
-std::vector<std::pair<int, int>> collidingParentEdges(const RrtxGraph& graph,
-                                                      const std::vector<int>& nodes,
-                                                      EdgeCollisions& edges) {
+double distance(const Point2& a, const Point2& b) { return norm(a.x - b.x, a.y - b.y); }
+
+// The length of the robot's best way to the goal through the graph: the straight line onto a
+// node within `reach`, then its cost-to-go (free or not, that line: this is a bound, not a path).
+double bestCost(const RrtxGraph& graph, const NearestNeighbors& nodes, const RobotMoment& robot) {
+  std::vector<int> near;
+  nodes.withinRadius(robot.position, robot.reach, near);
+  if (near.empty()) near.push_back(nodes.nearest(robot.position));
+  double best = RrtxNode::kInfinity;
+  for (const int v : near) {
+    best = std::min(best, distance(robot.position, graph.node(v).position) + graph.node(v).g);
+  }
+  return best;
+}
+
+// The edges of `nodes` that are not blocked yet and meet the predictions, for the nodes that may
+// lie on a way shorter than `bound`: each node's parent edge, and when that one is blocked, or
+// blocked now, all its out-edges, which its new parent will be chosen from.
+std::vector<std::pair<int, int>> collidingEdges(const RrtxGraph& graph,
+                                                const std::vector<int>& nodes, const Point2& robot,
+                                                const double bound, EdgeCollisions& edges) {
   std::vector<std::pair<int, int>> colliding;
   for (const int v : nodes) {
-    const int parent = graph.node(v).parent;
-    if (parent < 0 || graph.blocked(v, parent)) continue;
-    if (edges.collides(v, parent)) colliding.emplace_back(v, parent);
+    const RrtxNode& node = graph.node(v);
+    if (!(distance(robot, node.position) + node.g <= bound)) continue;
+    if (node.parent >= 0 && !graph.blocked(v, node.parent) && !edges.collides(v, node.parent)) {
+      continue;
+    }
+    for (const int id : graph.outEdges(v)) {
+      const RrtxEdge& edge = graph.edge(id);
+      if (!edge.blocked && edges.collides(v, edge.to)) colliding.emplace_back(v, edge.to);
+    }
   }
   return colliding;
 }
@@ -88,28 +111,48 @@ ObstacleUpdate RrtxObstacles::update(RrtxGraph& graph, const NearestNeighbors& n
                                      const double max_edge_length) {
   ObstacleUpdate report;
   EdgeCollisions edges(graph, checker, robot);
+  // The edges blocked before: freed when the predictions have left them; checked again only when
+  // they would give a way within the bound were they free (else they stay as they are).
+  const double bound = wayBound(graph, nodes, robot);
   std::vector<std::pair<int, int>> still, freed;
   for (const std::pair<int, int>& edge : blocked_) {
-    if (graph.findEdge(edge.first, edge.second) < 0) continue;  // culled with its node's ball
-    (edges.collides(edge.first, edge.second) ? still : freed).push_back(edge);
+    const int id = graph.findEdge(edge.first, edge.second);
+    if (id < 0) continue;  // culled with its node's ball
+    const Point2& from = graph.node(edge.first).position;
+    const double through =
+        distance(robot.position, from) + graph.edge(id).length + graph.node(edge.second).g;
+    const bool collides = edges.mayCollide(from, max_edge_length) &&
+                          (!(through <= bound) || edges.collides(edge.first, edge.second));
+    (collides ? still : freed).push_back(edge);
   }
-  const std::vector<int> near = nodesNearSweeps(graph, nodes, edges, max_edge_length);
-  std::vector<std::pair<int, int>> blocked = collidingParentEdges(graph, near, edges);
-  graph.updateEdges(blocked, freed);
+  graph.updateEdges({}, freed);
   report.freed = static_cast<int>(freed.size());
-  for (int round = 0; round < kMaxRounds && !blocked.empty(); ++round) {
-    report.blocked += static_cast<int>(blocked.size());
-    still.insert(still.end(), blocked.begin(), blocked.end());
-    blocked = collidingParentEdges(graph, near, edges);
-    if (!blocked.empty()) graph.updateEdges(blocked, {});
-  }
-  if (!blocked.empty()) {
+  const std::vector<int> near = nodesNearSweeps(graph, nodes, edges, max_edge_length);
+  for (int round = 0; round < kMaxRounds; ++round) {
+    // Each round's blocking makes some ways longer: the next looks as far as the new best.
+    const std::vector<std::pair<int, int>> blocked =
+        collidingEdges(graph, near, robot.position, wayBound(graph, nodes, robot), edges);
+    if (blocked.empty()) break;
+    graph.updateEdges(blocked, {});
     report.blocked += static_cast<int>(blocked.size());
     still.insert(still.end(), blocked.begin(), blocked.end());
   }
   blocked_ = std::move(still);
   report.checked = edges.checked();
   return report;
+}
+
+double RrtxObstacles::wayBound(const RrtxGraph& graph, const NearestNeighbors& nodes,
+                               const RobotMoment& robot) {
+  const double best = bestCost(graph, nodes, robot);
+  // A robot boxed in has no way at all: the edges that matter are those of the way it had (the
+  // straight line to the goal and a half, before it had one), not every edge near the traffic.
+  if (std::isfinite(best)) {
+    last_best_ = best;
+  } else if (!std::isfinite(last_best_)) {
+    last_best_ = 1.5 * distance(robot.position, graph.node(0).position);
+  }
+  return last_best_ + kCostSlack;
 }
 
 void RrtxObstacles::block(RrtxGraph& graph, const int from, const int to) {

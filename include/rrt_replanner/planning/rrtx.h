@@ -1,6 +1,7 @@
 // RRTX: M. Otte and E. Frazzoli, "RRTX: Asymptotically optimal single-query sampling-based motion
 // planning with quick replanning", IJRR 2016. A shortest-path graph rooted at the goal
-// (RrtxGraph) grows towards the robot with the shrinking ball; the tracker's predictions block the
+// (RrtxGraph) grows with the paper's shrinking ball, min(gamma (log n / n)^(1/2), delta), its
+// steering distance (step_length) as delta; the tracker's predictions block the
 // edges they meet and free them again when they move on (RrtxObstacles), and the graph's rewiring
 // cascade keeps every node's cost-to-go up to date, so that the robot reconnects to a graph that
 // already routes round the traffic, instead of regrowing a trimmed tree (Dynamic RRT) or a new one
@@ -15,14 +16,18 @@
 // margin the graph was grown with), and obstacle updates and path checks look at the traffic
 // alone. Parents change as the graph rewires, so the turn the robot makes at a node is not known
 // when the node is added: a node joins only where the robot can turn on the spot at every yaw, and
-// then every path through the graph is free of walls and blocks, its turns included.
+// then every path through the graph is free of walls and blocks, its turns included. The price: no
+// node lies in a passage narrower than the robot's circumcircle, and a way through one needs an
+// edge across it (report.yaml's way along its top wall, past block_2, is too long for that).
 //
 // Changes to the paper for a robot among moving obstacles, each for a reason:
 // - The robot is not a node: it connects to the graph as Dynamic RRT's robot does (the best free
 //   edge from its pose, by time to go, whose path passes the exact check; a short first move when
 //   no edge is free). v_bot is the node the robot drives to next, and bounds reduceInconsistency.
-// - Obstacles are edges in the predicted sweep over the horizon, checked lazily: parent edges
-//   first (rrtx_obstacles.h).
+// - Obstacles are edges in the predicted sweep over the horizon, checked lazily: only near the
+//   robot's best ways, parent edges first (rrtx_obstacles.h).
+// - Under a smaller margin than the graph's (a robot in a tight spot) the graph does not grow;
+//   a larger one roots a new graph.
 // - Growth: the first plan for a goal draws the whole budget, as the other planners do; a replan
 //   that finds no path draws a share of it; every control cycle without a replan draws a smaller
 //   share (improve()), and the robot switches to the graph's shorter path when one appears. The
@@ -83,8 +88,9 @@ class Rrtx : public ReplanningPlanner {
   static constexpr double kReplanShare = 0.1;
   static constexpr double kImproveShare = 0.01;
   // The graph's cap, in iteration budgets: at 1000 iterations, 4000 nodes, some four per square
-  // metre of a 30 m x 30 m arena, where the shrinking ball is down to
-  // about 1.6 m.
+  // metre of a 30 m x 30 m arena (a dozen neighbours in the 1 m ball). Then it stops growing:
+  // the robot reconnects within the search radius, so a denser graph buys little, and every
+  // obstacle update and cascade pays for it.
   static constexpr long kMaxGraphBudgets = 4;
   // Connections tried from the end of each short first move (see DynamicRrt).
   static constexpr size_t kBridgeCandidates = 4;

@@ -4,15 +4,20 @@
 // earliest time the robot could be at its start, when that is within the horizon the predictions
 // are trusted for; otherwise it is free.
 //
-// Which edges. The graph holds some ten edges per node; checking each one every control cycle
-// would cost most of a cycle for edges no path uses. Only the edges that leave nodes near an
-// obstacle's predicted sweep can meet it (a radius query around each sweep), and of those only
-// the parents' edges carry cost-to-go: a blocked edge that is not a parent changes nothing in the
-// graph until the cascade makes it one. So an update checks the parent edges near the sweeps,
-// blocks those that collide, lets the graph rewire, and checks the parent edges the rewiring chose,
-// until no new parent edge collides (or a bounded number of rounds: what remains is caught by the
-// exact check of the path handed out, which blocks it too). The edges blocked before are checked
-// again, and freed when the predictions have moved on.
+// Which edges. The graph holds some ten edges per node, and near the traffic most of them meet
+// a prediction at one time or another; checking them all every control cycle would cost most of
+// the cycle for edges no path of the robot uses. An update checks only
+// - edges that leave nodes near an obstacle's predicted sweep (a radius query around each sweep),
+// - of nodes that may lie on the robot's way: the straight line from the robot plus their
+//   cost-to-go within kCostSlack of the best way the graph offers (the informed set of RRTX's
+//   graph, measured from the robot),
+// - and of those the parent edge, which carries the cost-to-go; all the out-edges only of a node
+//   whose parent edge is blocked, which its new parent is chosen from.
+// It blocks those that collide, lets the graph rewire (the best way gets longer), and looks again,
+// as far as the new best, until nothing new collides or after kMaxRounds rounds: what remains is
+// caught by the exact check of the path handed out, which blocks it too. An edge blocked before
+// is freed once it leaves the sweeps, checked again when it would be on a way within the bound,
+// and stays blocked otherwise (so that a node behind the robot costs no check).
 #pragma once
 
 #include <cstdint>
@@ -38,15 +43,22 @@ struct RobotMoment {
   Point2 position;
   double now{0.0};
   double horizon{0.0};  // s: how far ahead the predictions are trusted
+  double reach{0.0};    // m: how far from the robot its edge onto the graph may go
 };
 
 class RrtxObstacles {
  public:
   // Rounds of checking the parent edges that a rewiring chose (see above).
-  static constexpr int kMaxRounds = 8;
+  static constexpr int kMaxRounds = 16;
+  // m: how much longer than the best way a way may be and still have its edges checked. The
+  // robot's connection ranks ways by time, turns included, and may take one a little longer.
+  static constexpr double kCostSlack = 2.0;
 
   // Forgets every blocked edge (a new graph).
-  void clear() { blocked_.clear(); }
+  void clear() {
+    blocked_.clear();
+    last_best_ = RrtxNode::kInfinity;
+  }
   // Brings the graph's blocked flags up to date with `checker`'s predictions. `nodes` indexes the
   // graph's nodes by position (the same numbers); max_edge_length: the longest edge the graph has.
   ObstacleUpdate update(RrtxGraph& graph, const NearestNeighbors& nodes,
@@ -55,11 +67,15 @@ class RrtxObstacles {
   // An edge the exact check of a path found colliding: blocked in the graph now, and checked
   // again with the others on the next update.
   void block(RrtxGraph& graph, int from, int to);
-  // The edges blocked now, (from, to).
+  // The edges blocked now by the predictions, (from, to).
   const std::vector<std::pair<int, int>>& blocked() const { return blocked_; }
 
  private:
+  // How long a way may be and still have its edges checked (see above).
+  double wayBound(const RrtxGraph& graph, const NearestNeighbors& nodes, const RobotMoment& robot);
+
   std::vector<std::pair<int, int>> blocked_;
+  double last_best_{RrtxNode::kInfinity};  // m: the best way's length when there was one
 };
 
 // Checks edges of one graph against one checker's predictions, each at most once.
