@@ -79,6 +79,10 @@ PlannerStatus Rrtx::replan(const PlanningProblem& problem,
   if (status != PlannerStatus::kNoSolutionYet) return status;
   prepare(problem, std::move(checker));
   max_size_ = maxGraphSize(budget);
+  // The robot's node bounds the cascade: here, the node nearest the robot (the one it drove to
+  // may be far behind, and a cascade bounded by its key leaves the robot's neighbourhood
+  // inconsistent, unreachable for all the graph knows).
+  graph_.setRobotNode(nodes_.nearest(Point2{robot_.x, robot_.y}));
   if (report_.rebuilt) growGraph(budget);
   updateObstacles();
   if (connect(kNoLimit, true)) return PlannerStatus::kSolved;
@@ -111,7 +115,9 @@ bool Rrtx::improve(const PlanningProblem& problem, std::shared_ptr<const MotionC
 }
 
 long Rrtx::maxGraphSize(const Termination& budget) const {
-  return std::min<long>(INT_MAX, kMaxGraphBudgets * std::min<long>(budget.iterations, INT_MAX));
+  const double by_area = kMaxDensity * sampler_->measure();
+  const double by_budget = static_cast<double>(kMaxGraphBudgets) * budget.iterations;
+  return static_cast<long>(std::min({by_area, by_budget, static_cast<double>(INT_MAX)}));
 }
 
 void Rrtx::growGraph(const Termination& budget) {

@@ -112,15 +112,18 @@ ObstacleUpdate RrtxObstacles::update(RrtxGraph& graph, const NearestNeighbors& n
   ObstacleUpdate report;
   EdgeCollisions edges(graph, checker, robot);
   // The edges blocked before: freed when the predictions have left them; checked again only when
-  // they would give a way within the bound were they free (else they stay as they are).
+  // a way through them could be within the bound (else they stay as they are). Could: straight
+  // lines from the robot and on to the goal, not the cost-to-go, which other blocked edges may
+  // make infinite (edges blocked one behind the other would keep each other blocked for good).
   const double bound = wayBound(graph, nodes, robot);
+  const Point2& goal = graph.node(0).position;
   std::vector<std::pair<int, int>> still, freed;
   for (const std::pair<int, int>& edge : blocked_) {
     const int id = graph.findEdge(edge.first, edge.second);
     if (id < 0) continue;  // culled with its node's ball
     const Point2& from = graph.node(edge.first).position;
-    const double through =
-        distance(robot.position, from) + graph.edge(id).length + graph.node(edge.second).g;
+    const double through = distance(robot.position, from) + graph.edge(id).length +
+                           distance(graph.node(edge.second).position, goal);
     const bool collides = edges.mayCollide(from, max_edge_length) &&
                           (!(through <= bound) || edges.collides(edge.first, edge.second));
     (collides ? still : freed).push_back(edge);

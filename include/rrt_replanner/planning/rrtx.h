@@ -87,11 +87,13 @@ class Rrtx : public ReplanningPlanner {
   // iteration budget (the first plan draws all of it).
   static constexpr double kReplanShare = 0.1;
   static constexpr double kImproveShare = 0.01;
-  // The graph's cap, in iteration budgets: at 1000 iterations, 4000 nodes, some four per square
-  // metre of a 30 m x 30 m arena (a dozen neighbours in the 1 m ball). Then it stops growing:
-  // the robot reconnects within the search radius, so a denser graph buys little, and every
-  // obstacle update and cascade pays for it.
+  // The graph's cap: four iteration budgets, and at most four nodes per square metre of the
+  // arena (a dozen neighbours in the 1 m ball; at 1000 iterations, 3600 nodes in a 30 m x 30 m
+  // arena). Then it stops growing: the robot reconnects within the search radius, so a denser
+  // graph buys little, and every obstacle update and cascade pays for it (short_crossing.yaml's
+  // 14 m x 10 m arena filled with 4000 nodes had ninety edges each, and replans took 9 ms).
   static constexpr long kMaxGraphBudgets = 4;
+  static constexpr double kMaxDensity = 4.0;  // nodes per square metre
   // Connections tried from the end of each short first move (see DynamicRrt).
   static constexpr size_t kBridgeCandidates = 4;
   static constexpr int kBridgeDirections = 12;
