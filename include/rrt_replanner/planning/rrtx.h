@@ -87,13 +87,16 @@ class Rrtx : public ReplanningPlanner {
   // iteration budget (the first plan draws all of it).
   static constexpr double kReplanShare = 0.1;
   static constexpr double kImproveShare = 0.01;
-  // The graph's cap: four iteration budgets, and at most four nodes per square metre of the
-  // arena (a dozen neighbours in the 1 m ball; at 1000 iterations, 3600 nodes in a 30 m x 30 m
-  // arena). Then it stops growing: the robot reconnects within the search radius, so a denser
-  // graph buys little, and every obstacle update and cascade pays for it (short_crossing.yaml's
-  // 14 m x 10 m arena filled with 4000 nodes had ninety edges each, and replans took 9 ms).
+  // The graph's cap: four iteration budgets, and at most two nodes per square metre of the arena
+  // (some six neighbours in the 1 m ball, 1800 nodes in a 30 m x 30 m arena). Then it stops
+  // growing: the robot reconnects within the search radius, so a denser graph buys little, and
+  // every obstacle update and cascade pays for it. Measured over 20 seeds at 1000 iterations,
+  // against four per square metre: short_crossing.yaml (14 m x 10 m) 13.4 s to the goal
+  // against 16.4 s, replans 0.4 / 1.7 ms median / p99 against 2.5 / 15 ms; traffic.yaml 35.0 s
+  // against 34.2 s, replans 0.5 / 2.6 ms against 0.9 / 15 ms. One per square metre was slower on
+  // both (15.8 s, 38.5 s).
   static constexpr long kMaxGraphBudgets = 4;
-  static constexpr double kMaxDensity = 4.0;  // nodes per square metre
+  static constexpr double kMaxDensity = 2.0;  // nodes per square metre
   // Connections tried from the end of each short first move (see DynamicRrt).
   static constexpr size_t kBridgeCandidates = 4;
   static constexpr int kBridgeDirections = 12;
