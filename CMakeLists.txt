@@ -102,6 +102,8 @@ target_link_libraries(${PROJECT_NAME}_collision ${PROJECT_NAME}_world fcl)
 add_library(${PROJECT_NAME}_planning
   src/control/path_follower.cpp
   src/perception/obstacle_tracker.cpp
+  src/planning/bit_star.cpp
+  src/planning/bit_star_queue.cpp
   src/planning/dynamic_rrt.cpp
   src/planning/modified_rrt_star.cpp
   src/planning/nearest_neighbors.cpp
@@ -302,6 +304,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_nearest_neighbors.cpp
     test/test_optimum.cpp
     test/test_dynamic_rrt.cpp
+    test/test_bit_star.cpp
     test/test_planners.cpp
     test/test_rrt_star_step.cpp
     test/rrtx_graph_checks.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rrt_replanner/planning/bit_star.h"
 #include "rrt_replanner/planning/rrt.h"
 #include "rrt_replanner/planning/rrt_star.h"
 
@@ -87,7 +88,9 @@ void PlannerParams::validate() const {
   }
 }
 
-std::vector<std::string> staticPlannerNames() { return {"rrt", "rrt_star", "informed_rrt_star"}; }
+std::vector<std::string> staticPlannerNames() {
+  return {"rrt", "rrt_star", "informed_rrt_star", "bit_star"};
+}
 
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
                                      std::shared_ptr<const MotionChecker> checker,
@@ -107,6 +110,8 @@ std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
     p.shrinking_radius = true;
     return std::make_unique<RrtStar>(std::move(checker), problem, p, rng);
   }
+  if (algorithm == "bit_star")
+    return std::make_unique<BitStar>(std::move(checker), problem, params, rng);
   std::string known;
   for (const std::string& name : staticPlannerNames()) known += (known.empty() ? "" : ", ") + name;
   throw std::invalid_argument("unknown algorithm '" + algorithm + "' (known: " + known + ")");

@@ -104,6 +104,7 @@ class Planner {
 // - "rrt_star": the report's RRT* (uniform samples, fixed search_radius).
 // - "informed_rrt_star": RRT* with informed sampling once solved and Karaman & Frazzoli's
 //   shrinking radius over the sampled region (capped at search_radius).
+// - "bit_star": Batch Informed Trees (bit_star.h); iterations count samples drawn.
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
                                      std::shared_ptr<const MotionChecker> checker,
                                      const PlanningProblem& problem, const PlannerParams& params,

@@ -1,0 +1,90 @@
+// BIT*: J. D. Gammell, T. D. Barfoot and S. S. Srinivasa, "Batch Informed Trees (BIT*):
+// Informed asymptotically optimal anytime search", IJRR 39(5), 2020 (ICRA 2015). Samples come in
+// batches (uniform, then from the informed ellipse of the best solution); each batch is searched
+// like A* over the implicit random geometric graph of the samples and the tree: the candidate
+// edges wait in a queue ordered by the cost of the best solution through them, g(v) + c(v, x) +
+// h(x), and an edge is collision-checked only when it is the best one left and could still
+// improve the solution. A batch ends when no edge left could (or none is left).
+//
+// Our robot turns on the spot at a node into the heading of the edge it leaves on, so an edge's
+// validity depends on the heading its parent arrives with (the edges are checked as RrtStar's
+// are, StartTreeChecks). A rewiring that moves a node under a new parent changes its heading,
+// and the turns towards its children are checked again before the move (reparentFree); a moved
+// node is searched from again with its new heading. Every edge handed out is free as checked.
+//
+// The budget: Termination::iterations counts samples drawn (one iteration, one sample, whether
+// kept or dropped as in collision), so the budget rows of table1 compare planners at equal
+// samples. A batch is searched when its last sample is drawn: the tree and the solution change
+// in steps of a batch, and solve(1200) then solve(800) grows what solve(2000) grows.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "rrt_replanner/planning/bit_star_queue.h"
+#include "rrt_replanner/planning/nearest_neighbors.h"
+#include "rrt_replanner/planning/tree_planner.h"
+
+namespace rrt_replanner {
+
+class BitStar : public TreePlanner {
+ public:
+  // Samples per batch: OMPL's default.
+  static constexpr int kDefaultBatchSize = 100;
+
+  // params.goal_bias is ignored: the goal region's centre and points on its rim are samples
+  // from the start.
+  BitStar(std::shared_ptr<const MotionChecker> checker, const PlanningProblem& problem,
+          const PlannerParams& params, std::mt19937_64& rng, int batch_size = kDefaultBatchSize);
+  std::string name() const override { return "bit_star"; }
+  void clear() override;
+
+ protected:
+  void iterate() override;
+
+ private:
+  struct Sample {
+    Point2 at;
+    int batch{0};  // the batch it was drawn for
+    int node{-1};  // its tree node once connected
+  };
+
+  static constexpr int kRimSamples = 16;
+
+  void addGoalSamples();
+  void addSample(const Point2& p);
+  void searchBatch();
+  void startBatch();
+  // Queues the edges from tree node v that could improve the solution: to the samples near it
+  // (those drawn since it was last searched from) and, the first time, to the tree's nodes it
+  // would make cheaper (rewiring).
+  void expand(int v);
+  void processEdge(const QueuedEdge& edge, const StartTreeChecks& checks);
+  void connect(int v, int sample, const StartTreeChecks& checks);
+  void rewire(int v, int node, const StartTreeChecks& checks);
+  void queueVertex(int v);
+
+  // Admissible estimates of the cost from the start and to the goal region.
+  double costFromStart(const Point2& p) const;
+  double costToGoal(const Point2& p) const;
+  double solutionCost() const { return bestCost(); }
+
+  std::shared_ptr<const MotionChecker> checker_;
+  Point2 start_;
+  Point2 goal_;
+  int batch_size_;
+
+  std::vector<Sample> samples_;  // unconnected, or connected since the index was built
+  NearestNeighbors sample_index_;
+  int batch_{0};
+  int pending_{0};  // samples drawn for the next batch
+  double radius_{0.0};
+  // Per tree node: the batch it was last searched from in, -1 when never with its current heading.
+  std::vector<int> searched_in_;
+  SearchQueue queue_;
+  std::vector<int> near_;  // scratch
+};
+
+}  // namespace rrt_replanner

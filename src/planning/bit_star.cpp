@@ -1,0 +1,184 @@
+#include "rrt_replanner/planning/bit_star.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace rrt_replanner {
+
+namespace {
+
+// BIT* samples the informed set once solved and reaches the goal through a sample of its own.
+PlannerParams bitStarParams(PlannerParams params) {
+  params.informed = true;
+  params.goal_bias = 0.0;
+  return params;
+}
+
+}  // namespace
+
+BitStar::BitStar(std::shared_ptr<const MotionChecker> checker, const PlanningProblem& problem,
+                 const PlannerParams& params, std::mt19937_64& rng, const int batch_size)
+    : TreePlanner(checker, problem, bitStarParams(params), rng),
+      checker_(std::move(checker)),
+      start_{problem.start.x, problem.start.y},
+      goal_(problem.goal),
+      batch_size_(batch_size) {
+  if (batch_size_ < 1) throw std::invalid_argument("batch_size must be at least 1");
+  clear();
+}
+
+void BitStar::clear() {
+  TreePlanner::clear();
+  samples_.clear();
+  addGoalSamples();
+  sample_index_.clear();
+  batch_ = 0;
+  pending_ = 0;
+  searched_in_.clear();
+  queue_.clear();
+}
+
+void BitStar::addGoalSamples() {
+  // The goal region's centre and points just inside its rim: a path ends where it enters the
+  // region, and 16 directions leave at most 1 % of the tolerance to the best entry point.
+  addSample(goal_);
+  const double rim = 0.99 * params().goal_tolerance;
+  for (int k = 0; k < kRimSamples; ++k) {
+    const double angle = 2.0 * M_PI * k / kRimSamples;
+    addSample(Point2{goal_.x + rim * std::cos(angle), goal_.y + rim * std::sin(angle)});
+  }
+}
+
+void BitStar::addSample(const Point2& p) {
+  // A point where the robot meets a wall or a block at every yaw can join no edge.
+  if (!checker_->collidesAtEveryYaw(p, 0.0, Against::kStatic)) {
+    samples_.push_back(Sample{p, batch_ + 1, -1});
+  }
+}
+
+void BitStar::iterate() {
+  addSample(sample());
+  if (++pending_ >= batch_size_) searchBatch();
+}
+
+double BitStar::costFromStart(const Point2& p) const {
+  return norm(p.x - start_.x, p.y - start_.y);
+}
+
+double BitStar::costToGoal(const Point2& p) const {
+  return std::max(0.0, norm(p.x - goal_.x, p.y - goal_.y) - params().goal_tolerance);
+}
+
+void BitStar::searchBatch() {
+  startBatch();
+  const StartTreeChecks checks = edgeChecks(false);
+  while (!queue_.empty()) {
+    if (queue_.vertexFirst()) {
+      expand(queue_.popVertex());
+      continue;
+    }
+    const QueuedEdge edge = queue_.popEdge();
+    // Every edge left is at least as costly as this one: none can improve the solution.
+    if (edge.key >= solutionCost()) break;
+    processEdge(edge, checks);
+  }
+  queue_.clear();
+}
+
+void BitStar::startBatch() {
+  ++batch_;
+  pending_ = 0;
+  const double best = solutionCost();
+  // Pruning: samples that cannot lie on a cheaper solution, and those the tree has reached.
+  std::vector<Sample> kept;
+  kept.reserve(samples_.size());
+  for (const Sample& s : samples_) {
+    if (s.node < 0 && costFromStart(s.at) + costToGoal(s.at) < best) kept.push_back(s);
+  }
+  samples_.swap(kept);
+  sample_index_.clear();
+  for (const Sample& s : samples_) sample_index_.add(s.at);
+  const int states = tree_.size() + static_cast<int>(samples_.size());
+  radius_ = shrinkingRadius(params(), samplingMeasure(), states);
+  queue_.clear();
+  searched_in_.resize(tree_.size(), -1);
+  for (int v = 0; v < tree_.size(); ++v) {
+    const TreeNode& node = tree_.node(v);
+    if (node.cost + costToGoal(Point2{node.pose.x, node.pose.y}) < best) queueVertex(v);
+  }
+}
+
+void BitStar::queueVertex(const int v) {
+  const TreeNode& node = tree_.node(v);
+  queue_.pushVertex(node.cost + costToGoal(Point2{node.pose.x, node.pose.y}), v);
+}
+
+void BitStar::expand(const int v) {
+  const TreeNode& node = tree_.node(v);
+  const Point2 p{node.pose.x, node.pose.y};
+  const double g = node.cost;
+  const double best = solutionCost();
+  const int searched = searched_in_[v];
+  // Samples searched towards from this node with its current heading are not queued again.
+  sample_index_.withinRadius(p, radius_, near_);
+  for (const int i : near_) {
+    const Sample& s = samples_[i];
+    if (s.node >= 0 || s.batch <= searched) continue;
+    const double d = norm(s.at.x - p.x, s.at.y - p.y);
+    const double key = g + d + costToGoal(s.at);
+    if (key < best) queue_.pushEdge(QueuedEdge{key, g + d, v, i, true});
+  }
+  searched_in_[v] = batch_;
+  if (searched >= 0) return;
+  tree_.near(p, radius_, near_);
+  for (const int w : near_) {
+    const TreeNode& other = tree_.node(w);
+    if (w == v || w == node.parent || other.parent == v) continue;
+    const Point2 q{other.pose.x, other.pose.y};
+    const double d = norm(q.x - p.x, q.y - p.y);
+    if (g + d < other.cost && costFromStart(p) + d + costToGoal(q) < best) {
+      queue_.pushEdge(QueuedEdge{g + d + costToGoal(q), g + d, v, w, false});
+    }
+  }
+}
+
+void BitStar::processEdge(const QueuedEdge& edge, const StartTreeChecks& checks) {
+  // A queued sample may have joined the tree since: the edge is then a rewiring.
+  const int node = edge.to_sample ? samples_[edge.to].node : edge.to;
+  const Point2 to =
+      node >= 0 ? Point2{tree_.node(node).pose.x, tree_.node(node).pose.y} : samples_[edge.to].at;
+  const TreeNode& from = tree_.node(edge.from);
+  const double d = norm(to.x - from.pose.x, to.y - from.pose.y);
+  // The keys were computed when the edge was queued; the costs may have fallen since.
+  if (from.cost + d + costToGoal(to) >= solutionCost()) return;
+  if (node < 0) {
+    connect(edge.from, edge.to, checks);
+  } else if (node != edge.from && from.cost + d < tree_.node(node).cost) {
+    rewire(edge.from, node, checks);
+  }
+}
+
+void BitStar::connect(const int v, const int sample, const StartTreeChecks& checks) {
+  const Pose2 pose = tree_.poseUnder(samples_[sample].at, v);
+  if (!checks.edgeFreeUnder(v, pose)) return;
+  const int node = tree_.addNode(pose, v);
+  samples_[sample].node = node;
+  searched_in_.push_back(-1);
+  noteNode(node);
+  queueVertex(node);
+}
+
+void BitStar::rewire(const int v, const int node, const StartTreeChecks& checks) {
+  const Pose2 moved = tree_.poseUnder(Point2{tree_.node(node).pose.x, tree_.node(node).pose.y}, v);
+  if (!checks.reparentFree(node, v, moved)) return;
+  // Cheaper than before, so v is not below it: no cycle.
+  tree_.reparent(node, v, moved.yaw);
+  // With its new heading the node's edges to samples are worth checking again.
+  searched_in_[node] = -1;
+  // The costs below it fell: the best solution may have (a goal node noted twice is harmless).
+  noteNode(node);
+  queueVertex(node);
+}
+
+}  // namespace rrt_replanner

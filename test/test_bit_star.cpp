@@ -1,0 +1,149 @@
+// BIT*: it solves the report world and the maze with paths the oracle finds free, its cost does
+// not rise with more samples, it is deterministic per seed, a second solve() continues, and bad
+// problems give the statuses. (test_planners.cpp runs the contract's common checks, tree
+// invariants and moving obstacles included, over every static planner, BIT* among them.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "oracle.h"
+#include "rrt_replanner/collision/world_checker.h"
+#include "rrt_replanner/planning/bit_star.h"
+#include "rrt_replanner/planning/optimum.h"
+#include "rrt_replanner/world/world_loader.h"
+
+using namespace rrt_replanner;
+
+namespace {
+
+const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
+
+struct Setting {
+  World world;
+  CheckerParams checker_params;
+  std::shared_ptr<const MotionChecker> checker;
+  PlanningProblem problem;
+  explicit Setting(const std::string& file) : world(loadWorld(kWorlds + file)) {
+    checker = std::make_shared<const MotionChecker>(
+        makeWorldChecker(world, checker_params, WorldObstacles::kStaticOnly));
+    problem =
+        PlanningProblem{world.robot().start, Point2{world.robot().goal.x, world.robot().goal.y}};
+  }
+  double achievable() const {
+    return optimumReference(world, world.robot().footprint.inflated(checker_params.margin),
+                            Point2{problem.start.x, problem.start.y}, problem.goal, 0.5)
+        .achievable;
+  }
+  std::unique_ptr<Planner> planner(std::mt19937_64& rng) const {
+    return makePlanner("bit_star", checker, problem, PlannerParams{}, rng);
+  }
+};
+
+// Edges of the path the oracle finds colliding, with the checker's margin.
+int collidingEdges(const Setting& s, const std::vector<Pose2>& path) {
+  const std::vector<oracle::Obstacle> obstacles = oracle::obstaclesOf(s.world, false);
+  int count = 0;
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    count += oracle::check(oracle::Edge{path[i], path[i + 1]}, s.world.robot().footprint,
+                           s.checker_params.margin, obstacles, s.world.arena, 0.005)
+                 .collides;
+  }
+  return count;
+}
+
+bool samePath(const std::vector<Pose2>& a, const std::vector<Pose2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].yaw != b[i].yaw) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(BitStar, SolvesTheReportWorldNearTheOptimumWithAFreePath) {
+  for (const std::string file : {"report_static.yaml", "report_static_diagonal.yaml"}) {
+    SCOPED_TRACE(file);
+    const Setting s(file);
+    std::mt19937_64 rng(3);
+    auto planner = s.planner(rng);
+    ASSERT_EQ(planner->solve(Termination{2000}), PlannerStatus::kSolved);
+    EXPECT_LE(planner->bestCost(), 1.02 * s.achievable());
+    const std::vector<Pose2> path = planner->bestPath();
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_EQ(collidingEdges(s, path), 0);
+  }
+}
+
+TEST(BitStar, SolvesTheMazeWithin5PercentOfTheOptimum) {
+  const Setting s("maze.yaml");
+  std::mt19937_64 rng(1);
+  auto planner = s.planner(rng);
+  ASSERT_EQ(planner->solve(Termination{10000}), PlannerStatus::kSolved);
+  EXPECT_LE(planner->bestCost(), 1.05 * s.achievable());
+  EXPECT_EQ(collidingEdges(s, planner->bestPath()), 0);
+}
+
+TEST(BitStar, MoreSamplesNeverCostMore) {
+  const Setting s("report_static_diagonal.yaml");
+  std::mt19937_64 rng(8);
+  auto planner = s.planner(rng);
+  double previous = std::numeric_limits<double>::infinity();
+  double first = previous;
+  for (int round = 0; round < 10; ++round) {
+    planner->solve(Termination{200});
+    EXPECT_LE(planner->bestCost(), previous);
+    previous = planner->bestCost();
+    if (std::isinf(first)) first = previous;
+  }
+  EXPECT_LT(previous, first) << "the informed batches improve on the first solution";
+  EXPECT_EQ(planner->iterations(), 2000);
+}
+
+TEST(BitStar, SameSeedSamePathOtherSeedsOtherPaths) {
+  const Setting s("report_static.yaml");
+  std::vector<std::vector<Pose2>> paths;
+  for (const unsigned seed : {4u, 4u, 5u}) {
+    std::mt19937_64 rng(seed);
+    auto planner = s.planner(rng);
+    ASSERT_EQ(planner->solve(Termination{1000}), PlannerStatus::kSolved);
+    paths.push_back(planner->bestPath());
+  }
+  EXPECT_TRUE(samePath(paths[0], paths[1]));
+  EXPECT_FALSE(samePath(paths[0], paths[2]));
+}
+
+TEST(BitStar, ASecondSolveContinuesAndClearStartsOver) {
+  const Setting s("report_static.yaml");
+  std::mt19937_64 one_rng(6), two_rng(6);
+  auto one = s.planner(one_rng);
+  auto two = s.planner(two_rng);
+  one->solve(Termination{2000});
+  two->solve(Termination{1200});
+  two->solve(Termination{800});
+  EXPECT_EQ(two->iterations(), 2000);
+  EXPECT_EQ(one->tree().size(), two->tree().size());
+  EXPECT_EQ(one->bestCost(), two->bestCost());
+  EXPECT_TRUE(samePath(one->bestPath(), two->bestPath()));
+  two->clear();
+  EXPECT_EQ(two->iterations(), 0);
+  EXPECT_TRUE(two->tree().empty());
+  EXPECT_EQ(two->solve(Termination{1000}), PlannerStatus::kSolved);
+}
+
+TEST(BitStar, BadProblemsGiveTheirStatuses) {
+  const Setting s("report_static.yaml");
+  std::mt19937_64 rng(1);
+  const auto status = [&](const Pose2& start, const Point2& goal) {
+    return makePlanner("bit_star", s.checker, PlanningProblem{start, goal}, PlannerParams{}, rng)
+        ->solve(Termination{300});
+  };
+  EXPECT_EQ(status(Pose2{-6, 10, 0}, Point2{12, 12}), PlannerStatus::kStartInCollision);
+  EXPECT_EQ(status(Pose2{-12, 12, 0}, Point2{4, 12}), PlannerStatus::kGoalInCollision);
+  EXPECT_EQ(status(Pose2{-20, 12, 0}, Point2{12, 12}), PlannerStatus::kOutOfBounds);
+  EXPECT_EQ(status(Pose2{NAN, 12, 0}, Point2{12, 12}), PlannerStatus::kInvalidInput);
+  PlannerParams bad;
+  bad.rewire_factor = 0.0;
+  EXPECT_THROW(makePlanner("bit_star", s.checker, s.problem, bad, rng), std::invalid_argument);
+  EXPECT_THROW(BitStar(s.checker, s.problem, PlannerParams{}, rng, 0), std::invalid_argument);
+}
