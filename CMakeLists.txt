@@ -104,6 +104,7 @@ add_library(${PROJECT_NAME}_planning
   src/perception/obstacle_tracker.cpp
   src/planning/bit_star.cpp
   src/planning/bit_star_queue.cpp
+  src/planning/bit_star_samples.cpp
   src/planning/dynamic_rrt.cpp
   src/planning/modified_rrt_star.cpp
   src/planning/nearest_neighbors.cpp

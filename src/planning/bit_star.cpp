@@ -32,7 +32,6 @@ void BitStar::clear() {
   TreePlanner::clear();
   samples_.clear();
   addGoalSamples();
-  sample_index_.clear();
   batch_ = 0;
   pending_ = 0;
   searched_in_.clear();
@@ -53,7 +52,7 @@ void BitStar::addGoalSamples() {
 void BitStar::addSample(const Point2& p) {
   // A point where the robot meets a wall or a block at every yaw can join no edge.
   if (!checker_->collidesAtEveryYaw(p, 0.0, Against::kStatic)) {
-    samples_.push_back(Sample{p, batch_ + 1, -1});
+    samples_.add(p, batch_ + 1);
   }
 }
 
@@ -90,22 +89,42 @@ void BitStar::startBatch() {
   ++batch_;
   pending_ = 0;
   const double best = solutionCost();
-  // Pruning: samples that cannot lie on a cheaper solution, and those the tree has reached.
-  std::vector<Sample> kept;
-  kept.reserve(samples_.size());
-  for (const Sample& s : samples_) {
-    if (s.node < 0 && costFromStart(s.at) + costToGoal(s.at) < best) kept.push_back(s);
-  }
-  samples_.swap(kept);
-  sample_index_.clear();
-  for (const Sample& s : samples_) sample_index_.add(s.at);
-  const int states = tree_.size() + static_cast<int>(samples_.size());
+  // Pruning: samples that cannot lie on a cheaper solution.
+  samples_.startBatch(batch_,
+                      [&](const Point2& p) { return costFromStart(p) + costToGoal(p) < best; });
+  const int states = tree_.size() + samples_.size();
   radius_ = shrinkingRadius(params(), samplingMeasure(), states);
   queue_.clear();
   searched_in_.resize(tree_.size(), -1);
+  groupFreshSamplesByNode();
+  queueVertices();
+}
+
+void BitStar::groupFreshSamplesByNode() {
+  std::vector<std::pair<int, int>> pairs;  // (node, sample), by sample
+  for (const int i : samples_.fresh()) {
+    tree_.near(samples_[i].at, radius_, near_);
+    for (const int v : near_) pairs.emplace_back(v, i);
+  }
+  // A counting sort by node keeps each node's samples in their order.
+  fresh_begin_.assign(tree_.size() + 1, 0);
+  for (const auto& pair : pairs) ++fresh_begin_[pair.first + 1];
+  for (int v = 0; v < tree_.size(); ++v) fresh_begin_[v + 1] += fresh_begin_[v];
+  std::vector<int> next(fresh_begin_.begin(), fresh_begin_.end() - 1);
+  fresh_near_.resize(pairs.size());
+  for (const auto& pair : pairs) fresh_near_[next[pair.first]++] = pair.second;
+}
+
+void BitStar::queueVertices() {
+  const double best = solutionCost();
   for (int v = 0; v < tree_.size(); ++v) {
     const TreeNode& node = tree_.node(v);
-    if (node.cost + costToGoal(Point2{node.pose.x, node.pose.y}) < best) queueVertex(v);
+    if (!(node.cost + costToGoal(Point2{node.pose.x, node.pose.y}) < best)) continue;
+    if (searched_in_[v] == batch_ - 1 && fresh_begin_[v] == fresh_begin_[v + 1]) {
+      searched_in_[v] = batch_;  // no new sample near: nothing new to queue from it
+    } else {
+      queueVertex(v);
+    }
   }
 }
 
@@ -121,10 +140,9 @@ void BitStar::expand(const int v) {
   const double best = solutionCost();
   const int searched = searched_in_[v];
   // Samples searched towards from this node with its current heading are not queued again.
-  sample_index_.withinRadius(p, radius_, near_);
+  nearSamples(v, searched);
   for (const int i : near_) {
-    const Sample& s = samples_[i];
-    if (s.node >= 0 || s.batch <= searched) continue;
+    const BitStarSamples::Sample& s = samples_[i];
     const double d = norm(s.at.x - p.x, s.at.y - p.y);
     const double key = g + d + costToGoal(s.at);
     if (key < best) queue_.pushEdge(QueuedEdge{key, g + d, v, i, true});
@@ -140,6 +158,19 @@ void BitStar::expand(const int v) {
     if (g + d < other.cost && costFromStart(p) + d + costToGoal(q) < best) {
       queue_.pushEdge(QueuedEdge{g + d + costToGoal(q), g + d, v, w, false});
     }
+  }
+}
+
+void BitStar::nearSamples(const int v, const int searched) {
+  if (searched != batch_ - 1) {
+    const TreeNode& node = tree_.node(v);
+    samples_.near(Point2{node.pose.x, node.pose.y}, radius_, searched, near_);
+    return;
+  }
+  near_.clear();
+  for (int k = fresh_begin_[v]; k < fresh_begin_[v + 1]; ++k) {
+    const int i = fresh_near_[k];
+    if (samples_[i].node < 0) near_.push_back(i);
   }
 }
 

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "rrt_replanner/planning/bit_star_queue.h"
-#include "rrt_replanner/planning/nearest_neighbors.h"
+#include "rrt_replanner/planning/bit_star_samples.h"
 #include "rrt_replanner/planning/tree_planner.h"
 
 namespace rrt_replanner {
@@ -61,6 +61,12 @@ class BitStar : public TreePlanner {
   // (those drawn since it was last searched from) and, the first time, to the tree's nodes it
   // would make cheaper (rewiring).
   void expand(int v);
+  // The unconnected samples within the radius of node v drawn since batch `searched`.
+  void nearSamples(int v, int searched);
+  // Queues the nodes that could be on a better solution and may have new edges this batch.
+  void queueVertices();
+  // Fills fresh_near_ and fresh_begin_.
+  void groupFreshSamplesByNode();
   void processEdge(const QueuedEdge& edge, const StartTreeChecks& checks);
   void connect(int v, int sample, const StartTreeChecks& checks);
   void rewire(int v, int node, const StartTreeChecks& checks);
@@ -76,13 +82,17 @@ class BitStar : public TreePlanner {
   Point2 goal_;
   int batch_size_;
 
-  std::vector<Sample> samples_;  // unconnected, or connected since the index was built
-  NearestNeighbors sample_index_;
+  BitStarSamples samples_;
   int batch_{0};
   int pending_{0};  // samples drawn for the next batch
   double radius_{0.0};
   // Per tree node: the batch it was last searched from in, -1 when never with its current heading.
   std::vector<int> searched_in_;
+  // For each node searched from in the last batch, the new batch's samples within the radius:
+  // node v's are fresh_near_[fresh_begin_[v], fresh_begin_[v + 1]). One query per new sample
+  // instead of one per node.
+  std::vector<int> fresh_near_;
+  std::vector<int> fresh_begin_;
   SearchQueue queue_;
   std::vector<int> near_;  // scratch
 };
