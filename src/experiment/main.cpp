@@ -31,7 +31,7 @@ verbs:
             -> {"collides": bool, "time_of_contact": s|null, "obstacle": name|null}
 
   plan    one planner run on the world's walls and blocks (moving obstacles ignored)
-            --world FILE --algorithm rrt|rrt_star|informed_rrt_star
+            --world FILE --algorithm rrt|rrt_star|informed_rrt_star|bit_star
             [--iterations N]         default 5000
             [--seed S]               default 0 (std::mt19937_64)
             [--start x,y,yaw] [--goal x,y,yaw]   default: the world's
