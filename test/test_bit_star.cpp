@@ -1,7 +1,8 @@
 // BIT*: it solves the report world and the maze with paths the oracle finds free, its cost does
-// not rise with more samples, it is deterministic per seed, a second solve() continues, and bad
-// problems give the statuses. (test_planners.cpp runs the contract's common checks, tree
-// invariants and moving obstacles included, over every static planner, BIT* among them.)
+// not rise with more samples, it is deterministic per seed, and bad parameters are refused.
+// (test_planners.cpp runs the contract's common checks over every static planner, BIT* among
+// them: statuses for bad problems, a second solve() continuing the first, tree invariants and
+// moving obstacles.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -113,35 +114,9 @@ TEST(BitStar, SameSeedSamePathOtherSeedsOtherPaths) {
   EXPECT_FALSE(samePath(paths[0], paths[2]));
 }
 
-TEST(BitStar, ASecondSolveContinuesAndClearStartsOver) {
-  const Setting s("report_static.yaml");
-  std::mt19937_64 one_rng(6), two_rng(6);
-  auto one = s.planner(one_rng);
-  auto two = s.planner(two_rng);
-  one->solve(Termination{2000});
-  two->solve(Termination{1200});
-  two->solve(Termination{800});
-  EXPECT_EQ(two->iterations(), 2000);
-  EXPECT_EQ(one->tree().size(), two->tree().size());
-  EXPECT_EQ(one->bestCost(), two->bestCost());
-  EXPECT_TRUE(samePath(one->bestPath(), two->bestPath()));
-  two->clear();
-  EXPECT_EQ(two->iterations(), 0);
-  EXPECT_TRUE(two->tree().empty());
-  EXPECT_EQ(two->solve(Termination{1000}), PlannerStatus::kSolved);
-}
-
-TEST(BitStar, BadProblemsGiveTheirStatuses) {
+TEST(BitStar, BadParametersAreRefused) {
   const Setting s("report_static.yaml");
   std::mt19937_64 rng(1);
-  const auto status = [&](const Pose2& start, const Point2& goal) {
-    return makePlanner("bit_star", s.checker, PlanningProblem{start, goal}, PlannerParams{}, rng)
-        ->solve(Termination{300});
-  };
-  EXPECT_EQ(status(Pose2{-6, 10, 0}, Point2{12, 12}), PlannerStatus::kStartInCollision);
-  EXPECT_EQ(status(Pose2{-12, 12, 0}, Point2{4, 12}), PlannerStatus::kGoalInCollision);
-  EXPECT_EQ(status(Pose2{-20, 12, 0}, Point2{12, 12}), PlannerStatus::kOutOfBounds);
-  EXPECT_EQ(status(Pose2{NAN, 12, 0}, Point2{12, 12}), PlannerStatus::kInvalidInput);
   PlannerParams bad;
   bad.rewire_factor = 0.0;
   EXPECT_THROW(makePlanner("bit_star", s.checker, s.problem, bad, rng), std::invalid_argument);

@@ -76,9 +76,16 @@ TEST(Planners, BadParametersAreRefusedByName) {
 TEST(Planners, StatusesForBadProblems) {
   const StaticWorld s("report_static.yaml");
   std::mt19937_64 rng(1);
+  // Every static planner gives the same status.
   const auto status = [&](const Pose2& start, const Point2& goal) {
-    return makePlanner("rrt", s.checker, PlanningProblem{start, goal}, PlannerParams{}, rng)
-        ->solve(Termination{100});
+    std::set<PlannerStatus> statuses;
+    for (const std::string& algorithm : staticPlannerNames()) {
+      statuses.insert(
+          makePlanner(algorithm, s.checker, PlanningProblem{start, goal}, PlannerParams{}, rng)
+              ->solve(Termination{100}));
+    }
+    EXPECT_EQ(statuses.size(), 1u);
+    return *statuses.begin();
   };
   EXPECT_EQ(status(Pose2{-6, 10, 0}, Point2{12, 12}), PlannerStatus::kStartInCollision);
   EXPECT_EQ(status(Pose2{-12, 12, 0}, Point2{4, 12}), PlannerStatus::kGoalInCollision);
@@ -126,19 +133,22 @@ TEST(Planners, SameSeedSamePathBitForBit) {
 
 TEST(Planners, SecondSolveContinuesAndClearStartsOver) {
   const StaticWorld s("report_static.yaml");
-  std::mt19937_64 one_rng(5), two_rng(5);
-  auto one = makePlanner("rrt_star", s.checker, s.problem, PlannerParams{}, one_rng);
-  auto two = makePlanner("rrt_star", s.checker, s.problem, PlannerParams{}, two_rng);
-  one->solve(Termination{2000});
-  two->solve(Termination{1200});
-  two->solve(Termination{800});
-  EXPECT_EQ(two->iterations(), 2000);
-  EXPECT_EQ(one->tree().size(), two->tree().size());
-  EXPECT_EQ(one->bestCost(), two->bestCost());
-  two->clear();
-  EXPECT_EQ(two->iterations(), 0);
-  EXPECT_TRUE(two->tree().empty());
-  EXPECT_EQ(two->solve(Termination{3000}), PlannerStatus::kSolved);
+  for (const std::string& algorithm : staticPlannerNames()) {
+    SCOPED_TRACE(algorithm);
+    std::mt19937_64 one_rng(5), two_rng(5);
+    auto one = makePlanner(algorithm, s.checker, s.problem, PlannerParams{}, one_rng);
+    auto two = makePlanner(algorithm, s.checker, s.problem, PlannerParams{}, two_rng);
+    one->solve(Termination{2000});
+    two->solve(Termination{1200});
+    two->solve(Termination{800});
+    EXPECT_EQ(two->iterations(), 2000);
+    EXPECT_EQ(one->tree().size(), two->tree().size());
+    EXPECT_EQ(one->bestCost(), two->bestCost());
+    two->clear();
+    EXPECT_EQ(two->iterations(), 0);
+    EXPECT_TRUE(two->tree().empty());
+    EXPECT_EQ(two->solve(Termination{3000}), PlannerStatus::kSolved);
+  }
 }
 
 TEST(Planners, TreeInvariantsAndMonotoneCost) {
