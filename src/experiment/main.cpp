@@ -58,7 +58,8 @@ verbs:
   episode  the simulator and the replanner in one process at sim time (no master): perception
            from the laser, replanning (Modified RRT*, Dynamic RRT or RRTX), path following
             --world FILE [--algorithm drrt|modified_rrt_star|modified_informed_rrt_star|
-                                      rrtx|rrt|rrt_star] (default modified_rrt_star)
+                                      rrtx|rrt|rrt_star|modified_bit_star]
+                                      (default modified_rrt_star)
             [--iterations N] (per plan, default 1000) [--seed S] [--max-sim-time S] (300)
             [--margin M] [--horizon S] (8 s of path checked against predictions)
             [--latency measured|zero] (planning time passes in the sim, or not: zero is

@@ -9,7 +9,8 @@
 namespace rrt_replanner {
 
 std::vector<std::string> replanningPlannerNames() {
-  return {"rrt", "rrt_star", "modified_rrt_star", "modified_informed_rrt_star", "drrt", "rrtx"};
+  return {"rrt",  "rrt_star", "modified_rrt_star", "modified_informed_rrt_star",
+          "drrt", "rrtx",     "modified_bit_star"};
 }
 
 std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algorithm,
@@ -24,6 +25,9 @@ std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algo
   }
   if (algorithm == "modified_informed_rrt_star") {
     return std::make_unique<ModifiedRrtStar>(algorithm, "informed_rrt_star", params, rng);
+  }
+  if (algorithm == "modified_bit_star") {
+    return std::make_unique<ModifiedRrtStar>(algorithm, "bit_star", params, rng);
   }
   if (algorithm == "drrt") return std::make_unique<DynamicRrt>(params, horizon, rng);
   if (algorithm == "rrtx") return std::make_unique<Rrtx>(params, horizon, rng);

@@ -55,7 +55,7 @@ std::unique_ptr<ReplanningPlanner> makeReplanningPlanner(const std::string& algo
 
 // "rrt" (RRT planned again from scratch), "rrt_star" and "modified_rrt_star" (the same: the
 // report's Modified RRT*), "modified_informed_rrt_star" (informed RRT* for each plan), "drrt"
-// (Dynamic RRT), "rrtx" (RRTX).
+// (Dynamic RRT), "rrtx" (RRTX), "modified_bit_star" (BIT* for each plan).
 std::vector<std::string> replanningPlannerNames();
 
 }  // namespace rrt_replanner
