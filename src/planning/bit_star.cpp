@@ -92,8 +92,11 @@ void BitStar::startBatch() {
   // Pruning: samples that cannot lie on a cheaper solution.
   samples_.startBatch(batch_,
                       [&](const Point2& p) { return costFromStart(p) + costToGoal(p) < best; });
-  const int states = tree_.size() + samples_.size();
-  radius_ = shrinkingRadius(params(), samplingMeasure(), states);
+  // BIT*'s bound on the radius of the random geometric graph, 2 (1 + 1/d)^(1/d) ... (Gammell et
+  // al., IJRR 2020, eq. 4, as OMPL's BITstar computes it), is sqrt(2) times RRT*'s with d = 2.
+  PlannerParams graph = params();
+  graph.rewire_factor *= M_SQRT2;
+  radius_ = shrinkingRadius(graph, samplingMeasure(), tree_.size() + samples_.size());
   queue_.clear();
   searched_in_.resize(tree_.size(), -1);
   groupFreshSamplesByNode();

@@ -31,8 +31,9 @@ namespace rrt_replanner {
 
 class BitStar : public TreePlanner {
  public:
-  // Samples per batch: OMPL's default.
-  static constexpr int kDefaultBatchSize = 100;
+  // Samples per batch. Measured on report_static.yaml and its diagonal (20 seeds): 150 reaches
+  // 1.02x the achievable optimum soonest of 50, 100 (OMPL's default), 150, 200 and 300.
+  static constexpr int kDefaultBatchSize = 150;
 
   // params.goal_bias is ignored: the goal region's centre and points on its rim are samples
   // from the start.
