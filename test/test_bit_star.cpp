@@ -1,5 +1,6 @@
 // BIT*: it solves the report world and the maze with paths the oracle finds free, its cost does
-// not rise with more samples, it is deterministic per seed, and bad parameters are refused.
+// not rise with more samples, it is deterministic per seed, a time limit pauses a batch's search
+// and the next solve() resumes it, and bad parameters are refused.
 // (test_planners.cpp runs the contract's common checks over every static planner, BIT* among
 // them: statuses for bad problems, a second solve() continuing the first, tree invariants and
 // moving obstacles.)
@@ -112,6 +113,26 @@ TEST(BitStar, SameSeedSamePathOtherSeedsOtherPaths) {
   }
   EXPECT_TRUE(samePath(paths[0], paths[1]));
   EXPECT_FALSE(samePath(paths[0], paths[2]));
+}
+
+TEST(BitStar, ATimeLimitPausesABatchsSearchAndTheNextSolveResumesIt) {
+  // One batch of 5000 samples on the maze: its search takes far longer than 2 ms.
+  const Setting s("maze.yaml");
+  constexpr int kSamples = 5000;
+  std::mt19937_64 whole_rng(1), sliced_rng(1);
+  BitStar whole(s.checker, s.problem, PlannerParams{}, whole_rng, kSamples);
+  BitStar sliced(s.checker, s.problem, PlannerParams{}, sliced_rng, kSamples);
+  ASSERT_EQ(whole.solve(Termination{kSamples}), PlannerStatus::kSolved);
+  // Slices that ended with every sample drawn and no solution yet: within the batch's search.
+  int paused = 0;
+  for (int slice = 0; slice < 1000; ++slice) {
+    const PlannerStatus status = sliced.solve(Termination{kSamples - sliced.iterations(), 0.002});
+    paused += sliced.iterations() == kSamples && status == PlannerStatus::kNoSolutionYet;
+  }
+  EXPECT_GT(paused, 0);
+  EXPECT_EQ(sliced.iterations(), kSamples);
+  EXPECT_EQ(sliced.tree().size(), whole.tree().size());
+  EXPECT_EQ(sliced.bestCost(), whole.bestCost());
 }
 
 TEST(BitStar, BadParametersAreRefused) {

@@ -36,6 +36,7 @@ void BitStar::clear() {
   pending_ = 0;
   searched_in_.clear();
   queue_.clear();
+  searching_ = false;
 }
 
 void BitStar::addGoalSamples() {
@@ -56,9 +57,28 @@ void BitStar::addSample(const Point2& p) {
   }
 }
 
+PlannerStatus BitStar::solve(const Termination& termination) {
+  const bool timed = std::isfinite(termination.seconds);
+  deadline_ = timed ? Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(termination.seconds))
+                    : Clock::time_point::max();
+  if (searching_) {
+    search();
+    if (searching_)
+      return std::isfinite(bestCost()) ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+  }
+  return TreePlanner::solve(termination);
+}
+
 void BitStar::iterate() {
   addSample(sample());
-  if (++pending_ >= batch_size_) searchBatch();
+  ++pending_;
+  if (searching_) {
+    search();
+  } else if (pending_ >= batch_size_) {
+    startBatch();
+    search();
+  }
 }
 
 double BitStar::costFromStart(const Point2& p) const {
@@ -69,10 +89,12 @@ double BitStar::costToGoal(const Point2& p) const {
   return std::max(0.0, norm(p.x - goal_.x, p.y - goal_.y) - params().goal_tolerance);
 }
 
-void BitStar::searchBatch() {
-  startBatch();
+void BitStar::search() {
+  searching_ = true;
   const StartTreeChecks checks = edgeChecks(false);
+  const bool timed = deadline_ != Clock::time_point::max();
   while (!queue_.empty()) {
+    if (timed && Clock::now() >= deadline_) return;  // the next solve() resumes here
     if (queue_.vertexFirst()) {
       expand(queue_.popVertex());
       continue;
@@ -83,6 +105,7 @@ void BitStar::searchBatch() {
     processEdge(edge, checks);
   }
   queue_.clear();
+  searching_ = false;
 }
 
 void BitStar::startBatch() {

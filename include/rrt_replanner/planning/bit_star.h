@@ -15,9 +15,12 @@
 // The budget: Termination::iterations counts samples drawn (one iteration, one sample, whether
 // kept or dropped as in collision), so the budget rows of table1 compare planners at equal
 // samples. A batch is searched when its last sample is drawn: the tree and the solution change
-// in steps of a batch, and solve(1200) then solve(800) grows what solve(2000) grows.
+// in steps of a batch, and solve(1200) then solve(800) grows what solve(2000) grows. A time
+// limit is honoured within a batch's search too: the search pauses there, and samples drawn
+// while it is paused join the next batch.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <random>
 #include <string>
@@ -40,6 +43,8 @@ class BitStar : public TreePlanner {
   BitStar(std::shared_ptr<const MotionChecker> checker, const PlanningProblem& problem,
           const PlannerParams& params, std::mt19937_64& rng, int batch_size = kDefaultBatchSize);
   std::string name() const override { return "bit_star"; }
+  // A time limit ends a batch's search too (the next solve() resumes it), checked between edges.
+  PlannerStatus solve(const Termination& termination) override;
   void clear() override;
 
  protected:
@@ -56,8 +61,11 @@ class BitStar : public TreePlanner {
 
   void addGoalSamples();
   void addSample(const Point2& p);
-  void searchBatch();
+  using Clock = std::chrono::steady_clock;
+
   void startBatch();
+  // Searches the batch until no queued edge can improve the solution, or until deadline_.
+  void search();
   // Queues the edges from tree node v that could improve the solution: to the samples near it
   // (those drawn since it was last searched from) and, the first time, to the tree's nodes it
   // would make cheaper (rewiring).
@@ -85,7 +93,9 @@ class BitStar : public TreePlanner {
 
   BitStarSamples samples_;
   int batch_{0};
-  int pending_{0};  // samples drawn for the next batch
+  int pending_{0};         // samples drawn for the next batch
+  bool searching_{false};  // a batch's search was cut short by a time limit
+  Clock::time_point deadline_{Clock::time_point::max()};
   double radius_{0.0};
   // Per tree node: the batch it was last searched from in, -1 when never with its current heading.
   std::vector<int> searched_in_;
