@@ -216,9 +216,21 @@ void BitStar::processEdge(const QueuedEdge& edge, const StartTreeChecks& checks)
   }
 }
 
+bool BitStar::blockedOnTheWay(const Point2& from, const Point2& to) const {
+  const double length = norm(to.x - from.x, to.y - from.y);
+  const int steps = static_cast<int>(std::ceil(length / kScreenSpacing));
+  for (int k = 1; k < steps; ++k) {
+    const double f = static_cast<double>(k) / steps;
+    const Point2 p{from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)};
+    if (checker_->collidesAtEveryYaw(p, 0.0, Against::kStatic)) return true;
+  }
+  return false;
+}
+
 void BitStar::connect(const int v, const int sample, const StartTreeChecks& checks) {
   const Pose2 pose = tree_.poseUnder(samples_[sample].at, v);
-  if (!checks.edgeFreeUnder(v, pose)) return;
+  const Point2 from{tree_.node(v).pose.x, tree_.node(v).pose.y};
+  if (blockedOnTheWay(from, samples_[sample].at) || !checks.edgeFreeUnder(v, pose)) return;
   const int node = tree_.addNode(pose, v);
   samples_[sample].node = node;
   searched_in_.push_back(-1);
@@ -228,7 +240,10 @@ void BitStar::connect(const int v, const int sample, const StartTreeChecks& chec
 
 void BitStar::rewire(const int v, const int node, const StartTreeChecks& checks) {
   const Pose2 moved = tree_.poseUnder(Point2{tree_.node(node).pose.x, tree_.node(node).pose.y}, v);
-  if (!checks.reparentFree(node, v, moved)) return;
+  const Point2 from{tree_.node(v).pose.x, tree_.node(v).pose.y};
+  if (blockedOnTheWay(from, Point2{moved.x, moved.y}) || !checks.reparentFree(node, v, moved)) {
+    return;
+  }
   // Cheaper than before, so v is not below it: no cycle.
   tree_.reparent(node, v, moved.yaw);
   // With its new heading the node's edges to samples are worth checking again.

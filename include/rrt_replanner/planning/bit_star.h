@@ -58,6 +58,9 @@ class BitStar : public TreePlanner {
   };
 
   static constexpr int kRimSamples = 16;
+  // m: the screen of blockedOnTheWay. Any spacing is sound; at half a metre a wall of any
+  // thickness is found (the disk the screen tests has a radius of about 0.45 m).
+  static constexpr double kScreenSpacing = 0.5;
 
   void addGoalSamples();
   void addSample(const Point2& p);
@@ -77,6 +80,11 @@ class BitStar : public TreePlanner {
   // Fills fresh_near_ and fresh_begin_.
   void groupFreshSamplesByNode();
   void processEdge(const QueuedEdge& edge, const StartTreeChecks& checks);
+  // Whether a point of the straight way between the two, kScreenSpacing apart, is where the
+  // robot meets a wall or a block at every yaw: then any edge between them collides, and one
+  // distance per nearby block says so before the swept check. Most edges BIT* checks in walled
+  // worlds cross a wall (the heuristic does not see walls), and fail: this is their test.
+  bool blockedOnTheWay(const Point2& from, const Point2& to) const;
   void connect(int v, int sample, const StartTreeChecks& checks);
   void rewire(int v, int node, const StartTreeChecks& checks);
   void queueVertex(int v);
