@@ -207,6 +207,8 @@ void BitStar::processEdge(const QueuedEdge& edge, const StartTreeChecks& checks)
       node >= 0 ? Point2{tree_.node(node).pose.x, tree_.node(node).pose.y} : samples_[edge.to].at;
   const TreeNode& from = tree_.node(edge.from);
   const double d = norm(to.x - from.pose.x, to.y - from.pose.y);
+  // A sample on a node has no edge to it with a heading (as RrtStarStep drops one).
+  if (d <= 1e-9) return;
   // The keys were computed when the edge was queued; the costs may have fallen since.
   if (from.cost + d + costToGoal(to) >= solutionCost()) return;
   if (node < 0) {
