@@ -141,5 +141,8 @@ TEST(BitStar, BadParametersAreRefused) {
   PlannerParams bad;
   bad.rewire_factor = 0.0;
   EXPECT_THROW(makePlanner("bit_star", s.checker, s.problem, bad, rng), std::invalid_argument);
+  PlannerParams bias;  // not used by BIT*, but still the caller's mistake
+  bias.goal_bias = 1.0;
+  EXPECT_THROW(makePlanner("bit_star", s.checker, s.problem, bias, rng), std::invalid_argument);
   EXPECT_THROW(BitStar(s.checker, s.problem, PlannerParams{}, rng, 0), std::invalid_argument);
 }

@@ -10,6 +10,7 @@ namespace {
 
 // BIT* samples the informed set once solved and reaches the goal through a sample of its own.
 PlannerParams bitStarParams(PlannerParams params) {
+  params.validate();  // the caller's, before BIT*'s own values replace some
   params.informed = true;
   params.goal_bias = 0.0;
   return params;
