@@ -8,7 +8,7 @@ namespace rrt_replanner {
 
 namespace {
 
-// BIT* samples the informed set once solved and reaches the goal through a sample of its own.
+// BIT* samples the informed set once solved and reaches the goal through samples of its own.
 PlannerParams bitStarParams(PlannerParams params) {
   params.validate();  // the caller's, before BIT*'s own values replace some
   params.informed = true;
@@ -65,8 +65,9 @@ PlannerStatus BitStar::solve(const Termination& termination) {
                     : Clock::time_point::max();
   if (searching_) {
     search();
-    if (searching_)
+    if (searching_) {
       return std::isfinite(bestCost()) ? PlannerStatus::kSolved : PlannerStatus::kNoSolutionYet;
+    }
   }
   return TreePlanner::solve(termination);
 }

@@ -38,8 +38,9 @@ class BitStar : public TreePlanner {
   // 1.02x the achievable optimum soonest of 50, 100 (OMPL's default), 150, 200 and 300.
   static constexpr int kDefaultBatchSize = 150;
 
-  // params.goal_bias is ignored: the goal region's centre and points on its rim are samples
-  // from the start.
+  // params.goal_bias is ignored: the goal region's centre and points on its rim are samples of
+  // the first batch (not counted as iterations). Throws std::invalid_argument for bad params or
+  // a batch_size below 1.
   BitStar(std::shared_ptr<const MotionChecker> checker, const PlanningProblem& problem,
           const PlannerParams& params, std::mt19937_64& rng, int batch_size = kDefaultBatchSize);
   std::string name() const override { return "bit_star"; }
@@ -51,11 +52,7 @@ class BitStar : public TreePlanner {
   void iterate() override;
 
  private:
-  struct Sample {
-    Point2 at;
-    int batch{0};  // the batch it was drawn for
-    int node{-1};  // its tree node once connected
-  };
+  using Clock = std::chrono::steady_clock;
 
   static constexpr int kRimSamples = 16;
   // m: the screen of blockedOnTheWay. Any spacing is sound; at half a metre a wall of any
@@ -64,8 +61,6 @@ class BitStar : public TreePlanner {
 
   void addGoalSamples();
   void addSample(const Point2& p);
-  using Clock = std::chrono::steady_clock;
-
   void startBatch();
   // Searches the batch until no queued edge can improve the solution, or until deadline_.
   void search();
