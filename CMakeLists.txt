@@ -190,9 +190,15 @@ target_link_libraries(planner_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
   src/experiment/arguments.cpp
+  src/experiment/batch_grid.cpp
+  src/experiment/batch_json.cpp
+  src/experiment/batch_merge.cpp
+  src/experiment/batch_pool.cpp
   src/experiment/check_command.cpp
   src/experiment/episode_command.cpp
+  src/experiment/episode_options.cpp
   src/experiment/episode_runner.cpp
+  src/experiment/episode_table.cpp
   src/experiment/json_writer.cpp
   src/experiment/main.cpp
   src/experiment/map_command.cpp
@@ -209,6 +215,7 @@ add_executable(experiment
   src/experiment/statistics.cpp
   src/experiment/statistics_json.cpp
   src/experiment/sweep.cpp
+  src/experiment/sweep_command.cpp
   src/experiment/table1_command.cpp
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
@@ -374,10 +381,24 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/golden_episodes.py --experiment $<TARGET_FILE:experiment> --gtest_output=xml:${golden_xml}"
     DEPENDENCIES experiment)
 
+  # Python unit test, no master: launch_free_scripts/slurm_sweep.sh on a private single-node
+  # Slurm cluster gives the rows of one process.
+  set(slurm_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-slurm_sweep.xml)
+  catkin_run_tests_target(pyunit slurm_sweep pyunit-slurm_sweep.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/slurm_sweep.py --experiment $<TARGET_FILE:experiment> --gtest_output=xml:${slurm_xml}"
+    DEPENDENCIES experiment)
+
   catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
   target_compile_definitions(test_experiment PRIVATE
     RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
   target_link_libraries(test_experiment ${GTEST_MAIN_LIBRARIES})
   add_dependencies(test_experiment experiment)
+  # --jobs, --shard and merge of table2 and sweep; workers that die.
+  catkin_add_gtest(test_experiment_batches test/test_experiment_batches.cpp)
+  target_compile_definitions(test_experiment_batches PRIVATE
+    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
+  target_link_libraries(test_experiment_batches ${GTEST_MAIN_LIBRARIES})
+  add_dependencies(test_experiment_batches experiment)
 endif()

@@ -15,5 +15,7 @@ int runEpisode(const std::vector<std::string>& args);
 int runTable2(const std::vector<std::string>& args);
 int runReplay(const std::vector<std::string>& args);
 int runMap(const std::vector<std::string>& args);
+int runSweep(const std::vector<std::string>& args);
+int runMerge(const std::vector<std::string>& args);
 
 }  // namespace rrt_replanner::experiment

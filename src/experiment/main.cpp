@@ -83,6 +83,31 @@ verbs:
             -> one line per (algorithm, iterations): reached, collisions, time to goal and
                path length mean/sd/median (reached goals), replan latency median/p99/max and
                by outcome (as episode's), improve_ms_median/p99
+            [--jobs N] [--shard K/N] [--records]   as sweep's
+
+  sweep    a grid of episodes: worlds x algorithms x values of episode options x seeds
+            --worlds A.yaml,B.yaml [--algorithms drrt,modified_rrt_star] [--seeds K] (20)
+            [--set OPTION=V1,V2,...] (repeatable: iterations or an episode option, e.g.
+                                     --set iterations=1000,2500 --set horizon=4,8; default
+                                     iterations 1000) and episode's other options
+            [--jobs N]               N worker processes (default 1); the rows are the same
+                                     for every N: at --latency zero bit for bit but for the
+                                     wall-clock timings (the *ms* fields), which no two runs
+                                     share; at measured latency the timings steer the
+                                     episodes, so they differ as two runs of --jobs 1 do
+            [--shard K/N]            only the units (cell, seed) with index % N == K, K from 0
+                                     (as SLURM_ARRAY_TASK_ID); prints records
+            [--records]              one record per episode and robot instead of the rows:
+                                     episode's line with "sweep" (the grid's fingerprint),
+                                     "unit", "units", "cell", "robot_index", "robots", "row"
+                                     and "samples" (the row's inputs at full precision)
+            -> one line per (world, algorithm, values): table2's fields, each --set option
+               named as its value's key (launch_free_scripts/slurm_sweep.sh: a Slurm array)
+
+  merge    the rows of table2 or sweep from the records of their shards
+            [FILE ...]               record lines (default: stdin), in any order
+            -> the rows the unsharded run prints; exits 2 on records of different grids, a
+               unit twice or units missing
 
   replay   planner_node run again on a bag of it (demo.sh --bag, record.sh), no master: its
            inputs in the order the simulator published them, each control cycle's command set
@@ -141,6 +166,8 @@ int main(int argc, char** argv) {
     if (verb == "table2") return rrt_replanner::experiment::runTable2(args);
     if (verb == "replay") return rrt_replanner::experiment::runReplay(args);
     if (verb == "map") return rrt_replanner::experiment::runMap(args);
+    if (verb == "sweep") return rrt_replanner::experiment::runSweep(args);
+    if (verb == "merge") return rrt_replanner::experiment::runMerge(args);
     std::cerr << "experiment: unknown verb '" << verb << "' (see experiment --help)" << std::endl;
     return 2;
   } catch (const std::exception& error) {

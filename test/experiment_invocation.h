@@ -1,0 +1,37 @@
+// Runs the `experiment` executable of the build for the command-line tests: its exit status,
+// stdout and stderr.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+struct Invocation {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+inline Invocation experiment(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "experiment_stderr.txt";
+  const std::string command = std::string(EXPERIMENT_EXECUTABLE) + " " + args + " 2>" + err_file;
+  FILE* pipe = popen(command.c_str(), "r");
+  Invocation run{-1, "", ""};
+  char buffer[4096];
+  while (pipe != nullptr && fgets(buffer, sizeof(buffer), pipe) != nullptr) run.out += buffer;
+  const int status = pipe != nullptr ? pclose(pipe) : -1;
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_file);
+  run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  return run;
+}
+
+inline int lines(const std::string& text) {
+  int n = 0;
+  for (const char c : text) n += c == '\n';
+  return n;
+}
