@@ -50,8 +50,13 @@
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- launch_free_scripts/slurm_sweep.sh, and the single-node cluster of its test. -->
+  <exec_depend>slurm-client</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>roswtf</test_depend>
+  <test_depend>slurmctld</test_depend>
+  <test_depend>slurmd</test_depend>
+  <test_depend>munge</test_depend>
 </package>
