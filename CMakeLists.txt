@@ -388,17 +388,16 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/slurm_sweep.py --experiment $<TARGET_FILE:experiment> --gtest_output=xml:${slurm_xml}"
     DEPENDENCIES experiment)
 
-  catkin_add_gtest(test_experiment test/test_experiment_cli.cpp)
-  target_compile_definitions(test_experiment PRIVATE
-    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
-  target_link_libraries(test_experiment ${GTEST_MAIN_LIBRARIES})
-  add_dependencies(test_experiment experiment)
-  # --jobs, --shard and merge of table2 and sweep; workers that die.
-  catkin_add_gtest(test_experiment_batches test/test_experiment_batches.cpp)
-  target_compile_definitions(test_experiment_batches PRIVATE
-    RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
-  target_link_libraries(test_experiment_batches ${GTEST_MAIN_LIBRARIES})
-  add_dependencies(test_experiment_batches experiment)
+  # The experiment executable's command line; test_experiment_batches: --jobs, --shard and merge
+  # of table2 and sweep, workers that die.
+  set(cli_tests_experiment test/test_experiment_cli.cpp)
+  set(cli_tests_experiment_batches test/test_experiment_batches.cpp)
+  foreach(cli experiment experiment_batches)
+    catkin_add_gtest(test_${cli} ${cli_tests_${cli}})
+    target_compile_definitions(test_${cli} PRIVATE
+      RRT_REPLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      EXPERIMENT_EXECUTABLE="$<TARGET_FILE:experiment>")
+    target_link_libraries(test_${cli} ${GTEST_MAIN_LIBRARIES})
+    add_dependencies(test_${cli} experiment)
+  endforeach()
 endif()

@@ -21,6 +21,10 @@ PARTITION=()
 usage() { echo "slurm_sweep.sh: $1 (try --help)" >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
+    --tasks | --out | --experiment | --time | --cpus-per-task | --partition)
+      [ $# -ge 2 ] || usage "option '$1' needs a value" ;;
+  esac
+  case "$1" in
     --tasks) TASKS="${2:-}"; shift 2 ;;
     --out) OUT="${2:-}"; shift 2 ;;
     --wait) WAIT=1; shift ;;

@@ -35,3 +35,13 @@ inline int lines(const std::string& text) {
   for (const char c : text) n += c == '\n';
   return n;
 }
+
+// A usage error: exit status 2, nothing on stdout, one line "experiment: ..." on stderr.
+inline void expectUsageError(const std::string& args) {
+  SCOPED_TRACE(args);
+  const Invocation run = experiment(args);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_EQ(lines(run.err), 1) << run.err;
+  EXPECT_EQ(run.err.rfind("experiment: ", 0), 0u) << run.err;
+}

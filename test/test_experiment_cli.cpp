@@ -77,12 +77,7 @@ TEST(ExperimentCli, BadInputIsOneLineAndExitTwo) {
         "check" + world + " --from 0,0,0 --to 1,0,0 --t0 5 --t1 4",
         "check" + world + " --from 0,0,0 --to 1,0,0 --margin -1",
         "check" + world + " --cases /nope.json", std::string("frobnicate") + world}) {
-    SCOPED_TRACE(args);
-    const Invocation run = experiment(args);
-    EXPECT_EQ(run.status, 2);
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(lines(run.err), 1) << run.err;
-    EXPECT_EQ(run.err.rfind("experiment: ", 0), 0u) << run.err;
+    expectUsageError(args);
   }
 }
 
@@ -365,12 +360,7 @@ TEST(ExperimentCli, ReplayOfWhatIsNoBagIsOneLineAndExitTwo) {
        {std::string("replay /nonexistent/run.bag"), "replay " + text, "replay " + empty,
         "replay " + ::testing::TempDir(), std::string("replay"), "replay " + text + " " + empty,
         "replay " + text + " --bogus 1", "replay " + text + " --seed -1"}) {
-    SCOPED_TRACE(args);
-    const Invocation run = experiment(args);
-    EXPECT_EQ(run.status, 2);
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(lines(run.err), 1) << run.err;
-    EXPECT_EQ(run.err.rfind("experiment: ", 0), 0u) << run.err;
+    expectUsageError(args);
   }
   EXPECT_NE(experiment("replay /nonexistent/run.bag").err.find("'/nonexistent/run.bag'"),
             std::string::npos);

@@ -1,6 +1,7 @@
 #include "batch_json.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -59,28 +60,30 @@ class JsonParser {
 
   void readObject(JsonValue& v) {
     v.kind_ = JsonValue::Kind::kObject;
-    take('{');
-    skipSpaces();
-    if (peek() == '}') return take('}');
-    do {
+    readList('{', '}', [this, &v] {
       skipSpaces();
       std::string key = readString();
       skipSpaces();
       take(':');
       v.members_.emplace_back(std::move(key), value());
-    } while (peek() == ',' && (++at_, true));
-    take('}');
+    });
   }
 
   void readArray(JsonValue& v) {
     v.kind_ = JsonValue::Kind::kArray;
-    take('[');
+    readList('[', ']', [this, &v] { v.items_.push_back(value()); });
+  }
+
+  // open, items separated by commas (each read by readItem), close.
+  template <typename ReadItem>
+  void readList(const char open, const char close, const ReadItem& readItem) {
+    take(open);
     skipSpaces();
-    if (peek() == ']') return take(']');
+    if (peek() == close) return take(close);
     do {
-      v.items_.push_back(value());
+      readItem();
     } while (peek() == ',' && (++at_, true));
-    take(']');
+    take(close);
   }
 
   // The writer escapes only quotes, backslashes and control characters (json_writer.cpp).
@@ -162,6 +165,25 @@ const std::vector<JsonValue>& JsonValue::items() const {
 const std::vector<std::pair<std::string, JsonValue>>& JsonValue::members() const {
   expect(Kind::kObject, "an object");
   return members_;
+}
+
+double JsonValue::exactNumber() const {
+  if (kind_ != Kind::kString) return number();
+  if (string_ == "nan") return std::nan("");
+  if (string_ == "inf") return INFINITY;
+  if (string_ == "-inf") return -INFINITY;
+  throw std::runtime_error("expected a number, got " + raw_);
+}
+
+std::string exactNumber(const double value) {
+  if (std::isnan(value)) return "\"nan\"";
+  if (std::isinf(value)) return value > 0 ? "\"inf\"" : "\"-inf\"";
+  char buffer[32];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
 }
 
 const JsonValue& JsonValue::at(const std::string& key) const {

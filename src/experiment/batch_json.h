@@ -20,7 +20,8 @@ class JsonValue {
   const std::string& raw() const { return raw_; }  // the value's text as written
   bool boolean() const;
   double number() const;
-  long integer() const;  // a number that is whole
+  long integer() const;        // a number that is whole
+  double exactNumber() const;  // what exactNumber(double) wrote
   const std::string& string() const;
   const std::vector<JsonValue>& items() const;  // of an array
   // The member `key` of an object; throws if there is none.
@@ -39,5 +40,10 @@ class JsonValue {
   std::vector<JsonValue> items_;
   std::vector<std::pair<std::string, JsonValue>> members_;
 };
+
+// A double as JSON text that reads back as the same double: the fewest significant digits that
+// do (17 always do), and the strings "nan", "inf", "-inf" for what JSON has no number for.
+// JsonObject's ten digits are for people; records that rows are summed from need these.
+std::string exactNumber(double value);
 
 }  // namespace rrt_replanner::experiment

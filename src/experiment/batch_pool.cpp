@@ -19,28 +19,25 @@ namespace {
 // length, the text.
 constexpr char kOutput = 'R', kError = 'E';
 
-bool readAll(const int fd, void* data, size_t size) {
-  char* at = static_cast<char*>(data);
+// All `size` bytes through `transfer` (read or write), whatever the pipe takes at a time.
+template <typename Byte, typename Transfer>
+bool whole(const int fd, Byte* at, size_t size, Transfer transfer) {
   while (size > 0) {
-    const ssize_t got = read(fd, at, size);
-    if (got < 0 && errno == EINTR) continue;
-    if (got <= 0) return false;
-    at += got;
-    size -= static_cast<size_t>(got);
+    const ssize_t done = transfer(fd, at, size);
+    if (done < 0 && errno == EINTR) continue;
+    if (done <= 0) return false;
+    at += done;
+    size -= static_cast<size_t>(done);
   }
   return true;
 }
 
-bool writeAll(const int fd, const void* data, size_t size) {
-  const char* at = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t put = write(fd, at, size);
-    if (put < 0 && errno == EINTR) continue;
-    if (put <= 0) return false;
-    at += put;
-    size -= static_cast<size_t>(put);
-  }
-  return true;
+bool readAll(const int fd, void* data, const size_t size) {
+  return whole(fd, static_cast<char*>(data), size, ::read);
+}
+
+bool writeAll(const int fd, const void* data, const size_t size) {
+  return whole(fd, static_cast<const char*>(data), size, ::write);
 }
 
 bool sendMessage(const int fd, const char kind, const std::string& text) {

@@ -1,8 +1,5 @@
 #include "episode_table.h"
 
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "statistics.h"
@@ -14,36 +11,15 @@ namespace {
 constexpr ReplanOutcome kOutcomes[] = {ReplanOutcome::kReused, ReplanOutcome::kSearched,
                                        ReplanOutcome::kFailed};
 
-// A double that reads back as itself: the fewest significant digits that do (17 always do), and
-// JSON strings for what JSON has no number for.
-std::string exact(const double value) {
-  if (std::isnan(value)) return "\"nan\"";
-  if (std::isinf(value)) return value > 0 ? "\"inf\"" : "\"-inf\"";
-  char buffer[32];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof(buffer), "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
-
-double exactFromJson(const JsonValue& json) {
-  if (json.kind() != JsonValue::Kind::kString) return json.number();
-  if (json.string() == "nan") return std::nan("");
-  if (json.string() == "inf") return INFINITY;
-  if (json.string() == "-inf") return -INFINITY;
-  throw std::runtime_error("expected a number, got " + json.raw());
-}
-
 std::string exactArray(const std::vector<double>& values) {
   std::string out = "[";
-  for (size_t i = 0; i < values.size(); ++i) out += (i > 0 ? ", " : "") + exact(values[i]);
+  for (size_t i = 0; i < values.size(); ++i) out += (i > 0 ? ", " : "") + exactNumber(values[i]);
   return out + "]";
 }
 
 std::vector<double> exactArrayFromJson(const JsonValue& json) {
   std::vector<double> values;
-  for (const JsonValue& item : json.items()) values.push_back(exactFromJson(item));
+  for (const JsonValue& item : json.items()) values.push_back(item.exactNumber());
   return values;
 }
 
@@ -93,10 +69,10 @@ std::string EpisodeSample::exactJson() const {
   return JsonObject()
       .add("reached_goal", reached_goal)
       .add("collisions", collisions)
-      .addRaw("sim_time_s", exact(sim_time))
-      .addRaw("path_length", exact(path_length))
-      .addRaw("min_clearance_m", exact(min_clearance))
-      .addRaw("time_within_0.3m_s", exact(time_near))
+      .addRaw("sim_time_s", exactNumber(sim_time))
+      .addRaw("path_length", exactNumber(path_length))
+      .addRaw("min_clearance_m", exactNumber(min_clearance))
+      .addRaw("time_within_0.3m_s", exactNumber(time_near))
       .addRaw("replan_ms", exactArray(replan_ms))
       .addRaw("replan_outcomes", names + "]")
       .addRaw("improve_ms", exactArray(improve_ms))
@@ -107,10 +83,10 @@ EpisodeSample EpisodeSample::fromJson(const JsonValue& json) {
   EpisodeSample s;
   s.reached_goal = json.at("reached_goal").boolean();
   s.collisions = json.at("collisions").integer();
-  s.sim_time = exactFromJson(json.at("sim_time_s"));
-  s.path_length = exactFromJson(json.at("path_length"));
-  s.min_clearance = exactFromJson(json.at("min_clearance_m"));
-  s.time_near = exactFromJson(json.at("time_within_0.3m_s"));
+  s.sim_time = json.at("sim_time_s").exactNumber();
+  s.path_length = json.at("path_length").exactNumber();
+  s.min_clearance = json.at("min_clearance_m").exactNumber();
+  s.time_near = json.at("time_within_0.3m_s").exactNumber();
   s.replan_ms = exactArrayFromJson(json.at("replan_ms"));
   s.improve_ms = exactArrayFromJson(json.at("improve_ms"));
   for (const JsonValue& name : json.at("replan_outcomes").items()) {
