@@ -96,6 +96,19 @@ TEST(ExperimentBatches, Table2IsTheSameWithTwoWorkers) {
   EXPECT_EQ(withoutTimings(two.out), withoutTimings(one.out));
 }
 
+TEST(ExperimentBatches, Table1IsTheSameWithTwoWorkers) {
+  const std::string table1 =
+      "table1 --world " + kWorlds + "report_static.yaml --seeds 3 --iterations 300,600 --with-ompl";
+  const Invocation one = experiment(table1);
+  ASSERT_EQ(one.status, 0) << one.err;
+  const Invocation two = experiment(table1 + " --jobs 2");
+  ASSERT_EQ(two.status, 0) << two.err;
+  // Costs and counts as one process has them; times (and their ratios) are the machine's.
+  static const std::regex timing("(\"[a-z_0-9.]*(ms|ratio)[a-z_0-9]*\": )(-?[0-9.e+-]+|null)");
+  EXPECT_EQ(std::regex_replace(two.out, timing, "$1T"), std::regex_replace(one.out, timing, "$1T"));
+  EXPECT_EQ(lines(two.out), 4);
+}
+
 TEST(ExperimentBatches, SweepRowsAreTheSameWithWorkersAndShards) {
   const Invocation one = experiment(kSweep);
   ASSERT_EQ(one.status, 0) << one.err;
@@ -109,12 +122,13 @@ TEST(ExperimentBatches, SweepRowsAreTheSameWithWorkersAndShards) {
   ASSERT_EQ(two.status, 0) << two.err;
   EXPECT_EQ(withoutTimings(two.out), withoutTimings(one.out));
 
-  std::string files, reversed;
+  std::string files, reversed, all_records;
   long records = 0;
   for (int k = 0; k < 3; ++k) {
     const Invocation shard = experiment(kSweep + " --shard " + std::to_string(k) + "/3");
     ASSERT_EQ(shard.status, 0) << shard.err;
     records += lines(shard.out);
+    all_records += shard.out;
     const std::string file = writeFile("shard_" + std::to_string(k) + ".jsonl", shard.out);
     files += " " + file;
     reversed = " " + file + reversed;
@@ -124,9 +138,8 @@ TEST(ExperimentBatches, SweepRowsAreTheSameWithWorkersAndShards) {
   ASSERT_EQ(merged.status, 0) << merged.err;
   EXPECT_EQ(withoutTimings(merged.out), withoutTimings(one.out));
   EXPECT_EQ(experiment("merge" + reversed).out, merged.out);  // the same records: every digit
-  const Invocation piped =
-      experiment("merge < " + writeFile("all.jsonl", experiment(kSweep + " --records").out));
-  EXPECT_EQ(withoutTimings(piped.out), withoutTimings(one.out)) << piped.err;
+  const Invocation piped = experiment("merge < " + writeFile("all.jsonl", all_records));
+  EXPECT_EQ(piped.out, merged.out) << piped.err;
 }
 
 TEST(ExperimentBatches, Table2MergedFromShardsIsTable2) {
@@ -168,20 +181,27 @@ TEST(ExperimentBatches, MergeRefusesWhatIsNotOneWholeGrid) {
 TEST(ExperimentBatches, BadJobsShardAndSetAreOneLineAndExitTwo) {
   const std::string table2 = "table2 --world " + kWorlds + "short_crossing.yaml --seeds 1";
   const std::string sweep = "sweep --worlds " + kWorlds + "short_crossing.yaml --seeds 1";
-  for (const std::string& args :
-       {table2 + " --jobs 0", table2 + " --jobs 1.5", table2 + " --jobs two", table2 + " --jobs -2",
-        table2 + " --shard 2/2", table2 + " --shard 1", table2 + " --shard -1/2",
-        table2 + " --shard 0/0", table2 + " --shard a/b", sweep + " --jobs 0",
-        sweep + " --set bogus=1", sweep + " --set horizon=", sweep + " --set horizon=4,x",
-        sweep + " --set horizon=4 --set horizon=8", sweep + " --set horizon=4 --horizon 8",
-        sweep + " --set iterations=0", std::string("sweep --seeds 1"), sweep + " --set",
-        std::string("merge --jobs 2")}) {
-    SCOPED_TRACE(args);
-    const Invocation run = experiment(args);
-    EXPECT_EQ(run.status, 2);
-    EXPECT_TRUE(run.out.empty()) << run.out;
-    EXPECT_EQ(lines(run.err), 1) << run.err;
-    EXPECT_EQ(run.err.rfind("experiment: ", 0), 0u) << run.err;
+  for (const std::string& args : {"table1 --world " + kWorlds + "report_static.yaml --jobs 0",
+                                  table2 + " --jobs 0",
+                                  table2 + " --jobs 1.5",
+                                  table2 + " --jobs two",
+                                  table2 + " --jobs -2",
+                                  table2 + " --shard 2/2",
+                                  table2 + " --shard 1",
+                                  table2 + " --shard -1/2",
+                                  table2 + " --shard 0/0",
+                                  table2 + " --shard a/b",
+                                  sweep + " --jobs 0",
+                                  sweep + " --set bogus=1",
+                                  sweep + " --set horizon=",
+                                  sweep + " --set horizon=4,x",
+                                  sweep + " --set horizon=4 --set horizon=8",
+                                  sweep + " --set horizon=4 --horizon 8",
+                                  sweep + " --set iterations=0",
+                                  std::string("sweep --seeds 1"),
+                                  sweep + " --set",
+                                  std::string("merge --jobs 2")}) {
+    expectUsageError(args);
   }
 }
 

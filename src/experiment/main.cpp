@@ -44,6 +44,8 @@ verbs:
   table1  the report's Table 1: each algorithm at each iteration budget over K seeds
             --world FILE [--seeds K] (default 20) [--iterations 1000,2500,5000]
             [--algorithms rrt,rrt_star] [--with-ompl] (OMPL's RRT / RRTstar, same run)
+            [--jobs N]               the seeds in N worker processes (costs as with 1; the
+                                     times are measured side by side: N at most the free cores)
             and the options of plan that set the problem
             -> one line per (algorithm, iterations): solved, cost mean/sd/min/max, time
                mean/median, optimum_lower_bound, optimum_achievable, cost_over_achievable,

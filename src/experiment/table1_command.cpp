@@ -5,8 +5,12 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <random>
 
+#include "batch_grid.h"
+#include "batch_json.h"
+#include "batch_pool.h"
 #include "commands.h"
 #include "json_writer.h"
 #include "ompl_bridge.h"
@@ -26,6 +30,24 @@ struct Samples {
   void add(const double time_ms, const bool was_solved, const double cost) {
     times_ms.push_back(time_ms);
     if (was_solved) ++solved, costs.push_back(cost);
+  }
+
+  // Exact, so that the runs of a worker process add up as the same runs here (batch_pool.h).
+  std::string json() const {
+    std::string times, solved_costs;
+    for (const double t : times_ms) times += (times.empty() ? "" : ", ") + exactNumber(t);
+    for (const double c : costs)
+      solved_costs += (solved_costs.empty() ? "" : ", ") + exactNumber(c);
+    return JsonObject()
+        .addRaw("times_ms", "[" + times + "]")
+        .addRaw("costs", "[" + solved_costs + "]")
+        .add("solved", solved)
+        .str();
+  }
+  void add(const JsonValue& json) {
+    for (const JsonValue& t : json.at("times_ms").items()) times_ms.push_back(t.exactNumber());
+    for (const JsonValue& c : json.at("costs").items()) costs.push_back(c.exactNumber());
+    solved += static_cast<int>(json.at("solved").integer());
   }
 };
 
@@ -77,18 +99,41 @@ struct Runs {
   std::map<long, Samples> ours, ompl;
 };
 
-Runs runSeeds(const StaticPlanning& setup, const std::string& algorithm, const long seeds,
-              const std::vector<long>& budgets, const bool with_ompl) {
+// Seed `seed`'s runs: ours, and OMPL's peer with --with-ompl, as {"ours": [budget's samples],
+// "ompl": [...]}.
+std::string runSeed(const StaticPlanning& setup, const std::string& algorithm, const size_t seed,
+                    const std::vector<long>& budgets, const bool with_ompl) {
   Runs runs;
-  forEachSeed("table1: " + algorithm, seeds, [&](const long seed) {
-    runOurs(setup, algorithm, static_cast<unsigned long>(seed), budgets, runs.ours);
-    if (!with_ompl) return;
-    for (const long budget : budgets) {
-      const OmplRun run = runOmpl(omplPeer(algorithm), setup.checker, setup.problem, setup.params,
-                                  budget, static_cast<unsigned long>(seed));
-      runs.ompl[budget].add(run.time_ms, run.solved, run.cost);
+  runOurs(setup, algorithm, seed, budgets, runs.ours);
+  std::string ours, ompl;
+  for (const long budget : budgets) {
+    ours += (ours.empty() ? "" : ", ") + runs.ours[budget].json();
+    if (!with_ompl) continue;
+    const OmplRun run =
+        runOmpl(omplPeer(algorithm), setup.checker, setup.problem, setup.params, budget, seed);
+    runs.ompl[budget].add(run.time_ms, run.solved, run.cost);
+    ompl += (ompl.empty() ? "" : ", ") + runs.ompl[budget].json();
+  }
+  return JsonObject().addRaw("ours", "[" + ours + "]").addRaw("ompl", "[" + ompl + "]").str();
+}
+
+// The seeds in `jobs` processes, the runs added in the seeds' order.
+Runs runSeeds(const StaticPlanning& setup, const std::string& algorithm, const long seeds,
+              const std::vector<long>& budgets, const bool with_ompl, const long jobs) {
+  std::vector<size_t> units(static_cast<size_t>(seeds));
+  std::iota(units.begin(), units.end(), 0);
+  const BatchWork work{
+      [&](const size_t seed) { return runSeed(setup, algorithm, seed, budgets, with_ompl); },
+      [&](const size_t seed) { return algorithm + " seed " + std::to_string(seed); },
+      "table1: " + algorithm};
+  Runs runs;
+  for (const std::string& text : runUnits(units, jobs, work)) {
+    const JsonValue seed = JsonValue::parse(text);
+    for (size_t b = 0; b < budgets.size(); ++b) {
+      runs.ours[budgets[b]].add(seed.at("ours").items().at(b));
+      if (with_ompl) runs.ompl[budgets[b]].add(seed.at("ompl").items().at(b));
     }
-  });
+  }
   return runs;
 }
 
@@ -130,20 +175,21 @@ std::string table1Row(const std::string& world, const std::string& algorithm, co
 
 int runTable1(const std::vector<std::string>& args) {
   std::set<std::string> options = staticPlanningOptions();
-  options.insert({"seeds", "iterations", "algorithms"});
+  options.insert({"seeds", "iterations", "algorithms", "jobs"});
   const Arguments arguments(args, options, {"with-ompl"});
   const StaticPlanning setup(arguments);
   const long seeds = integerOption(arguments, "seeds", 20, 1);
   const std::vector<long> budgets = iterationBudgets(arguments, Budgets::kGrown);
   const std::vector<std::string> algorithms = table1Algorithms(arguments);
   const bool with_ompl = arguments.flag("with-ompl");
+  const long jobs = BatchOptions::read(arguments).jobs;
 
   const OptimumReference optimum = setup.optimum();
   std::cerr << "table1: " << setup.world.name << ", optimum " << optimum.lower_bound << " .. "
             << optimum.achievable << " m, " << seeds << " seeds" << std::endl;
 
   for (const std::string& algorithm : algorithms) {
-    const Runs runs = runSeeds(setup, algorithm, seeds, budgets, with_ompl);
+    const Runs runs = runSeeds(setup, algorithm, seeds, budgets, with_ompl, jobs);
     for (const long budget : budgets) {
       std::cout << table1Row(setup.world.name, algorithm, budget, seeds, optimum,
                              runs.ours.at(budget), with_ompl ? &runs.ompl.at(budget) : nullptr)
