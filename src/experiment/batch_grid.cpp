@@ -44,28 +44,34 @@ bool wholeAtLeast(const std::string& text, const long least, long& value) {
   return used == text.size() && value >= least;
 }
 
+// Every choice of one value per axis, the last axis varying fastest (like the digits of a number).
+std::vector<std::vector<std::string>> combinations(const std::vector<GridAxis>& axes) {
+  std::vector<std::vector<std::string>> all{{}};
+  for (const GridAxis& axis : axes) {
+    std::vector<std::vector<std::string>> longer;
+    for (const std::vector<std::string>& first : all) {
+      for (const std::string& value : axis.values) {
+        longer.push_back(first);
+        longer.back().push_back(value);
+      }
+    }
+    all = std::move(longer);
+  }
+  return all;
+}
+
 }  // namespace
 
 EpisodeGrid::EpisodeGrid(GridSpec spec) : spec_(std::move(spec)) {
   for (const std::string& file : spec_.world_files) worlds_.push_back(loadWorld(file));
-  // Cells in the order of the rows: world, algorithm, then the axes like the digits of a number.
-  std::vector<size_t> digit(spec_.axes.size(), 0);
+  // Cells in the order of the rows: world, algorithm, then the values of the axes.
   for (size_t w = 0; w < worlds_.size(); ++w) {
     for (const std::string& algorithm : spec_.algorithms) {
-      bool more = true;
-      while (more) {
-        Cell cell{w, algorithm, {}, ""};
-        for (size_t a = 0; a < spec_.axes.size(); ++a) {
-          cell.values.push_back(spec_.axes[a].values[digit[a]]);
-        }
+      for (std::vector<std::string>& values : combinations(spec_.axes)) {
+        Cell cell{w, algorithm, std::move(values), ""};
         settings(cell, 0);  // bad values are a usage error before anything runs
         cell.row = rowFields(cell);
         cells_.push_back(std::move(cell));
-        more = false;
-        for (size_t a = spec_.axes.size(); a-- > 0 && !more;) {
-          more = ++digit[a] < spec_.axes[a].values.size();
-          if (!more) digit[a] = 0;
-        }
       }
     }
   }
