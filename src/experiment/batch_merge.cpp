@@ -15,24 +15,24 @@ struct Record {
   const RecordLine* line;
   std::string sweep;
   long unit, units, cell, robot, robots;
-  JsonValue json;
+  JsonValue row;  // the fields that name the row
+  EpisodeSample sample;
 };
 
 Record readRecord(const RecordLine& line) {
   try {
-    JsonValue json = JsonValue::parse(line.text);
-    Record r{&line,
-             json.at("sweep").string(),
-             json.at("unit").integer(),
-             json.at("units").integer(),
-             json.at("cell").integer(),
-             json.at("robot_index").integer(),
-             json.at("robots").integer(),
-             {}};
-    json.at("row").members();
-    json.at("samples").members();
-    r.json = std::move(json);
-    return r;
+    const JsonValue json = JsonValue::parse(line.text);
+    const JsonValue& row = json.at("row");
+    row.members();
+    return Record{&line,
+                  json.at("sweep").string(),
+                  json.at("unit").integer(),
+                  json.at("units").integer(),
+                  json.at("cell").integer(),
+                  json.at("robot_index").integer(),
+                  json.at("robots").integer(),
+                  row,
+                  EpisodeSample::fromJson(json.at("samples"))};
   } catch (const std::runtime_error& error) {
     throw std::runtime_error(line.origin + ": not a record of table2 or sweep --records (" +
                              error.what() + ")");
@@ -103,15 +103,13 @@ std::vector<std::string> rowsFromRecords(const RecordLines& lines) {
   EpisodeSamples samples;
   for (size_t i = 0; i < records.size(); ++i) {
     const Record& r = records[i];
-    const JsonValue& fields = r.json.at("row");
-    if (i > 0 && records[i - 1].cell == r.cell &&
-        records[i - 1].json.at("row").raw() != fields.raw()) {
+    if (i > 0 && records[i - 1].cell == r.cell && records[i - 1].row.raw() != r.row.raw()) {
       throw std::runtime_error(r.line->origin + ": cell " + std::to_string(r.cell) +
                                " named differently in another record");
     }
-    samples.add(EpisodeSample::fromJson(r.json.at("samples")));
+    samples.add(r.sample);
     if (i + 1 == records.size() || records[i + 1].cell != r.cell) {
-      rows.push_back(row(fields, samples));
+      rows.push_back(row(r.row, samples));
       samples = EpisodeSamples{};
     }
   }
