@@ -1,5 +1,4 @@
-// Runs the `experiment` executable of the build for the command-line tests: its exit status,
-// stdout and stderr.
+// Runs the `experiment` executable as a user would, for the tests of its command line.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -10,12 +9,15 @@
 #include <iterator>
 #include <string>
 
+inline const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
+
 struct Invocation {
   int status;
   std::string out;
   std::string err;
 };
 
+// `experiment ARGS`: its exit status, stdout and stderr.
 inline Invocation experiment(const std::string& args) {
   const std::string err_file = ::testing::TempDir() + "experiment_stderr.txt";
   const std::string command = std::string(EXPERIMENT_EXECUTABLE) + " " + args + " 2>" + err_file;

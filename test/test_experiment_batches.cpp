@@ -19,7 +19,6 @@
 
 namespace {
 
-const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
 // Short zero-latency episodes: the same seed gives the same episode bit for bit.
 const std::string kEpisodes = " --latency zero --max-sim-time 4";
 const std::string kSweep = "sweep --worlds " + kWorlds + "short_crossing.yaml," + kWorlds +

@@ -2,7 +2,6 @@
 // input (doc/design.md, "The experiment command line").
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,12 +10,6 @@
 #include <vector>
 
 #include "experiment_invocation.h"
-
-namespace {
-
-const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
-
-}  // namespace
 
 TEST(ExperimentCli, HelpListsTheVerbs) {
   const Invocation run = experiment("--help");
