@@ -82,10 +82,10 @@ verbs:
             --world FILE [--seeds K] (20) [--iterations 1000,2500,5000]
             [--algorithms drrt,modified_rrt_star] (the default; also rrtx, ...) and episode's
             options
+            [--jobs N] [--shard K/N] [--records]   as sweep's (table2 is a sweep of one world)
             -> one line per (algorithm, iterations): reached, collisions, time to goal and
                path length mean/sd/median (reached goals), replan latency median/p99/max and
                by outcome (as episode's), improve_ms_median/p99
-            [--jobs N] [--shard K/N] [--records]   as sweep's
 
   sweep    a grid of episodes: worlds x algorithms x values of episode options x seeds
             --worlds A.yaml,B.yaml [--algorithms drrt,modified_rrt_star] [--seeds K] (20)
