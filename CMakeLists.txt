@@ -123,6 +123,7 @@ add_library(${PROJECT_NAME}_planning
   src/planning/sampler.cpp
   src/planning/tree.cpp
   src/planning/tree_checks.cpp
+  src/planning/tree_extension.cpp
   src/planning/tree_planner.cpp
 )
 target_compile_options(${PROJECT_NAME}_planning PRIVATE ${RRT_REPLANNER_WARNINGS})
@@ -313,6 +314,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_optimum.cpp
     test/test_dynamic_rrt.cpp
     test/test_bit_star.cpp
+    test/test_narrow_passages.cpp
     test/test_planners.cpp
     test/test_rrt_star_step.cpp
     test/rrtx_graph_checks.cpp

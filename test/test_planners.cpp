@@ -8,24 +8,11 @@
 #include "rrt_replanner/planning/planner.h"
 #include "rrt_replanner/planning/rrt_star.h"
 #include "rrt_replanner/world/world_loader.h"
+#include "static_world.h"
 
 using namespace rrt_replanner;
 
 namespace {
-
-const std::string kWorlds = std::string(RRT_REPLANNER_SOURCE_DIR) + "/worlds/";
-
-struct StaticWorld {
-  World world;
-  std::shared_ptr<const MotionChecker> checker;
-  PlanningProblem problem;
-  explicit StaticWorld(const std::string& file) : world(loadWorld(kWorlds + file)) {
-    checker = std::make_shared<const MotionChecker>(
-        makeWorldChecker(world, CheckerParams{}, WorldObstacles::kStaticOnly));
-    problem =
-        PlanningProblem{world.robot().start, Point2{world.robot().goal.x, world.robot().goal.y}};
-  }
-};
 
 void expectTreeInvariants(const Tree& tree, const MotionChecker& checker) {
   ASSERT_FALSE(tree.empty());

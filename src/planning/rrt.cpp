@@ -1,14 +1,16 @@
 #include "rrt_replanner/planning/rrt.h"
 
+#include "rrt_replanner/planning/tree_extension.h"
+
 namespace rrt_replanner {
 
 void Rrt::iterate() {
   const Point2 target = sample();
-  const int nearest = tree_.nearest(target);
-  const Pose2 to = steer(tree_.node(nearest).pose, target, params().step_length);
-  if (planarDistance(tree_.node(nearest).pose, to) <= 1e-9) return;  // a node already
-  if (!edgeChecks(false).edgeFreeUnder(nearest, to)) return;
-  noteNode(tree_.addNode(to, nearest));
+  // New poses in collision are dropped before any edge: a blocked step looks for a detour.
+  const StartTreeChecks checks = edgeChecks(true);
+  extendTowards(tree_, target,
+                Growth{params().step_length, params().search_radius, checks,
+                       [this](const int n) { noteNode(n); }});
 }
 
 }  // namespace rrt_replanner

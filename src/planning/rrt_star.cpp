@@ -12,9 +12,9 @@ RrtStar::RrtStar(std::shared_ptr<const MotionChecker> checker, const PlanningPro
 
 void RrtStar::iterate() {
   const Point2 target = sample();
-  const double radius = searchRadius();
   // Lazily, a new pose that is itself in collision is dropped before any edge.
-  const int added = step_.extend(tree_, target, radius, edgeChecks(params().informed));
+  const int added =
+      step_.extend(tree_, target, searchRadius(), edgeChecks(params().informed), edgeChecks(true));
   if (added >= 0) noteNode(added);
 }
 

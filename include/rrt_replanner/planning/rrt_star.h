@@ -1,5 +1,6 @@
 // RRT*: S. Karaman and E. Frazzoli, "Sampling-based algorithms for optimal motion planning",
-// IJRR 30(7), 2011 (Algorithm 6), grown from the start one RrtStarStep at a time: each new node
+// IJRR 30(7), 2011 (Algorithm 6), grown from the start one RrtStarExtension at a time (the
+// report's step, and a detour through any neighbour when it is blocked): each new node
 // takes the cheapest parent within the search radius, then the neighbours it makes cheaper move
 // under it. A rewired node's heading changes, so the turns at it towards its children are checked
 // again before the move (StartTreeChecks::reparentFree).
@@ -13,7 +14,7 @@
 
 #include <random>
 
-#include "rrt_replanner/planning/rrt_star_step.h"
+#include "rrt_replanner/planning/rrt_star_extension.h"
 #include "rrt_replanner/planning/tree_planner.h"
 
 namespace rrt_replanner {
@@ -30,7 +31,7 @@ class RrtStar : public TreePlanner {
  private:
   double searchRadius() const;
 
-  RrtStarStep step_;
+  RrtStarExtension step_;
 };
 
 }  // namespace rrt_replanner
