@@ -102,6 +102,7 @@ target_link_libraries(${PROJECT_NAME}_collision ${PROJECT_NAME}_world fcl)
 add_library(${PROJECT_NAME}_planning
   src/control/path_follower.cpp
   src/perception/obstacle_tracker.cpp
+  src/planning/bidirectional_planner.cpp
   src/planning/bit_star.cpp
   src/planning/bit_star_queue.cpp
   src/planning/bit_star_samples.cpp
@@ -113,6 +114,7 @@ add_library(${PROJECT_NAME}_planning
   src/planning/planner.cpp
   src/planning/replanning_planner.cpp
   src/planning/rrt.cpp
+  src/planning/rrt_connect.cpp
   src/planning/rrt_star.cpp
   src/planning/rrt_star_step.cpp
   src/planning/rrtx.cpp

@@ -1,11 +1,12 @@
 // Narrow passages and long routes: every static planner solves the serpentine and the maze within
-// 10,000 iterations, on every seed tried, with a path the independent oracle finds free.
+// 10,000 iterations, on every seed tried, with a path the independent oracle finds free; the
+// bidirectional planners' joined paths, the meeting turn included, are exact under the checker.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "oracle.h"
-#include "rrt_replanner/planning/planner.h"
+#include "rrt_replanner/planning/bidirectional_planner.h"
 #include "rrt_replanner/planning/optimum.h"
 #include "static_world.h"
 
@@ -37,8 +38,8 @@ void expectSolvedOnEverySeed(const std::string& file, const int seeds) {
       s.world, s.world.robot().footprint.inflated(CheckerParams{}.margin),
       Point2{s.problem.start.x, s.problem.start.y}, s.problem.goal, PlannerParams{}.goal_tolerance);
   for (const std::string& algorithm : staticPlannerNames()) {
-    // RRT does not optimise: its cost has no bound.
-    const bool optimising = algorithm != "rrt";
+    // RRT and RRT-Connect do not optimise: their cost has no bound.
+    const bool optimising = algorithm != "rrt" && algorithm != "rrt_connect";
     for (int seed = 0; seed < seeds; ++seed) {
       SCOPED_TRACE(algorithm + " seed " + std::to_string(seed));
       std::mt19937_64 rng(seed);
@@ -67,3 +68,50 @@ TEST(NarrowPassages, EveryStaticPlannerSolvesTheSerpentine) {
 }
 
 TEST(NarrowPassages, EveryStaticPlannerSolvesTheMaze) { expectSolvedOnEverySeed("maze.yaml", 5); }
+
+const std::vector<std::string> kBidirectional{"rrt_connect"};
+
+TEST(Bidirectional, StatusesForBadProblems) {
+  const StaticWorld s("report_static.yaml");
+  for (const std::string& algorithm : kBidirectional) {
+    SCOPED_TRACE(algorithm);
+    std::mt19937_64 rng(1);
+    const auto status = [&](const Pose2& start, const Point2& goal) {
+      return makePlanner(algorithm, s.checker, PlanningProblem{start, goal}, PlannerParams{}, rng)
+          ->solve(Termination{100});
+    };
+    EXPECT_EQ(status(Pose2{-6, 10, 0}, Point2{12, 12}), PlannerStatus::kStartInCollision);
+    EXPECT_EQ(status(Pose2{-12, 12, 0}, Point2{4, 12}), PlannerStatus::kGoalInCollision);
+    EXPECT_EQ(status(Pose2{-20, 12, 0}, Point2{12, 12}), PlannerStatus::kOutOfBounds);
+    EXPECT_EQ(status(Pose2{NAN, 12, 0}, Point2{12, 12}), PlannerStatus::kInvalidInput);
+  }
+}
+
+TEST(Bidirectional, JoinedPathsAreFreeWithTheMeetingTurn) {
+  // The serpentine's bends: the trees meet in corridors where many turns collide.
+  const StaticWorld s("serpentine.yaml");
+  for (const std::string& algorithm : kBidirectional) {
+    SCOPED_TRACE(algorithm);
+    std::mt19937_64 rng(3);
+    const auto planner = makePlanner(algorithm, s.checker, s.problem, PlannerParams{}, rng);
+    ASSERT_EQ(planner->solve(Termination{kBudget}), PlannerStatus::kSolved);
+    const auto* bidirectional = dynamic_cast<const BidirectionalPlanner*>(planner.get());
+    ASSERT_NE(bidirectional, nullptr);
+    EXPECT_GT(bidirectional->goalTree().size(), 1);
+    EXPECT_EQ(bidirectional->goalTree().direction(), TreeDirection::kToRoot);
+    const std::vector<Pose2> path = planner->bestPath();
+    double length = 0.0;
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      length += planarDistance(path[i], path[i + 1]);
+      // The turn on the spot at each waypoint, the meeting one included, then the drive.
+      const Pose2 turned{path[i].x, path[i].y, heading(path[i], path[i + 1])};
+      EXPECT_FALSE(s.checker->checkStaticEdge(path[i], turned).collides) << "turn at " << i;
+      EXPECT_FALSE(s.checker->checkEdge(path[i], path[i + 1]).collides) << "edge " << i;
+    }
+    EXPECT_NEAR(length, planner->bestCost(), 1e-9);
+    EXPECT_EQ(oracleCollisions(s, path), 0);
+    planner->clear();
+    EXPECT_TRUE(bidirectional->goalTree().empty());
+    EXPECT_EQ(planner->iterations(), 0);
+  }
+}

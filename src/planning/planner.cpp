@@ -7,6 +7,7 @@
 
 #include "rrt_replanner/planning/bit_star.h"
 #include "rrt_replanner/planning/rrt.h"
+#include "rrt_replanner/planning/rrt_connect.h"
 #include "rrt_replanner/planning/rrt_star.h"
 
 namespace rrt_replanner {
@@ -89,7 +90,7 @@ void PlannerParams::validate() const {
 }
 
 std::vector<std::string> staticPlannerNames() {
-  return {"rrt", "rrt_star", "informed_rrt_star", "bit_star"};
+  return {"rrt", "rrt_star", "informed_rrt_star", "bit_star", "rrt_connect"};
 }
 
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
@@ -112,6 +113,9 @@ std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
   }
   if (algorithm == "bit_star")
     return std::make_unique<BitStar>(std::move(checker), problem, params, rng);
+  if (algorithm == "rrt_connect") {
+    return std::make_unique<RrtConnect>(std::move(checker), problem, params, rng);
+  }
   std::string known;
   for (const std::string& name : staticPlannerNames()) known += (known.empty() ? "" : ", ") + name;
   throw std::invalid_argument("unknown algorithm '" + algorithm + "' (known: " + known + ")");

@@ -54,9 +54,9 @@ double Sampler::measure() const {
   return std::min(bounds_area, M_PI * a * b);
 }
 
-Point2 Sampler::sample(std::mt19937_64& rng) const {
+Point2 Sampler::sample(std::mt19937_64& rng, const Point2& biased) const {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  if (unit(rng) < goal_bias_) return goal_;
+  if (unit(rng) < goal_bias_) return biased;
   return uniform(rng);
 }
 

@@ -105,6 +105,7 @@ class Planner {
 // - "informed_rrt_star": RRT* with informed sampling once solved and Karaman & Frazzoli's
 //   shrinking radius over the sampled region (capped at search_radius).
 // - "bit_star": Batch Informed Trees (bit_star.h); iterations count samples drawn.
+// - "rrt_connect": Kuffner & LaValle's RRT-Connect, a start tree and a goal tree (rrt_connect.h).
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
                                      std::shared_ptr<const MotionChecker> checker,
                                      const PlanningProblem& problem, const PlannerParams& params,

@@ -20,7 +20,10 @@ class Sampler {
   // The point sampled with probability goal_bias (a goal-rooted tree's is the robot, which moves).
   void setGoal(const Point2& goal) { goal_ = goal; }
 
-  Point2 sample(std::mt19937_64& rng) const;
+  Point2 sample(std::mt19937_64& rng) const { return sample(rng, goal_); }
+  // The same with `biased` sampled with probability goal_bias (a goal-rooted tree grown beside a
+  // start-rooted one aims at the start).
+  Point2 sample(std::mt19937_64& rng, const Point2& biased) const;
 
   // Area of the region samples come from: the bounds, or the informed ellipse if smaller.
   double measure() const;

@@ -29,6 +29,8 @@ class TreePlanner : public Planner {
   virtual void iterate() = 0;
 
   Point2 sample() { return sampler_.sample(rng_); }
+  // A sample whose bias is towards `biased` instead of the goal.
+  Point2 sample(const Point2& biased) { return sampler_.sample(rng_, biased); }
   // Area of the region samples currently come from (shrinks once informed sampling starts).
   double samplingMeasure() const { return sampler_.measure(); }
   // The edge checks of this start-rooted tree (StartTreeChecks; `screen_poses`: see there).
@@ -40,6 +42,8 @@ class TreePlanner : public Planner {
   void noteNode(int node);
 
   const PlannerParams& params() const { return params_; }
+  const MotionChecker& checker() const { return *checker_; }
+  const PlanningProblem& problem() const { return problem_; }
   Tree tree_;
 
  private:
