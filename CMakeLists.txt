@@ -103,6 +103,7 @@ add_library(${PROJECT_NAME}_planning
   src/control/path_follower.cpp
   src/perception/obstacle_tracker.cpp
   src/planning/bidirectional_planner.cpp
+  src/planning/birrt_star.cpp
   src/planning/bit_star.cpp
   src/planning/bit_star_queue.cpp
   src/planning/bit_star_samples.cpp

@@ -69,7 +69,7 @@ TEST(NarrowPassages, EveryStaticPlannerSolvesTheSerpentine) {
 
 TEST(NarrowPassages, EveryStaticPlannerSolvesTheMaze) { expectSolvedOnEverySeed("maze.yaml", 5); }
 
-const std::vector<std::string> kBidirectional{"rrt_connect"};
+const std::vector<std::string> kBidirectional{"rrt_connect", "birrt_star"};
 
 TEST(Bidirectional, StatusesForBadProblems) {
   const StaticWorld s("report_static.yaml");

@@ -32,7 +32,7 @@ verbs:
 
   plan    one planner run on the world's walls and blocks (moving obstacles ignored)
             --world FILE --algorithm rrt|rrt_star|informed_rrt_star|bit_star
-                                     |rrt_connect
+                                     |rrt_connect|birrt_star
             [--iterations N]         default 5000
             [--seed S]               default 0 (std::mt19937_64)
             [--start x,y,yaw] [--goal x,y,yaw]   default: the world's

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rrt_replanner/planning/birrt_star.h"
 #include "rrt_replanner/planning/bit_star.h"
 #include "rrt_replanner/planning/rrt.h"
 #include "rrt_replanner/planning/rrt_connect.h"
@@ -90,7 +91,7 @@ void PlannerParams::validate() const {
 }
 
 std::vector<std::string> staticPlannerNames() {
-  return {"rrt", "rrt_star", "informed_rrt_star", "bit_star", "rrt_connect"};
+  return {"rrt", "rrt_star", "informed_rrt_star", "bit_star", "rrt_connect", "birrt_star"};
 }
 
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
@@ -115,6 +116,9 @@ std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
     return std::make_unique<BitStar>(std::move(checker), problem, params, rng);
   if (algorithm == "rrt_connect") {
     return std::make_unique<RrtConnect>(std::move(checker), problem, params, rng);
+  }
+  if (algorithm == "birrt_star") {
+    return std::make_unique<BiRrtStar>(std::move(checker), problem, params, rng);
   }
   std::string known;
   for (const std::string& name : staticPlannerNames()) known += (known.empty() ? "" : ", ") + name;

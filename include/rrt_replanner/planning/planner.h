@@ -106,6 +106,7 @@ class Planner {
 //   shrinking radius over the sampled region (capped at search_radius).
 // - "bit_star": Batch Informed Trees (bit_star.h); iterations count samples drawn.
 // - "rrt_connect": Kuffner & LaValle's RRT-Connect, a start tree and a goal tree (rrt_connect.h).
+// - "birrt_star": a bidirectional RRT*, both trees rewired, anytime (birrt_star.h).
 std::unique_ptr<Planner> makePlanner(const std::string& algorithm,
                                      std::shared_ptr<const MotionChecker> checker,
                                      const PlanningProblem& problem, const PlannerParams& params,
