@@ -320,6 +320,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_narrow_passages.cpp
     test/test_planners.cpp
     test/test_rrt_star_step.cpp
+    test/test_rrt_star_step_reference.cpp
     test/rrtx_graph_checks.cpp
     test/test_rrtx.cpp
     test/test_rrtx_graph.cpp
