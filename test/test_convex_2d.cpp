@@ -126,3 +126,33 @@ TEST(Convex2d, RectanglesDistanceAgreesWithBruteForceOnRandomPoses) {
   EXPECT_GT(touching, 20);
   EXPECT_LT(touching, 280);
 }
+
+TEST(Convex2d, SegmentDistanceAgreesWithPointsAlongTheSegment) {
+  // The least distance to the rectangle of 2001 points along the segment is at most 1 mm more
+  // than the exact one (the segments are at most 4 m long), and never less.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0);
+  const Box2 rect{-0.5, 1.0, -0.25, 0.4};
+  int meeting = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Point2 a{pos(rng), pos(rng)};
+    const Point2 b = i % 10 == 0 ? a : Point2{pos(rng), pos(rng)};
+    const double exact = std::sqrt(squaredSegmentDistance(rect, a, b));
+    double sampled = rect.distanceTo(a);
+    for (int k = 1; k <= 2000; ++k) {
+      const double f = k / 2000.0;
+      sampled =
+          std::min(sampled, rect.distanceTo(Point2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
+    }
+    EXPECT_LE(exact, sampled + 1e-12) << i;
+    EXPECT_LE(sampled - exact, 1e-3) << i;
+    EXPECT_NEAR(exact, std::sqrt(squaredSegmentDistance(rect, b, a)), 1e-12) << i;
+    meeting += exact == 0.0;
+  }
+  EXPECT_GT(meeting, 20);
+  EXPECT_LT(meeting, 280);
+  // Along a side and through a corner: touching is meeting.
+  EXPECT_EQ(squaredSegmentDistance(rect, Point2{-2.0, 0.4}, Point2{2.0, 0.4}), 0.0);
+  EXPECT_EQ(squaredSegmentDistance(rect, Point2{0.0, 0.9}, Point2{1.5, -0.6}), 0.0);
+  EXPECT_DOUBLE_EQ(squaredSegmentDistance(rect, Point2{-2.0, 1.4}, Point2{2.0, 1.4}), 1.0);
+}

@@ -1,6 +1,6 @@
 // The shortcuts a planner takes through the motion checker: the inscribed disk that answers for
-// every yaw, and edges from one pose that share what their turns met. Both may only ever say
-// "collides" where the full check says so too.
+// every yaw or along an edge, and edges from one pose that share what their turns met. They may
+// only ever say "collides" where the full check says so too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +72,36 @@ TEST(InscribedDisk, CollidesAtEveryYawOnlyWhenEveryYawCollides) {
   EXPECT_FALSE(checker.collidesAtEveryYaw(Point2{-1.0, -2.0}, 3.0, Against::kStatic));
   EXPECT_FALSE(checker.collidesAtEveryYaw(Point2{-1.0, -2.0}, 0.0));  // not yet
   EXPECT_FALSE(checker.collidesAtEveryYaw(Point2{NAN, 0.0}, 0.0));
+}
+
+TEST(MotionChecker, EdgeCollidesIsTheFullChecksAnswer) {
+  // Random edges, many of them across the block or the walls, some grazing a corner, some in the
+  // traffic's way: the answer without the time of contact (and, for most edges that collide,
+  // without a sweep: the inscribed disk meets the block) is the full check's, every time.
+  for (const bool traffic : {false, true}) {
+    const MotionChecker checker = makeChecker(traffic);
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> coordinate(-5.5, 5.5), yaw(-M_PI, M_PI), time(0, 8);
+    int colliding = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const Pose2 from{coordinate(rng), coordinate(rng), yaw(rng)};
+      const Point2 to{from.x + 0.3 * coordinate(rng), from.y + 0.3 * coordinate(rng)};
+      const Pose2 driven{to.x, to.y,
+                         i % 3 == 0 ? yaw(rng) : std::atan2(to.y - from.y, to.x - from.x)};
+      const double t0 = time(rng);
+      const bool collides = checker.checkEdge(from, driven, t0).collides;
+      colliding += collides;
+      EXPECT_EQ(checker.edgeCollides(from, driven, t0), collides) << i;
+      EXPECT_EQ(checker.staticEdgeCollides(from, driven),
+                checker.checkStaticEdge(from, driven).collides)
+          << i;
+    }
+    EXPECT_GT(colliding, 600) << "traffic " << traffic;
+    EXPECT_LT(colliding, 2400) << "traffic " << traffic;
+  }
+  const MotionChecker checker = makeChecker(false);
+  EXPECT_TRUE(checker.edgeCollides(Pose2{NAN, 0.0, 0.0}, Pose2{1.0, 4.0, 0.0}, 0.0));
+  EXPECT_TRUE(checker.staticEdgeCollides(Pose2{-3.0, 0.0, 0.0}, Pose2{1.0, INFINITY, 0.0}));
 }
 
 TEST(EdgesFromPose, SameAnswersAsTheCheckerWithFewerChecks) {

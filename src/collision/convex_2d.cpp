@@ -10,6 +10,36 @@ double cross(const Point2& o, const Point2& a, const Point2& b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+// Squared distance from p to the segment from a to b.
+double squaredDistanceToSegment(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double length_squared = dx * dx + dy * dy;
+  const double along =
+      length_squared > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / length_squared : 0.0;
+  const double f = std::clamp(along, 0.0, 1.0);
+  const double ex = a.x + f * dx - p.x, ey = a.y + f * dy - p.y;
+  return ex * ex + ey * ey;
+}
+
+// Whether the segment from a to b meets `rect` (Liang and Barsky's clipping of the segment by the
+// rectangle's four sides; touching counts).
+bool segmentMeets(const Box2& rect, const Point2& a, const Point2& b) {
+  double enter = 0.0, leave = 1.0;
+  const auto clip = [&](const double towards, const double room) {
+    if (towards == 0.0) return room >= 0.0;  // parallel to the side: inside it or not
+    const double f = room / towards;
+    if (towards < 0.0) {
+      enter = std::max(enter, f);
+    } else {
+      leave = std::min(leave, f);
+    }
+    return enter <= leave;
+  };
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return clip(-dx, a.x - rect.min_x) && clip(dx, rect.max_x - a.x) && clip(-dy, a.y - rect.min_y) &&
+         clip(dy, rect.max_y - a.y);
+}
+
 }  // namespace
 
 std::array<Point2, 4> placedCorners(const Box2& rect, const Pose2& pose) {
@@ -100,6 +130,16 @@ double rectanglesDistance(const Box2& a, const Pose2& a_pose, const Box2& b, con
     distance = std::min({distance, a.distanceTo(b_in_a[i]), b.distanceTo(a_in_b[i])});
   }
   return distance;
+}
+
+double squaredSegmentDistance(const Box2& rect, const Point2& a, const Point2& b) {
+  if (segmentMeets(rect, a, b)) return 0.0;
+  double squared = std::min(rect.squaredDistanceTo(a), rect.squaredDistanceTo(b));
+  for (const Point2& corner : {Point2{rect.min_x, rect.min_y}, Point2{rect.max_x, rect.min_y},
+                               Point2{rect.max_x, rect.max_y}, Point2{rect.min_x, rect.max_y}}) {
+    squared = std::min(squared, squaredDistanceToSegment(corner, a, b));
+  }
+  return squared;
 }
 
 }  // namespace rrt_replanner

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rrt_replanner/collision/convex_2d.h"
 #include "rrt_replanner/collision/fcl_hull.h"
 
 namespace rrt_replanner {
@@ -132,7 +133,24 @@ CheckResult MotionChecker::checkMovingEdge(const Pose2& from, const Pose2& to,
   return checkMotion(EdgeMotion(from, to, t0, params_.timing), Against::kMoving);
 }
 
+bool MotionChecker::edgeCollides(const Pose2& from, const Pose2& to, const double t0) const {
+  if (!isFinite(from) || !isFinite(to) || !std::isfinite(t0)) return true;
+  return check(EdgeMotion(from, to, t0, params_.timing), Against::kEverything, Until::kAnyContact)
+      .collides;
+}
+
+bool MotionChecker::staticEdgeCollides(const Pose2& from, const Pose2& to) const {
+  if (!isFinite(from) || !isFinite(to)) return true;
+  return check(EdgeMotion(from, to, 0.0, params_.timing), Against::kStatic, Until::kAnyContact)
+      .collides;
+}
+
 CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const Against against) const {
+  return check(motion, against, Until::kFirstContact);
+}
+
+CheckResult MotionChecker::check(const EdgeMotion& motion, const Against against,
+                                 const Until until) const {
   CheckResult result;
   const Pose2 start = motion.phase(0).begin;
   if (!isFinite(start) || !isFinite(motion.phase(motion.phaseCount() - 1).end) ||
@@ -142,9 +160,12 @@ CheckResult MotionChecker::checkMotion(const EdgeMotion& motion, const Against a
   const bool with_static = against != Against::kMoving;
   if (with_static && !insideArena(scene_->arena(), robot_, robot_radius_, start))
     record(result, motion.t0(), "arena");
-  if (with_static && !result.collides) checkStatic(motion, result);
+  if (with_static && !result.collides) checkStatic(motion, until, result);
   if (against != Against::kStatic) {
-    for (const MovingObstacleModel& obstacle : moving_) checkMoving(motion, obstacle, result);
+    for (const MovingObstacleModel& obstacle : moving_) {
+      if (until == Until::kAnyContact && result.collides) break;
+      checkMoving(motion, obstacle, result);
+    }
   }
   if (with_static && !result.collides &&
       !insideArena(scene_->arena(), robot_, robot_radius_,
@@ -181,7 +202,26 @@ bool MotionChecker::collidesAtEveryYaw(const Point2& p, const double t,
   return false;
 }
 
-void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) const {
+bool MotionChecker::diskMeetsAny(const EdgeMotion& motion, const std::vector<int>& boxes) const {
+  const double r = robot_inscribed_radius_;
+  if (!(r > 0.0)) return false;
+  for (const int index : boxes) {
+    const OrientedBox& box = scene_->boxes()[index];
+    const Box2 local = Box2::centered(box.size_x, box.size_y);
+    for (int i = 0; i < motion.phaseCount(); ++i) {
+      const Pose2& a = motion.phase(i).begin;
+      const Pose2& b = motion.phase(i).end;
+      if (squaredSegmentDistance(local, inFrame(box.center, Point2{a.x, a.y}),
+                                 inFrame(box.center, Point2{b.x, b.y})) < r * r) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+void MotionChecker::checkStatic(const EdgeMotion& motion, const Until until,
+                                CheckResult& result) const {
   // One broadphase query for the whole motion, then each phase against the candidates whose
   // bounds meet its own.
   std::array<Box2, 3> bounds{};
@@ -194,6 +234,10 @@ void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) c
   candidates.clear();
   scene_->candidates(all, candidates);
   if (candidates.empty()) return;
+  if (until == Until::kAnyContact && diskMeetsAny(motion, candidates)) {
+    record(result, motion.t0(), scene_->boxes()[candidates.front()].name);
+    return;
+  }
   for (int i = 0; i < motion.phaseCount(); ++i) {
     const MotionPhase& phase = motion.phase(i);
     for (const int index : candidates) {
@@ -203,6 +247,7 @@ void MotionChecker::checkStatic(const EdgeMotion& motion, CheckResult& result) c
                                     phase.t_begin, inFrame(box.center, phase.end), phase.t_end,
                                     Box2::centered(box.size_x, box.size_y), sweep_);
       if (!std::isnan(t)) record(result, t, box.name);
+      if (until == Until::kAnyContact && result.collides) return;
     }
     if (result.collides) return;  // later phases can only touch later
   }

@@ -18,7 +18,7 @@ bool StartTreeChecks::edgeFreeUnder(const int parent, const Pose2& child) const 
 }
 
 bool StartTreeChecks::edgeFreeAt(const Pose2& from, const double t, const Pose2& to) const {
-  return !checker_.checkEdge(from, Pose2{to.x, to.y, heading(from, to)}, t).collides;
+  return !checker_.edgeCollides(from, Pose2{to.x, to.y, heading(from, to)}, t);
 }
 
 bool StartTreeChecks::reparentFree(const int n, const int new_parent, const Pose2& moved) const {
@@ -28,7 +28,7 @@ bool StartTreeChecks::reparentFree(const int n, const int new_parent, const Pose
   if (!checker_.movingObstacles().empty()) return subtreeFreeFrom(n, moved, arrival);
   for (const int child : tree_.node(n).children) {
     const Pose2 turned{moved.x, moved.y, heading(moved, tree_.node(child).pose)};
-    if (checker_.checkEdge(moved, turned, arrival).collides) return false;
+    if (checker_.edgeCollides(moved, turned, arrival)) return false;
   }
   return true;
 }
@@ -81,7 +81,7 @@ bool GoalTreeChecks::reparentFree(const int n, const int new_parent, const Pose2
   if (!edgeFree(moved, new_parent)) return false;
   for (const int c : tree_.node(n).children) {
     const Pose2& child = tree_.node(c).pose;
-    if (checker_.checkStaticEdge(Pose2{moved.x, moved.y, child.yaw}, moved).collides) return false;
+    if (checker_.staticEdgeCollides(Pose2{moved.x, moved.y, child.yaw}, moved)) return false;
   }
   return true;
 }
@@ -99,9 +99,9 @@ bool GoalTreeChecks::edgeFree(const Pose2& from, const int n) const {
   const Pose2 to = driveTarget(n, from.yaw);
   const double t = earliestTime(Point2{from.x, from.y});
   if (checker_.movingObstacles().empty() || t > now_ + horizon_) {
-    return !checker_.checkStaticEdge(from, to).collides;
+    return !checker_.staticEdgeCollides(from, to);
   }
-  return !checker_.checkEdge(from, to, t).collides;
+  return !checker_.edgeCollides(from, to, t);
 }
 
 bool GoalTreeChecks::blockedAt(const Point2& p) const {
@@ -135,7 +135,7 @@ std::vector<int> GoalTreeChecks::staticallyCollidingEdges() const {
   std::vector<int> colliding;
   for (int n = 1; n < tree_.size(); ++n) {
     const TreeNode& node = tree_.node(n);
-    if (checker_.checkStaticEdge(node.pose, driveTarget(node.parent, node.pose.yaw)).collides) {
+    if (checker_.staticEdgeCollides(node.pose, driveTarget(node.parent, node.pose.yaw))) {
       colliding.push_back(n);
     }
   }

@@ -39,4 +39,9 @@ bool hullOverlapsRectOnAxes(const Point2* points, int n, const Point2* axes, int
 // so it is the least distance of either's corners to the other, after a separating-axis test.
 double rectanglesDistance(const Box2& a, const Pose2& a_pose, const Box2& b, const Pose2& b_pose);
 
+// Squared distance between the segment from a to b and `rect` (0 when they meet). Exact in the
+// same way: a segment and a rectangle that are apart are closest at an end of the segment or at a
+// corner of the rectangle.
+double squaredSegmentDistance(const Box2& rect, const Point2& a, const Point2& b);
+
 }  // namespace rrt_replanner

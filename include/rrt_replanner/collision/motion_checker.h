@@ -74,6 +74,15 @@ class MotionChecker {
   // validity and a tree that outlives the predictions (Dynamic RRT) are checked against.
   CheckResult checkStaticEdge(const Pose2& from, const Pose2& to) const;
   CheckResult checkStaticPose(const Pose2& pose) const { return checkStaticEdge(pose, pose); }
+  // checkEdge(from, to, t0).collides and checkStaticEdge(from, to).collides, without the time
+  // of contact, which the planners' free-or-not questions never use: they stop at the first proof
+  // of contact. One proof comes before any sweep: an edge along which the disk inscribed in the
+  // footprint (see collidesAtEveryYaw) meets a wall or a block collides, whatever its turns and
+  // times, and a few distances per nearby box tell it, where the sweep of such an edge would
+  // narrow down when it collides. Exact for the disk (the sweep counts contact within
+  // contact_epsilon, far above the distance's rounding), so the answers are the same.
+  bool edgeCollides(const Pose2& from, const Pose2& to, double t0) const;
+  bool staticEdgeCollides(const Pose2& from, const Pose2& to) const;
 
   // Whether the disk inscribed in the robot's footprint (with the margin) about its origin, at p
   // at time t, meets something: then the footprint at p meets it at every yaw, and every motion
@@ -91,8 +100,14 @@ class MotionChecker {
   const Box2& robotRect() const { return robot_; }
 
  private:
-  // Earliest contact with the static boxes, before `best` (NaN: none yet).
-  void checkStatic(const EdgeMotion& motion, CheckResult& result) const;
+  // How far a check goes: to the earliest contact (its time and obstacle), or to any.
+  enum class Until { kFirstContact, kAnyContact };
+  CheckResult check(const EdgeMotion& motion, Against against, Until until) const;
+  // Contact with the static boxes, recorded in `result` (the earliest, or any).
+  void checkStatic(const EdgeMotion& motion, Until until, CheckResult& result) const;
+  // Whether the disk inscribed in the footprint, carried along the motion's phases, meets one of
+  // the scene's `boxes`.
+  bool diskMeetsAny(const EdgeMotion& motion, const std::vector<int>& boxes) const;
   void checkMoving(const EdgeMotion& motion, const MovingObstacleModel& obstacle,
                    CheckResult& result) const;
   // Bounds of everything the robot sweeps in the motion.
