@@ -19,7 +19,8 @@ struct NearestNeighbors::Index {
     int child[2]{-1, -1};  // lower, upper half; -1: a leaf
     bool split_x{true};
     double split{0.0};
-    std::vector<int> points;  // leaves only
+    std::vector<int> points;     // leaves only
+    std::vector<Point2> coords;  // leaves only: where each of `points` is, read without a lookup
   };
   std::vector<Point2> points;
   std::vector<Cell> cells;
@@ -35,7 +36,7 @@ struct NearestNeighbors::Index {
     while (!cells[root].box.contains(p)) {
       const Cell old = cells[root];
       const double w = old.box.length(), h = old.box.width();
-      Cell parent{old.box, {-1, -1}, w <= h, 0.0, {}};
+      Cell parent{old.box, {-1, -1}, w <= h, 0.0, {}, {}};
       const bool grow_x = w <= h;
       const bool towards_low = grow_x ? p.x < old.box.min_x : p.y < old.box.min_y;
       if (grow_x) {
@@ -69,18 +70,20 @@ struct NearestNeighbors::Index {
     const double split =
         split_x ? 0.5 * (c.box.min_x + c.box.max_x) : 0.5 * (c.box.min_y + c.box.max_y);
     if ((split_x ? c.box.length() : c.box.width()) < 1e-9) return;  // coincident points
-    Cell low{c.box, {-1, -1}, true, 0.0, {}};
+    Cell low{c.box, {-1, -1}, true, 0.0, {}, {}};
     Cell high = low;
     (split_x ? low.box.max_x : low.box.max_y) = split;
     (split_x ? high.box.min_x : high.box.min_y) = split;
     for (const int i : c.points) {
-      ((split_x ? points[i].x : points[i].y) < split ? low : high).points.push_back(i);
+      Cell& half = (split_x ? points[i].x : points[i].y) < split ? low : high;
+      half.points.push_back(i);
+      half.coords.push_back(points[i]);
     }
     cells.push_back(std::move(low));
     cells.push_back(std::move(high));
     Cell& parent = cells[id];  // the pushes may have moved it
-    parent.points.clear();
-    parent.points.shrink_to_fit();
+    parent.points = {};
+    parent.coords = {};
     parent.split_x = split_x;
     parent.split = split;
     parent.child[0] = static_cast<int>(cells.size()) - 2;
@@ -91,7 +94,7 @@ struct NearestNeighbors::Index {
     const int id = static_cast<int>(points.size());
     points.push_back(p);
     if (root < 0) {
-      cells.push_back(Cell{Box2::around(p).grown(1.0), {-1, -1}, true, 0.0, {}});
+      cells.push_back(Cell{Box2::around(p).grown(1.0), {-1, -1}, true, 0.0, {}, {}});
       root = 0;
     }
     growRootTowards(p);
@@ -101,6 +104,7 @@ struct NearestNeighbors::Index {
       cell = c.child[(c.split_x ? p.x : p.y) < c.split ? 0 : 1];
     }
     cells[cell].points.push_back(id);
+    cells[cell].coords.push_back(p);
     if (cells[cell].points.size() > kBucket) splitLeaf(cell);
   }
 
@@ -108,10 +112,13 @@ struct NearestNeighbors::Index {
     for (Cell& c : cells) {
       if (c.child[0] >= 0) continue;
       size_t kept = 0;
-      for (const int i : c.points) {
-        if (renumbered[i] >= 0) c.points[kept++] = renumbered[i];
+      for (size_t j = 0; j < c.points.size(); ++j) {
+        if (renumbered[c.points[j]] < 0) continue;
+        c.coords[kept] = c.coords[j];
+        c.points[kept++] = renumbered[c.points[j]];
       }
       c.points.resize(kept);
+      c.coords.resize(kept);
     }
     size_t kept = 0;
     for (size_t i = 0; i < points.size(); ++i) {
@@ -124,8 +131,9 @@ struct NearestNeighbors::Index {
   void nearest(const int cell, const Point2& q, int& best, double& best_squared) const {
     const Cell& c = cells[cell];
     if (c.child[0] < 0) {
-      for (const int i : c.points) {
-        const double dx = q.x - points[i].x, dy = q.y - points[i].y;
+      for (size_t j = 0; j < c.points.size(); ++j) {
+        const int i = c.points[j];
+        const double dx = q.x - c.coords[j].x, dy = q.y - c.coords[j].y;
         const double squared = dx * dx + dy * dy;
         if (squared < best_squared || (squared == best_squared && i < best)) {
           best = i;
@@ -146,15 +154,42 @@ struct NearestNeighbors::Index {
                     std::vector<int>& out) const {
     const Cell& c = cells[cell];
     if (c.box.squaredDistanceTo(q) >= squared_radius) return;
+    // A cell wholly inside the radius: its points all pass the test below (the distances, rounded,
+    // are at most the farthest corner's), in the same order.
+    if (squaredFarthest(c.box, q) < squared_radius) {
+      appendAll(cell, out);
+      return;
+    }
     if (c.child[0] < 0) {
-      for (const int i : c.points) {
-        const double dx = q.x - points[i].x, dy = q.y - points[i].y;
-        if (dx * dx + dy * dy < squared_radius) out.push_back(i);
+      // Without a branch per point: inside or not is a coin toss near the radius.
+      size_t n = out.size();
+      out.resize(n + c.points.size());
+      for (size_t j = 0; j < c.points.size(); ++j) {
+        const double dx = q.x - c.coords[j].x, dy = q.y - c.coords[j].y;
+        out[n] = c.points[j];
+        n += dx * dx + dy * dy < squared_radius ? 1 : 0;
       }
+      out.resize(n);
       return;
     }
     withinRadius(c.child[0], q, squared_radius, out);
     withinRadius(c.child[1], q, squared_radius, out);
+  }
+
+  static double squaredFarthest(const Box2& box, const Point2& q) {
+    const double dx = std::max(q.x - box.min_x, box.max_x - q.x);
+    const double dy = std::max(q.y - box.min_y, box.max_y - q.y);
+    return dx * dx + dy * dy;
+  }
+
+  void appendAll(const int cell, std::vector<int>& out) const {
+    const Cell& c = cells[cell];
+    if (c.child[0] < 0) {
+      out.insert(out.end(), c.points.begin(), c.points.end());
+      return;
+    }
+    appendAll(c.child[0], out);
+    appendAll(c.child[1], out);
   }
 };
 
