@@ -20,6 +20,10 @@ int RrtStarStep::extend(Tree& tree, const Point2& target, const double radius,
       std::find(near_.begin(), near_.end(), nearest) == near_.end()) {
     near_.push_back(nearest);
   }
+  // Both chooseParent and rewire need every neighbour's distance to the new node: once each.
+  distances_.resize(near_.size());
+  for (size_t k = 0; k < near_.size(); ++k)
+    distances_[k] = planarDistance(tree.node(near_[k]).pose, at);
   const int parent = chooseParent(tree, at, nearest, checks);
   if (parent < 0) return -1;
   const int added = tree.addNode(tree.poseUnder(at, parent), parent);
@@ -29,19 +33,17 @@ int RrtStarStep::extend(Tree& tree, const Point2& target, const double radius,
 
 int RrtStarStep::chooseParent(const Tree& tree, const Point2& at, const int nearest,
                               const EdgeChecks& checks) {
-  const auto cost_through = [&](const int n) {
-    const TreeNode& node = tree.node(n);
-    return node.cost + norm(at.x - node.pose.x, at.y - node.pose.y);
-  };
   // Candidates are taken cheapest first (ties by index) and the first with a free edge wins, so
   // only as many edges are checked as needed. Picking the minimum each time beats sorting: the
   // first candidate usually wins, and when none does every one is checked anyway.
   candidates_.clear();
-  const double nearest_cost = cost_through(nearest);
+  const TreeNode& nearest_node = tree.node(nearest);
+  const double nearest_cost = nearest_node.cost + planarDistance(nearest_node.pose, at);
   candidates_.emplace_back(nearest_cost, nearest);
-  for (const int n : near_) {
+  for (size_t k = 0; k < near_.size(); ++k) {
+    const int n = near_[k];
     if (n == nearest) continue;
-    const double cost = cost_through(n);
+    const double cost = tree.node(n).cost + distances_[k];
     if (rule_ == NearestRule::kAnyNeighbour || cost < nearest_cost)
       candidates_.emplace_back(cost, n);
   }
@@ -59,13 +61,13 @@ int RrtStarStep::chooseParent(const Tree& tree, const Point2& at, const int near
 }
 
 void RrtStarStep::rewire(Tree& tree, const int added, const EdgeChecks& checks) const {
-  const Pose2 x_new = tree.node(added).pose;
   const double cost_new = tree.node(added).cost;
   const int parent = tree.node(added).parent;
-  for (const int n : near_) {
+  for (size_t k = 0; k < near_.size(); ++k) {
+    const int n = near_[k];
     if (n == parent || n == 0) continue;  // the root has no edge to move
     const TreeNode& neighbour = tree.node(n);
-    if (!(cost_new + planarDistance(x_new, neighbour.pose) < neighbour.cost)) continue;
+    if (!(cost_new + distances_[k] < neighbour.cost)) continue;
     const Pose2 moved = tree.poseUnder(Point2{neighbour.pose.x, neighbour.pose.y}, added);
     if (checks.reparentFree(n, added, moved)) tree.reparent(n, added, moved.yaw);
   }

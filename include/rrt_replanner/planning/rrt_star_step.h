@@ -47,7 +47,10 @@ class RrtStarStep {
 
   double step_length_;
   NearestRule rule_;
-  std::vector<int> near_;  // scratch, reused between steps
+  // Scratch, reused between steps: the neighbours, their distances to the new node, and the
+  // candidate parents with their costs through them.
+  std::vector<int> near_;
+  std::vector<double> distances_;
   std::vector<std::pair<double, int>> candidates_;
 };
 
