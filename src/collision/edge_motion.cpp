@@ -54,7 +54,7 @@ double EdgeMotion::naturalDuration(const Pose2& from, const Pose2& to, const Edg
 
 EdgeMotion::EdgeMotion(const Pose2& from, const Pose2& to, const double t0,
                        const EdgeTiming& timing) {
-  build(from, to, t0, t0 + naturalDuration(from, to, timing), timing);
+  build(from, to, t0, std::nullopt, timing);
 }
 
 EdgeMotion::EdgeMotion(const Pose2& from, const Pose2& to, const double t0, const double t1,
@@ -72,10 +72,11 @@ EdgeMotion EdgeMotion::straight(const Pose2& from, const double distance, const 
   return motion;
 }
 
-void EdgeMotion::build(const Pose2& from, const Pose2& to, const double t0, const double t1,
-                       const EdgeTiming& timing) {
+void EdgeMotion::build(const Pose2& from, const Pose2& to, const double t0,
+                       const std::optional<double> t1_given, const EdgeTiming& timing) {
   const Shape shape = shapeOf(from, to);
   const double natural = durationOf(shape, timing);
+  const double t1 = t1_given ? *t1_given : t0 + natural;
   if (natural == 0.0) {  // waiting in place over [t0, t1]
     phases_[0] = MotionPhase{t0, t1, from, from};
     count_ = 1;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "rrt_replanner/world/geometry.h"
 
@@ -52,7 +53,10 @@ class EdgeMotion {
 
  private:
   EdgeMotion() = default;
-  void build(const Pose2& from, const Pose2& to, double t0, double t1, const EdgeTiming& timing);
+  // The phases over [t0, t1], or over the natural duration from t0 without t1 (the shape of the
+  // motion, its atan2 among others, computed once for both).
+  void build(const Pose2& from, const Pose2& to, double t0, std::optional<double> t1,
+             const EdgeTiming& timing);
 
   std::array<MotionPhase, 3> phases_{};
   int count_{0};
