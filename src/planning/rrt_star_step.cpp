@@ -34,30 +34,43 @@ int RrtStarStep::extend(Tree& tree, const Point2& target, const double radius,
 int RrtStarStep::chooseParent(const Tree& tree, const Point2& at, const int nearest,
                               const EdgeChecks& checks) {
   // Candidates are taken cheapest first (ties by index) and the first with a free edge wins, so
-  // only as many edges are checked as needed. Picking the minimum each time beats sorting: the
-  // first candidate usually wins, and when none does every one is checked anyway.
-  candidates_.clear();
+  // only as many edges are checked as needed. The cheapest usually wins: one pass finds it, and
+  // the others are listed only when its edge is blocked. Then picking the minimum each time beats
+  // sorting: when the next one does not win either, every one is often checked anyway.
   const TreeNode& nearest_node = tree.node(nearest);
   const double nearest_cost = nearest_node.cost + planarDistance(nearest_node.pose, at);
-  candidates_.emplace_back(nearest_cost, nearest);
+  const auto candidate = [&](const size_t k) {
+    return std::make_pair(tree.node(near_[k]).cost + distances_[k], near_[k]);
+  };
+  const auto eligible = [&](const std::pair<double, int>& c) {
+    return c.second != nearest && (rule_ == NearestRule::kAnyNeighbour || c.first < nearest_cost);
+  };
+  std::pair<double, int> cheapest{nearest_cost, nearest};
   for (size_t k = 0; k < near_.size(); ++k) {
-    const int n = near_[k];
-    if (n == nearest) continue;
-    const double cost = tree.node(n).cost + distances_[k];
-    if (rule_ == NearestRule::kAnyNeighbour || cost < nearest_cost)
-      candidates_.emplace_back(cost, n);
+    const auto c = candidate(k);
+    if (eligible(c) && c < cheapest) cheapest = c;
   }
-  const bool nearest_checked = rule_ == NearestRule::kCheckedFirst;
+  if (reaches(tree, at, cheapest.second, nearest, checks)) return cheapest.second;
+  candidates_.clear();
+  if (cheapest.second != nearest) candidates_.emplace_back(nearest_cost, nearest);
+  for (size_t k = 0; k < near_.size(); ++k) {
+    const auto c = candidate(k);
+    if (eligible(c) && c != cheapest) candidates_.push_back(c);
+  }
   while (!candidates_.empty()) {
     const auto best = std::min_element(candidates_.begin(), candidates_.end());
     const int n = best->second;
     *best = candidates_.back();
     candidates_.pop_back();
-    if ((n == nearest && nearest_checked) || checks.edgeFreeUnder(n, tree.poseUnder(at, n))) {
-      return n;
-    }
+    if (reaches(tree, at, n, nearest, checks)) return n;
   }
   return -1;
+}
+
+bool RrtStarStep::reaches(const Tree& tree, const Point2& at, const int n, const int nearest,
+                          const EdgeChecks& checks) const {
+  if (n == nearest && rule_ == NearestRule::kCheckedFirst) return true;  // checked in extend
+  return checks.edgeFreeUnder(n, tree.poseUnder(at, n));
 }
 
 void RrtStarStep::rewire(Tree& tree, const int added, const EdgeChecks& checks) const {

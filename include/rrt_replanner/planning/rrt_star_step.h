@@ -43,6 +43,9 @@ class RrtStarStep {
  private:
   // The cheapest candidate parent of a new node at `at` with a free edge; -1 if none.
   int chooseParent(const Tree& tree, const Point2& at, int nearest, const EdgeChecks& checks);
+  // Whether candidate n's edge to a new node at `at` is free.
+  bool reaches(const Tree& tree, const Point2& at, int n, int nearest,
+               const EdgeChecks& checks) const;
   void rewire(Tree& tree, int added, const EdgeChecks& checks) const;
 
   double step_length_;
