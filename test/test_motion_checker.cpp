@@ -1,8 +1,10 @@
 // The motion checker against exact cases and against the independent oracle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
+#include <string>
 #include <thread>
 
 #include "oracle.h"
@@ -299,5 +301,34 @@ TEST(MotionChecker, SameAnswersFromSeveralThreads) {
   for (size_t i = 0; i < c.size(); ++i) {
     EXPECT_TRUE((std::isnan(a[i]) && std::isnan(c[i])) || a[i] == c[i]) << i;
     EXPECT_TRUE((std::isnan(b[i]) && std::isnan(c[i])) || b[i] == c[i]) << i;
+  }
+}
+
+TEST(StaticScene, CandidatesInOrderAreTheBroadphasesBoxes) {
+  // A scene scanned (a few boxes) and one left to the broadphase (many): the same boxes as the
+  // broadphase's, in the order of their indices, for random queries that meet some, all or none.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> position(-14.0, 14.0), size(0.2, 3.0), yaw(-M_PI, M_PI);
+  for (const int count : {7, 200}) {
+    std::vector<OrientedBox> boxes;
+    for (int i = 0; i < count; ++i) {
+      boxes.push_back(OrientedBox{"b" + std::to_string(i),
+                                  Pose2{position(rng), position(rng), yaw(rng)}, size(rng),
+                                  size(rng), 1.0});
+    }
+    const StaticScene scene(Arena{30.0, 30.0, 0.5, 1.0, {}}, boxes);
+    int met = 0;
+    for (int i = 0; i < 500; ++i) {
+      const Point2 corner{position(rng), position(rng)};
+      const Box2 query = Box2::around(corner).including(
+          Point2{corner.x + 2.0 * size(rng), corner.y + 2.0 * size(rng)});
+      std::vector<int> broadphase{-1}, in_order{-1};  // both append
+      scene.candidates(query, broadphase);
+      scene.candidatesInOrder(query, in_order);
+      std::sort(broadphase.begin(), broadphase.end());
+      ASSERT_EQ(in_order, broadphase) << count << " boxes, query " << i;
+      met += in_order.size() > 1;
+    }
+    EXPECT_GT(met, 50) << count;
   }
 }

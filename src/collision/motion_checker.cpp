@@ -232,7 +232,11 @@ void MotionChecker::checkStatic(const EdgeMotion& motion, const Until until,
   for (int i = 1; i < motion.phaseCount(); ++i) all = all.united(bounds[i]);
   thread_local std::vector<int> candidates;
   candidates.clear();
-  scene_->candidates(all, candidates);
+  if (until == Until::kAnyContact) {
+    scene_->candidatesInOrder(all, candidates);
+  } else {
+    scene_->candidates(all, candidates);
+  }
   if (candidates.empty()) return;
   if (until == Until::kAnyContact && diskMeetsAny(motion, candidates)) {
     record(result, motion.t0(), scene_->boxes()[candidates.front()].name);

@@ -1,5 +1,6 @@
 #include "rrt_replanner/collision/static_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rrt_replanner {
@@ -10,11 +11,17 @@ namespace {
 class AabbQuery : public fcl::CollisionObjectd {
  public:
   AabbQuery() : fcl::CollisionObjectd(std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0)) {}
-  void setBounds(const Box2& box) {
-    aabb = fcl::AABBd(fcl::Vector3d(box.min_x, box.min_y, -1.0),
+  void setBounds(const Box2& box) { aabb = queryBounds(box); }
+
+  // The planar query as the broadphase sees it: through every height.
+  static fcl::AABBd queryBounds(const Box2& box) {
+    return fcl::AABBd(fcl::Vector3d(box.min_x, box.min_y, -1.0),
                       fcl::Vector3d(box.max_x, box.max_y, 1.0));
   }
 };
+
+// Below this many boxes a scan of their bounding boxes costs less than the broadphase's tree.
+constexpr size_t kScanBelow = 48;
 
 struct CandidateList {
   std::vector<int>* out;
@@ -60,6 +67,21 @@ void StaticScene::candidates(const Box2& query, std::vector<int>& out) const {
   object.setBounds(query);
   CandidateList list{&out};
   manager_.collide(&object, &list, collectCandidate);
+}
+
+void StaticScene::candidatesInOrder(const Box2& query, std::vector<int>& out) const {
+  const size_t first = out.size();
+  if (boxes_.size() >= kScanBelow) {
+    candidates(query, out);
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    return;
+  }
+  // The broadphase's tree holds each object's bounding box and tests overlap with the query's
+  // (fcl::AABB::overlap): the same boxes, tested the same way.
+  const fcl::AABBd bounds = AabbQuery::queryBounds(query);
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    if (objects_[i]->getAABB().overlap(bounds)) out.push_back(static_cast<int>(i));
+  }
 }
 
 }  // namespace rrt_replanner

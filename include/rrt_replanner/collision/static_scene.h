@@ -26,6 +26,10 @@ class StaticScene {
 
   // Appends the indices of the boxes whose bounding box meets `query`.
   void candidates(const Box2& query, std::vector<int>& out) const;
+  // The same boxes in the order of their indices, for questions the order does not change (is
+  // there any contact, not which is first): below a few dozen boxes, a scan of the bounding
+  // boxes the broadphase holds, which costs less than its tree.
+  void candidatesInOrder(const Box2& query, std::vector<int>& out) const;
 
   const std::vector<OrientedBox>& boxes() const { return boxes_; }
   // The axis-aligned bounds of box i.
