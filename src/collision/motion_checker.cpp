@@ -205,14 +205,22 @@ bool MotionChecker::collidesAtEveryYaw(const Point2& p, const double t,
 bool MotionChecker::diskMeetsAny(const EdgeMotion& motion, const std::vector<int>& boxes) const {
   const double r = robot_inscribed_radius_;
   if (!(r > 0.0)) return false;
+  // The disk's centre drives the polyline of the translations; a turn on the spot adds nothing
+  // to it, unless the motion is nothing but turns.
+  const auto translates = [](const MotionPhase& phase) {
+    return phase.begin.x != phase.end.x || phase.begin.y != phase.end.y;
+  };
+  bool any_translation = false;
+  for (int i = 0; i < motion.phaseCount(); ++i) any_translation |= translates(motion.phase(i));
   for (const int index : boxes) {
     const OrientedBox& box = scene_->boxes()[index];
     const Box2 local = Box2::centered(box.size_x, box.size_y);
+    const Transform2 frame(box.center);
     for (int i = 0; i < motion.phaseCount(); ++i) {
-      const Pose2& a = motion.phase(i).begin;
-      const Pose2& b = motion.phase(i).end;
-      if (squaredSegmentDistance(local, inFrame(box.center, Point2{a.x, a.y}),
-                                 inFrame(box.center, Point2{b.x, b.y})) < r * r) {
+      const MotionPhase& phase = motion.phase(i);
+      if (any_translation && !translates(phase)) continue;
+      if (squaredSegmentDistance(local, frame.applyInverse(Point2{phase.begin.x, phase.begin.y}),
+                                 frame.applyInverse(Point2{phase.end.x, phase.end.y})) < r * r) {
         return true;
       }
     }
