@@ -20,10 +20,14 @@ int RrtStarStep::extend(Tree& tree, const Point2& target, const double radius,
       std::find(near_.begin(), near_.end(), nearest) == near_.end()) {
     near_.push_back(nearest);
   }
-  // Both chooseParent and rewire need every neighbour's distance to the new node: once each.
+  // chooseParent needs every neighbour's cost through it, rewire its distance: both in one pass.
   distances_.resize(near_.size());
-  for (size_t k = 0; k < near_.size(); ++k)
-    distances_[k] = planarDistance(tree.node(near_[k]).pose, at);
+  costs_through_.resize(near_.size());
+  for (size_t k = 0; k < near_.size(); ++k) {
+    const TreeNode& node = tree.node(near_[k]);
+    distances_[k] = planarDistance(node.pose, at);
+    costs_through_[k] = node.cost + distances_[k];
+  }
   const int parent = chooseParent(tree, at, nearest, checks);
   if (parent < 0) return -1;
   const int added = tree.addNode(tree.poseUnder(at, parent), parent);
@@ -40,7 +44,7 @@ int RrtStarStep::chooseParent(const Tree& tree, const Point2& at, const int near
   const TreeNode& nearest_node = tree.node(nearest);
   const double nearest_cost = nearest_node.cost + planarDistance(nearest_node.pose, at);
   const auto candidate = [&](const size_t k) {
-    return std::make_pair(tree.node(near_[k]).cost + distances_[k], near_[k]);
+    return std::make_pair(costs_through_[k], near_[k]);
   };
   const auto eligible = [&](const std::pair<double, int>& c) {
     return c.second != nearest && (rule_ == NearestRule::kAnyNeighbour || c.first < nearest_cost);

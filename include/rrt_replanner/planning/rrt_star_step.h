@@ -50,10 +50,11 @@ class RrtStarStep {
 
   double step_length_;
   NearestRule rule_;
-  // Scratch, reused between steps: the neighbours, their distances to the new node, and the
-  // candidate parents with their costs through them.
+  // Scratch, reused between steps: the neighbours, their distances to the new node and the
+  // new node's cost through each, and the candidate parents with those costs.
   std::vector<int> near_;
   std::vector<double> distances_;
+  std::vector<double> costs_through_;
   std::vector<std::pair<double, int>> candidates_;
 };
 
