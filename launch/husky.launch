@@ -8,7 +8,7 @@
 <launch>
   <arg name="map_file" default="" doc="a map_server YAML the planner reads itself; empty: the map topic"/>
   <arg name="sim" default="false" doc="true under husky_gazebo: follow /clock"/>
-  <arg name="algorithm" default="drrt" doc="rrt, rrt_star, modified_rrt_star, modified_informed_rrt_star, drrt, rrtx"/>
+  <arg name="algorithm" default="drrt" doc="rrt, rrt_star, modified_rrt_star, modified_informed_rrt_star, modified_bit_star, drrt, rrtx"/>
   <arg name="iterations" default="1000"/>
   <arg name="seed" default="0"/>
   <arg name="unknown_cells" default="occupied" doc="occupied or free"/>

@@ -5,7 +5,7 @@
      NS/move_base action, sends NS/cmd_vel and NS/plan, says NS/planner/status; its frames are map, PREFIXodom and PREFIXbase_link. -->
 <launch>
   <arg name="world" default="$(find rrt_replanner)/worlds/report.yaml"/>
-  <arg name="algorithm" default="drrt" doc="rrt, rrt_star, modified_rrt_star, modified_informed_rrt_star, drrt, rrtx"/>
+  <arg name="algorithm" default="drrt" doc="rrt, rrt_star, modified_rrt_star, modified_informed_rrt_star, modified_bit_star, drrt, rrtx"/>
   <arg name="iterations" default="1000"/>
   <arg name="seed" default="0"/>
   <arg name="use_world_goal" default="false" doc="else wait for a goal on the move_base action or move_base_simple/goal"/>

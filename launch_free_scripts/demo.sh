@@ -6,7 +6,7 @@
 # every process started here is stopped, and the exit status is 0 at the goal with no collision
 # (2 at once when a node exits, its reason on stderr). Ctrl-C stops all and leaves a readable bag.
 #   launch_free_scripts/demo.sh [--world FILE]
-#       [--algorithm drrt|rrtx|modified_rrt_star|rrt_star|rrt]
+#       [--algorithm drrt|rrtx|modified_rrt_star|modified_bit_star|rrt_star|rrt]
 #       [--iterations N] [--seed S] [--time-limit SIM_S] [--speed FACTOR] [--no-lockstep]
 #       [--rviz] [--bag FILE] [--namespace NS] [--frame-prefix PREFIX]
 # --speed: most sim time per wall second (headless 0: as fast as it goes; 1 with --rviz).

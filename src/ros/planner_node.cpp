@@ -15,15 +15,16 @@
 // ~world the robot's footprint is ~urdf's (the package's husky.urdf) and there is no world goal.
 //
 // Private parameters (defaults are the core's): world (file with the static map and the robot),
-// algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, drrt, rrtx), iterations
-// (1000 per plan), step_length (1.0 m), search_radius (5.0 m), goal_tolerance (0.5 m), margin
-// (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz), max_linear (1.0 m/s), max_angular
-// (1.5 rad/s), use_world_goal (false: wait for a goal; true: the world's goal is the action's
-// first), lockstep (false: cycles on sim_node's lockstep/period, answered on lockstep/cmd_vel; see
-// ros_replanner.h), planner_patience (0 s: for ever; see move_base_server.h); the frames:
-// global_frame (map), odom_frame (odom), robot_base_frame (base_link), frame_prefix ("", put before
-// the robot's two); robot (in a world of several robots, which one: by default the one whose
-// namespace the node runs in, whose frames then carry that namespace as sim_node's do).
+// algorithm (modified_rrt_star; rrt, rrt_star, modified_informed_rrt_star, modified_bit_star,
+// drrt, rrtx), iterations (1000 per plan), step_length (1.0 m), search_radius (5.0 m),
+// goal_tolerance (0.5 m), margin (0.1 m), horizon (8.0 s), seed (0), control_rate (20 Hz),
+// max_linear (1.0 m/s), max_angular (1.5 rad/s), use_world_goal (false: wait for a goal; true: the
+// world's goal is the action's first), lockstep (false: cycles on sim_node's lockstep/period,
+// answered on lockstep/cmd_vel; see ros_replanner.h), planner_patience (0 s: for ever; see
+// move_base_server.h); the frames: global_frame (map), odom_frame (odom), robot_base_frame
+// (base_link), frame_prefix ("", put before the robot's two); robot (in a world of several robots,
+// which one: by default the one whose namespace the node runs in, whose frames then carry that
+// namespace as sim_node's do).
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <ros/ros.h>
