@@ -71,6 +71,7 @@ bool iterateWithin(const Termination& termination, const std::function<bool()>& 
       return false;
     }
     if (iteration()) return true;
+    if (termination.after_iteration && termination.after_iteration()) return true;
   }
   return false;
 }

@@ -68,15 +68,21 @@ PlannerStatus checkProblem(const MotionChecker& checker, const PlanningProblem& 
 // metres (PlannerParams::shrinking_radius), capped at params.search_radius.
 double shrinkingRadius(const PlannerParams& params, double measure, int n);
 
-// When solve() stops: after `iterations` more iterations, or after `seconds`, whichever first.
+// When solve() stops: after `iterations` more iterations, or after `seconds`, whichever first,
+// or when `after_iteration` says so.
 struct Termination {
   long iterations{std::numeric_limits<long>::max()};
   double seconds{std::numeric_limits<double>::infinity()};
+  // The observer hook: if set, called after every iteration; returning true ends solve() early.
+  // It may read the planner's bestCost() (cheap for every planner) and the clock: the anytime
+  // measure records each new best cost and when it came, and stops at a cost target, without
+  // the planners knowing. Every planner gets it by running its budget through iterateWithin.
+  std::function<bool()> after_iteration{};
 };
 
 // The budget loop of every planner: calls `iteration` until `termination` ends it (the clock is
-// read before each iteration, and only when `seconds` is finite) or until an iteration returns
-// true (done early). Returns whether one did.
+// read before each iteration, and only when `seconds` is finite) or until an iteration or
+// termination.after_iteration returns true (done early). Returns whether one did.
 bool iterateWithin(const Termination& termination, const std::function<bool()>& iteration);
 
 class Planner {
