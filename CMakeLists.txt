@@ -208,6 +208,7 @@ add_executable(experiment
   src/experiment/map_command.cpp
   src/experiment/ompl_bridge.cpp
   src/experiment/picture.cpp
+  src/experiment/picture_surface.cpp
   src/experiment/plan_command.cpp
   src/experiment/recorded_config.cpp
   src/experiment/replay_command.cpp

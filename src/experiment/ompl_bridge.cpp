@@ -6,8 +6,6 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -17,7 +15,10 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
+
+#include "ompl_planners.h"
 
 namespace rrt_replanner::experiment {
 namespace {
@@ -30,7 +31,9 @@ Pose2 poseOf(const ob::State* state) {
   return Pose2{s->getX(), s->getY(), s->getYaw()};
 }
 
-// Our edge semantics (rotate, drive, rotate to the state's yaw) through our checker.
+// Our edge semantics (rotate, drive, rotate to the state's yaw) through our checker. It counts
+// its calls: a planner that reports solutions without calling it would be checking motions of
+// its own (an interpolation in SE(2)), not the robot's.
 class CheckerMotionValidator : public ob::MotionValidator {
  public:
   CheckerMotionValidator(const ob::SpaceInformationPtr& si,
@@ -38,6 +41,7 @@ class CheckerMotionValidator : public ob::MotionValidator {
       : ob::MotionValidator(si), checker_(std::move(checker)) {}
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    ++calls_;
     return !checker_->checkEdge(poseOf(s1), poseOf(s2)).collides;
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2,
@@ -47,14 +51,22 @@ class CheckerMotionValidator : public ob::MotionValidator {
     last_valid.second = 0.0;  // conservative: only the start is known to be valid
     return false;
   }
+  long calls() const { return calls_; }
 
  private:
   std::shared_ptr<const MotionChecker> checker_;
+  mutable long calls_{0};
 };
 
-// Within goal_tolerance of the goal position, any yaw (as our planners' goal region).
+// Within goal_tolerance of the goal position, any yaw (as our planners' goal region). Its samples
+// are kRimSamples states evenly spaced just inside the region's rim, in turn, each with a random
+// yaw: OMPL's informed samplers take maxSampleCount() samples as the foci of their ellipses, and
+// BIT*, ABIT* and AIT* end paths only at sampled goal states; a shortest path enters the region on
+// its rim (the optimum reference's figures count that far), within a few millimetres of a sample.
 class GoalDisk : public ob::GoalSampleableRegion {
  public:
+  static constexpr unsigned int kRimSamples = 16;
+
   GoalDisk(const ob::SpaceInformationPtr& si, const Point2& goal, const double tolerance)
       : ob::GoalSampleableRegion(si), goal_(goal) {
     setThreshold(tolerance);
@@ -64,14 +76,17 @@ class GoalDisk : public ob::GoalSampleableRegion {
     return planarDistance(goal_, p);
   }
   void sampleGoal(ob::State* state) const override {
+    const double angle = 2.0 * M_PI * (next_sample_++ % kRimSamples) / kRimSamples;
+    const double radius = 0.999 * threshold_;  // inside despite rounding
     auto* s = state->as<ob::SE2StateSpace::StateType>();
-    s->setXY(goal_.x, goal_.y);
+    s->setXY(goal_.x + radius * std::cos(angle), goal_.y + radius * std::sin(angle));
     s->setYaw(rng_.uniformReal(-M_PI, M_PI));
   }
-  unsigned int maxSampleCount() const override { return 1000000; }
+  unsigned int maxSampleCount() const override { return kRimSamples; }
 
  private:
   Point2 goal_;
+  mutable unsigned int next_sample_{0};
   mutable ompl::RNG rng_;
 };
 
@@ -85,13 +100,8 @@ class PlanarLength : public ob::PathLengthOptimizationObjective {
   }
 };
 
-}  // namespace
-
-namespace {
-
-OmplRun runHere(const std::string& planner_name,
-                const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
-                const PlannerParams& params, const long iterations) {
+// SE(2) over the arena's interior, validity and motions by `checker`.
+ob::SpaceInformationPtr spaceInformation(const std::shared_ptr<const MotionChecker>& checker) {
   const Box2 interior = checker->scene().arena().interior();
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
@@ -106,46 +116,163 @@ OmplRun runHere(const std::string& planner_name,
       [checker](const ob::State* state) { return !checker->checkPose(poseOf(state)).collides; });
   si->setMotionValidator(std::make_shared<CheckerMotionValidator>(si, checker));
   si->setup();
+  return si;
+}
 
-  ob::ScopedState<ob::SE2StateSpace> start(space);
+ob::ProblemDefinitionPtr problemDefinition(const ob::SpaceInformationPtr& si,
+                                           const PlanningProblem& problem,
+                                           const PlannerParams& params, const double cost_target) {
+  ob::ScopedState<ob::SE2StateSpace> start(si->getStateSpace());
   start->setXY(problem.start.x, problem.start.y);
   start->setYaw(problem.start.yaw);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
   pdef->setGoal(std::make_shared<GoalDisk>(si, problem.goal, params.goal_tolerance));
-  pdef->setOptimizationObjective(std::make_shared<PlanarLength>(si));
+  auto objective = std::make_shared<PlanarLength>(si);
+  // Without a target the threshold stays OMPL's 0: never satisfied, the budget alone stops.
+  if (std::isfinite(cost_target)) objective->setCostThreshold(ob::Cost(cost_target));
+  pdef->setOptimizationObjective(objective);
+  return pdef;
+}
 
-  ob::PlannerPtr planner;
-  if (planner_name == "RRT") {
-    auto rrt = std::make_shared<og::RRT>(si);
-    rrt->setRange(params.step_length);
-    rrt->setGoalBias(params.goal_bias);
-    planner = rrt;
-  } else if (planner_name == "RRTstar") {
-    auto rrt_star = std::make_shared<og::RRTstar>(si);
-    rrt_star->setRange(params.step_length);
-    rrt_star->setGoalBias(params.goal_bias);
-    rrt_star->setKNearest(false);  // a radius, like ours
-    planner = rrt_star;
-  } else {
-    throw std::invalid_argument("unknown OMPL planner '" + planner_name + "'");
+double planarLength(const og::PathGeometric& path) {
+  double length = 0.0;
+  for (size_t i = 1; i < path.getStateCount(); ++i) {
+    length += planarDistance(poseOf(path.getState(i - 1)), poseOf(path.getState(i)));
   }
+  return length;
+}
+
+// Whether each edge of `path` is free under our checker.
+bool pathFree(const og::PathGeometric& path, const MotionChecker& checker) {
+  for (size_t i = 1; i < path.getStateCount(); ++i) {
+    if (checker.checkEdge(poseOf(path.getState(i - 1)), poseOf(path.getState(i))).collides) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The anytime trace of one solve(): from the problem's intermediate-solution callback where a
+// planner calls it (RRTstar, InformedRRTstar, BIT*, ABIT*, RRTsharp), and from the exact
+// solutions a planner posts to the problem (AIT*, RRT, RRTConnect), polled by the termination
+// condition, which every planner evaluates between its iterations.
+class TraceRecorder {
+ public:
+  TraceRecorder(ob::ProblemDefinitionPtr pdef, AnytimeTrace& trace)
+      : pdef_(std::move(pdef)), trace_(trace) {
+    pdef_->setIntermediateSolutionCallback(
+        [this](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+          noteImprovement(trace_, elapsedMs(), cost.value());
+        });
+  }
+  void start() { begin_ = std::chrono::steady_clock::now(); }
+  double elapsedMs() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin_)
+        .count();
+  }
+  void poll() {
+    const size_t count = pdef_->getSolutionCount();
+    if (count == seen_) return;
+    seen_ = count;
+    if (pdef_->hasExactSolution()) {
+      const double cost = planarLength(*pdef_->getSolutionPath()->as<og::PathGeometric>());
+      noteImprovement(trace_, elapsedMs(), cost);
+    }
+  }
+
+ private:
+  ob::ProblemDefinitionPtr pdef_;
+  AnytimeTrace& trace_;
+  std::chrono::steady_clock::time_point begin_;
+  size_t seen_{0};
+};
+
+OmplRun runHere(const std::string& planner_name,
+                const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
+                const PlannerParams& params, const OmplBudget& budget) {
+  const ob::SpaceInformationPtr si = spaceInformation(checker);
+  const ob::ProblemDefinitionPtr pdef = problemDefinition(si, problem, params, budget.cost_target);
+  OmplRun run;
+  TraceRecorder recorder(pdef, run.trace);
+  const ob::PlannerPtr planner = makeOmplPlanner(planner_name, si, params);
   planner->setProblemDefinition(pdef);
   planner->setup();
+  // An iteration budget as OMPL counts it (the condition's evaluations), or a time limit polled
+  // for solutions: the budget measure's times stay free of the polling.
+  ob::IterationTerminationCondition iterations(static_cast<unsigned int>(budget.iterations));
+  const ob::PlannerTerminationCondition timed =
+      ob::timedPlannerTerminationCondition(budget.seconds);
+  const ob::PlannerTerminationCondition termination =
+      budget.iterations > 0 ? ob::PlannerTerminationCondition(iterations)
+                            : ob::PlannerTerminationCondition([&] {
+                                recorder.poll();
+                                return timed();
+                              });
 
-  ob::IterationTerminationCondition budget(static_cast<unsigned int>(iterations));
-  const auto begin = std::chrono::steady_clock::now();
-  const ob::PlannerStatus status = planner->solve(budget);
-  OmplRun run;
-  run.time_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+  recorder.start();
+  const ob::PlannerStatus status = planner->solve(termination);
+  run.time_ms = recorder.elapsedMs();
   run.solved = status == ob::PlannerStatus::EXACT_SOLUTION && pdef->hasExactSolution();
   if (run.solved) {
-    const auto path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    for (size_t i = 1; i < path->getStateCount(); ++i) {
-      const Pose2 a = poseOf(path->getState(i - 1)), b = poseOf(path->getState(i));
-      run.cost += planarDistance(a, b);
-    }
+    const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    run.cost = planarLength(path);
+    run.path_free = pathFree(path, *checker);
+    noteImprovement(run.trace, run.time_ms, run.cost);  // one posted as solve() ended
+  }
+  run.motion_checks = static_cast<const CheckerMotionValidator&>(*si->getMotionValidator()).calls();
+  return run;
+}
+
+// The child's answer on the pipe: the fixed part, then the trace.
+struct RunHeader {
+  bool solved;
+  bool path_free;
+  double cost;
+  double time_ms;
+  long motion_checks;
+  size_t trace_size;
+};
+
+bool writeAll(const int fd, const void* data, const size_t size) {
+  const char* bytes = static_cast<const char*>(data);
+  for (size_t done = 0; done < size;) {
+    const ssize_t n = write(fd, bytes + done, size - done);
+    if (n <= 0) return false;
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+bool readAll(const int fd, void* data, const size_t size) {
+  char* bytes = static_cast<char*>(data);
+  for (size_t done = 0; done < size;) {
+    const ssize_t n = read(fd, bytes + done, size - done);
+    if (n <= 0) return false;
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+bool sendRun(const int fd, const OmplRun& run) {
+  const RunHeader header{run.solved,  run.path_free,     run.cost,
+                         run.time_ms, run.motion_checks, run.trace.size()};
+  return writeAll(fd, &header, sizeof(header)) &&
+         writeAll(fd, run.trace.data(), run.trace.size() * sizeof(SolutionImprovement));
+}
+
+std::optional<OmplRun> receiveRun(const int fd) {
+  RunHeader header{};
+  if (!readAll(fd, &header, sizeof(header))) return std::nullopt;
+  OmplRun run;
+  run.solved = header.solved;
+  run.path_free = header.path_free;
+  run.cost = header.cost;
+  run.time_ms = header.time_ms;
+  run.motion_checks = header.motion_checks;
+  run.trace.resize(header.trace_size);
+  if (!readAll(fd, run.trace.data(), header.trace_size * sizeof(SolutionImprovement))) {
+    return std::nullopt;
   }
   return run;
 }
@@ -154,10 +281,8 @@ OmplRun runHere(const std::string& planner_name,
 
 OmplRun runOmpl(const std::string& planner_name,
                 const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
-                const PlannerParams& params, const long iterations, const unsigned long seed) {
-  if (planner_name != "RRT" && planner_name != "RRTstar") {
-    throw std::invalid_argument("unknown OMPL planner '" + planner_name + "'");
-  }
+                const PlannerParams& params, const OmplBudget& budget, const unsigned long seed) {
+  checkOmplPlannerNames({planner_name});
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error("OMPL run: cannot create a pipe");
   std::cout.flush();
@@ -170,23 +295,26 @@ OmplRun runOmpl(const std::string& planner_name,
   }
   if (child == 0) {
     close(fds[0]);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // not its notes on its own settings
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed) + 1);  // OMPL refuses seed 0
-    const OmplRun run = runHere(planner_name, checker, problem, params, iterations);
-    const bool written = write(fds[1], &run, sizeof(run)) == static_cast<ssize_t>(sizeof(run));
-    _exit(written ? 0 : 1);
+    try {
+      const OmplRun run = runHere(planner_name, checker, problem, params, budget);
+      _exit(sendRun(fds[1], run) ? 0 : 1);
+    } catch (const std::exception& error) {
+      std::cerr << "OMPL " << planner_name << ": " << error.what() << std::endl;
+      _exit(1);  // never back into the parent's code
+    }
   }
   close(fds[1]);
-  OmplRun run;
-  const ssize_t got = read(fds[0], &run, sizeof(run));
+  const std::optional<OmplRun> run = receiveRun(fds[0]);
   close(fds[0]);
   int status = 0;
   waitpid(child, &status, 0);
-  if (got != static_cast<ssize_t>(sizeof(run)) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!run || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error("OMPL run failed (" + planner_name + ", seed " + std::to_string(seed) +
                              ")");
   }
-  return run;
+  return *run;
 }
 
 }  // namespace rrt_replanner::experiment

@@ -1,11 +1,6 @@
 #include "picture.h"
 
-#include <cairo-svg.h>
-#include <cairo.h>
-
 #include <cmath>
-#include <memory>
-#include <stdexcept>
 
 namespace rrt_replanner::experiment {
 namespace {
@@ -13,13 +8,6 @@ namespace {
 constexpr double kPixelsPerMetre = 24.0;
 constexpr double kBorder = 30.0;   // px around the arena
 constexpr double kLegend = 300.0;  // px to the right for the legend
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
 
 void box(cairo_t* cr, const OrientedBox& b) {
   cairo_save(cr);
@@ -35,32 +23,6 @@ void footprintAt(cairo_t* cr, const Footprint& f, const Pose2& p) {
   cairo_rotate(cr, p.yaw);
   cairo_rectangle(cr, f.min_x, f.min_y, f.length(), f.width());
   cairo_restore(cr);
-}
-
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-
-// An SVG surface writing to `file`, or an image to write as PNG when drawn.
-Surface createSurface(const std::string& file, const PictureFormat format, const double width,
-                      const double height) {
-  Surface surface(format == PictureFormat::kSvg
-                      ? cairo_svg_surface_create(file.c_str(), width, height)
-                      : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
-                                                   static_cast<int>(height)));
-  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("picture '" + file + "': cannot create it");
-  }
-  return surface;
-}
-
-void writeSurface(cairo_surface_t* surface, const PictureFormat format, const std::string& file) {
-  if (format == PictureFormat::kSvg) {
-    cairo_surface_finish(surface);
-  } else if (cairo_surface_write_to_png(surface, file.c_str()) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("picture '" + file + "': cannot write it");
-  }
-  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error("picture '" + file + "': cannot write it");
-  }
 }
 
 // The layers below are drawn in world coordinates (metres); `pixel`: one pixel in metres.
@@ -155,16 +117,6 @@ void drawLegend(cairo_t* cr, const std::vector<std::string>& legend, const doubl
 
 }  // namespace
 
-std::optional<PictureFormat> pictureFormat(const std::string& file) {
-  const auto ends = [&file](const std::string& suffix) {
-    return file.size() > suffix.size() &&
-           file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends(".png")) return PictureFormat::kPng;
-  if (ends(".svg")) return PictureFormat::kSvg;
-  return std::nullopt;
-}
-
 void drawPicture(const PictureContent& content, const std::string& file) {
   const World& world = *content.world;
   const double t = world.arena.wall_thickness;
@@ -172,12 +124,8 @@ void drawPicture(const PictureContent& content, const std::string& file) {
   const double width = width_m * kPixelsPerMetre + 2 * kBorder + kLegend;
   const double height = height_m * kPixelsPerMetre + 2 * kBorder;
 
-  const std::optional<PictureFormat> format = pictureFormat(file);
-  if (!format) {
-    throw std::runtime_error("picture '" + file + "': the name must end in .png or .svg");
-  }
-  const Surface surface = createSurface(file, *format, width, height);
-  const std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
+  const Surface surface = createSurface(file, width, height);
+  const Context context(cairo_create(surface.get()));
   cairo_t* cr = context.get();
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
@@ -197,7 +145,7 @@ void drawPicture(const PictureContent& content, const std::string& file) {
   cairo_restore(cr);
 
   drawLegend(cr, content.legend, width - kLegend + 10);
-  writeSurface(surface.get(), *format, file);
+  writeSurface(surface.get(), file);
 }
 
 }  // namespace rrt_replanner::experiment

@@ -2,10 +2,10 @@
 // with a legend. PNG or SVG by the file's extension (cairo).
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
+#include "picture_surface.h"
 #include "rrt_replanner/planning/tree.h"
 #include "rrt_replanner/world/footprint.h"
 #include "rrt_replanner/world/world.h"
@@ -23,11 +23,6 @@ struct PictureContent {
   double goal_tolerance{0.5};
   std::vector<std::string> legend;
 };
-
-enum class PictureFormat { kPng, kSvg };
-
-// The format a file name asks for by its extension (".png", ".svg", after a name), if either.
-std::optional<PictureFormat> pictureFormat(const std::string& file);
 
 // Throws std::runtime_error naming the file if it cannot be written or has another extension.
 void drawPicture(const PictureContent& content, const std::string& file);
