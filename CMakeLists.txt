@@ -193,6 +193,9 @@ target_link_libraries(planner_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 # --- experiment: the same cores without a ROS master -------------------------------------------
 add_executable(experiment
+  src/experiment/anytime.cpp
+  src/experiment/anytime_plot.cpp
+  src/experiment/anytime_trace.cpp
   src/experiment/arguments.cpp
   src/experiment/batch_grid.cpp
   src/experiment/batch_json.cpp
@@ -207,6 +210,7 @@ add_executable(experiment
   src/experiment/main.cpp
   src/experiment/map_command.cpp
   src/experiment/ompl_bridge.cpp
+  src/experiment/ompl_planners.cpp
   src/experiment/picture.cpp
   src/experiment/picture_surface.cpp
   src/experiment/plan_command.cpp
@@ -221,6 +225,7 @@ add_executable(experiment
   src/experiment/statistics_json.cpp
   src/experiment/sweep.cpp
   src/experiment/sweep_command.cpp
+  src/experiment/table1_budget.cpp
   src/experiment/table1_command.cpp
 )
 target_compile_options(experiment PRIVATE ${RRT_REPLANNER_WARNINGS})
@@ -397,7 +402,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # The experiment executable's command line; test_experiment_batches: --jobs, --shard and merge
   # of table2 and sweep, workers that die.
-  set(cli_tests_experiment test/test_experiment_cli.cpp)
+  set(cli_tests_experiment test/test_experiment_cli.cpp test/test_table1_anytime.cpp)
   set(cli_tests_experiment_batches test/test_experiment_batches.cpp)
   foreach(cli experiment experiment_batches)
     catkin_add_gtest(test_${cli} ${cli_tests_${cli}})

@@ -51,6 +51,16 @@ verbs:
             -> one line per (algorithm, iterations): solved, cost mean/sd/min/max, time
                mean/median, optimum_lower_bound, optimum_achievable, cost_over_achievable,
                with --with-ompl also ompl_* figures, time_ratio_vs_ompl, cost_ratio_vs_ompl
+            [--measure budget,anytime] (default budget) anytime: every algorithm and, with
+            --with-ompl, each of --ompl-planners (default all: RRT, RRTstar, InformedRRTstar,
+            BITstar, ABITstar, AITstar, RRTConnect, RRTsharp) per seed within --time-limit S
+            (default 1), stopped at 1.02x the achievable optimum
+            -> one line per planner ("measure": "anytime"): time_to_first_ms and
+               time_to_1.10x_ms / 1.05x / 1.02x, each {reached, min, p25, median, p75, max}
+               over all seeds (an unreached level counts as later than any time), and one
+               ("measure": "anytime_curve") of the median best cost at log-spaced times;
+               [--plot FILE.png|svg] draws the curves
+            [--records] also one line per (algorithm, seed) run ("record": "budget"/"anytime")
 
   sim-bench  the ODE simulation in-process, laser on, the robot driving a fixed slalom
             --world FILE [--seconds S] (default 60) [--physics-hz H] (default 1000)

@@ -1,87 +1,39 @@
 // experiment table1: the report's Table 1 (static world: cost and time of RRT and RRT* at 1000,
 // 2500 and 5000 iterations) over K seeds, against the optimum reference, and with --with-ompl
-// OMPL's RRT and RRTstar on the same problem, through the same checker, in the same run.
-#include <chrono>
-#include <cmath>
+// OMPL's RRT and RRTstar on the same problem, through the same checker, in the same run
+// (--measure budget, table1_budget.h). --measure anytime: every planner, ours and OMPL's, within
+// a time limit: the times to the first solution and to 1.10, 1.05 and 1.02 times the achievable
+// optimum, and the median cost against time, drawn with --plot (anytime.h). Each (planner, seed)
+// run is one record (printed with --records); the rows aggregate the records. --jobs N runs the
+// budget measure's seeds in N worker processes (the anytime measure's in this one: its times are
+// its result, and side by side they would share the cores).
 #include <iostream>
-#include <map>
 #include <numeric>
-#include <random>
 
+#include "anytime.h"
+#include "anytime_plot.h"
 #include "batch_grid.h"
-#include "batch_json.h"
 #include "batch_pool.h"
 #include "commands.h"
-#include "json_writer.h"
 #include "ompl_bridge.h"
+#include "picture_surface.h"
 #include "static_planning.h"
-#include "statistics.h"
-#include "statistics_json.h"
 #include "sweep.h"
+#include "table1_budget.h"
 
 namespace rrt_replanner::experiment {
 namespace {
 
-struct Samples {
-  std::vector<double> costs;  // solved runs only
-  std::vector<double> times_ms;
-  int solved{0};
-
-  void add(const double time_ms, const bool was_solved, const double cost) {
-    times_ms.push_back(time_ms);
-    if (was_solved) ++solved, costs.push_back(cost);
-  }
-
-  // Exact, so that the runs of a worker process add up as the same runs here (batch_pool.h).
-  std::string json() const {
-    std::string times, solved_costs;
-    for (const double t : times_ms) times += (times.empty() ? "" : ", ") + exactNumber(t);
-    for (const double c : costs)
-      solved_costs += (solved_costs.empty() ? "" : ", ") + exactNumber(c);
-    return JsonObject()
-        .addRaw("times_ms", "[" + times + "]")
-        .addRaw("costs", "[" + solved_costs + "]")
-        .add("solved", solved)
-        .str();
-  }
-  void add(const JsonValue& json) {
-    for (const JsonValue& t : json.at("times_ms").items()) times_ms.push_back(t.exactNumber());
-    for (const JsonValue& c : json.at("costs").items()) costs.push_back(c.exactNumber());
-    solved += static_cast<int>(json.at("solved").integer());
-  }
+struct Table1Options {
+  long seeds{20};
+  std::vector<std::string> algorithms;
+  bool budget{true}, anytime{false};  // --measure budget,anytime
+  bool with_ompl{false}, records{false};
+  std::vector<std::string> ompl_planners;
+  double time_limit_s{1.0};
+  std::string plot;  // empty: none
+  long jobs{1};      // worker processes for the budget measure's seeds (batch_pool.h)
 };
-
-// Our planner for seed s: one planner grown through the budgets in turn (a second solve()
-// continues the first), times cumulative: the same tree a fresh run with that budget grows.
-void runOurs(const StaticPlanning& setup, const std::string& algorithm, const unsigned long seed,
-             const std::vector<long>& budgets, std::map<long, Samples>& out) {
-  std::mt19937_64 rng(seed);
-  auto planner = makePlanner(algorithm, setup.checker, setup.problem, setup.params, rng);
-  double elapsed_ms = 0.0;
-  long done = 0;
-  for (const long budget : budgets) {
-    const auto begin = std::chrono::steady_clock::now();
-    const PlannerStatus status = planner->solve(Termination{budget - done});
-    elapsed_ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
-    done = budget;
-    if (status != PlannerStatus::kSolved && status != PlannerStatus::kNoSolutionYet) {
-      throw UsageError(std::string("table1: ") + toString(status));
-    }
-    out[budget].add(elapsed_ms, status == PlannerStatus::kSolved, planner->bestCost());
-  }
-}
-
-// How many runs cost at most (1 + fraction) times the reference.
-int withinOf(const std::vector<double>& costs, const double reference, const double fraction) {
-  int count = 0;
-  for (const double c : costs) count += c <= (1.0 + fraction) * reference ? 1 : 0;
-  return count;
-}
-
-const char* omplPeer(const std::string& algorithm) {
-  return algorithm == "rrt" ? "RRT" : "RRTstar";
-}
 
 // --algorithms, each one of the static planners (the report's two by default).
 std::vector<std::string> table1Algorithms(const Arguments& arguments) {
@@ -94,107 +46,116 @@ std::vector<std::string> table1Algorithms(const Arguments& arguments) {
   return algorithms;
 }
 
-// The runs of one algorithm over the seeds, by budget: ours, and OMPL's peer with --with-ompl.
-struct Runs {
-  std::map<long, Samples> ours, ompl;
-};
-
-// Seed `seed`'s runs: ours, and OMPL's peer with --with-ompl, as {"ours": [budget's samples],
-// "ompl": [...]}.
-std::string runSeed(const StaticPlanning& setup, const std::string& algorithm, const size_t seed,
-                    const std::vector<long>& budgets, const bool with_ompl) {
-  Runs runs;
-  runOurs(setup, algorithm, seed, budgets, runs.ours);
-  std::string ours, ompl;
-  for (const long budget : budgets) {
-    ours += (ours.empty() ? "" : ", ") + runs.ours[budget].json();
-    if (!with_ompl) continue;
-    const OmplRun run =
-        runOmpl(omplPeer(algorithm), setup.checker, setup.problem, setup.params, budget, seed);
-    runs.ompl[budget].add(run.time_ms, run.solved, run.cost);
-    ompl += (ompl.empty() ? "" : ", ") + runs.ompl[budget].json();
-  }
-  return JsonObject().addRaw("ours", "[" + ours + "]").addRaw("ompl", "[" + ompl + "]").str();
-}
-
-// The seeds in `jobs` processes, the runs added in the seeds' order.
-Runs runSeeds(const StaticPlanning& setup, const std::string& algorithm, const long seeds,
-              const std::vector<long>& budgets, const bool with_ompl, const long jobs) {
-  std::vector<size_t> units(static_cast<size_t>(seeds));
-  std::iota(units.begin(), units.end(), 0);
-  const BatchWork work{
-      [&](const size_t seed) { return runSeed(setup, algorithm, seed, budgets, with_ompl); },
-      [&](const size_t seed) { return algorithm + " seed " + std::to_string(seed); },
-      "table1: " + algorithm};
-  Runs runs;
-  for (const std::string& text : runUnits(units, jobs, work)) {
-    const JsonValue seed = JsonValue::parse(text);
-    for (size_t b = 0; b < budgets.size(); ++b) {
-      runs.ours[budgets[b]].add(seed.at("ours").items().at(b));
-      if (with_ompl) runs.ompl[budgets[b]].add(seed.at("ompl").items().at(b));
+// --measure, --time-limit, --ompl-planners, --plot: the anytime measure's options.
+void readAnytimeOptions(const Arguments& arguments, Table1Options& options) {
+  if (arguments.has("measure")) {
+    options.budget = options.anytime = false;
+    for (const std::string& measure : arguments.list("measure")) {
+      if (measure != "budget" && measure != "anytime") {
+        throw UsageError("--measure: unknown measure '" + measure + "' (budget, anytime)");
+      }
+      (measure == "budget" ? options.budget : options.anytime) = true;
     }
   }
-  return runs;
+  options.time_limit_s = arguments.number("time-limit", options.time_limit_s);
+  if (!(options.time_limit_s > 0.0)) throw UsageError("--time-limit must be > 0 (seconds)");
+  options.ompl_planners = omplPlannerNames();
+  if (arguments.has("ompl-planners")) {
+    if (!options.with_ompl) throw UsageError("--ompl-planners needs --with-ompl");
+    options.ompl_planners = arguments.list("ompl-planners");
+    checkOmplPlannerNames(options.ompl_planners);
+  }
+  if (arguments.has("plot")) {
+    options.plot = arguments.text("plot");
+    if (!options.anytime) throw UsageError("--plot needs --measure anytime");
+    if (!pictureFormat(options.plot)) throw UsageError("--plot: the name must end in .png or .svg");
+  }
 }
 
-// One row of the table: `algorithm` at `budget`; `ompl`: its peer's runs, or null.
-std::string table1Row(const std::string& world, const std::string& algorithm, const long budget,
-                      const long seeds, const OptimumReference& optimum, const Samples& ours,
-                      const Samples* ompl) {
-  const Summary cost = summarize(ours.costs);
-  const Summary time = summarize(ours.times_ms);
-  JsonObject row;
-  row.add("table", 1)
-      .add("world", world)
-      .add("algorithm", algorithm)
-      .add("iterations", budget)
-      .add("seeds", seeds)
-      .add("solved", ours.solved);
-  addStatistics(row, "cost", cost,
-                {Statistic::kMean, Statistic::kSd, Statistic::kMin, Statistic::kMax});
-  addStatistics(row, "time_ms", time, {Statistic::kMean, Statistic::kMedian})
-      .add("optimum_lower_bound", optimum.lower_bound)
-      .add("optimum_achievable", optimum.achievable)
-      .add("cost_over_achievable", cost.mean / optimum.achievable - 1.0)
-      .add("within_2pct", withinOf(ours.costs, optimum.achievable, 0.02))
-      .add("within_5pct", withinOf(ours.costs, optimum.achievable, 0.05));
-  if (ompl != nullptr) {
-    const Summary ompl_cost = summarize(ompl->costs);
-    const Summary ompl_time = summarize(ompl->times_ms);
-    row.add("ompl_planner", omplPeer(algorithm)).add("ompl_solved", ompl->solved);
-    addStatistics(row, "ompl_cost", ompl_cost, {Statistic::kMean, Statistic::kSd});
-    addStatistics(row, "ompl_time_ms", ompl_time, {Statistic::kMedian})
-        .add("ompl_cost_over_achievable", ompl_cost.mean / optimum.achievable - 1.0)
-        .add("time_ratio_vs_ompl", time.median / ompl_time.median)
-        .add("cost_ratio_vs_ompl", cost.mean / ompl_cost.mean);
+Table1Options readOptions(const Arguments& arguments) {
+  Table1Options options;
+  options.seeds = integerOption(arguments, "seeds", options.seeds, 1);
+  options.algorithms = table1Algorithms(arguments);
+  options.with_ompl = arguments.flag("with-ompl");
+  options.records = arguments.flag("records");
+  options.jobs = BatchOptions::read(arguments).jobs;
+  readAnytimeOptions(arguments, options);
+  return options;
+}
+
+void printBudgetRows(const StaticPlanning& setup, const Table1Options& options,
+                     const std::vector<long>& budgets, const OptimumReference& optimum) {
+  const std::string& world = setup.world.name;
+  for (const std::string& algorithm : options.algorithms) {
+    std::vector<size_t> seeds(static_cast<size_t>(options.seeds));
+    std::iota(seeds.begin(), seeds.end(), 0);
+    const BatchWork work{
+        [&](const size_t seed) {
+          return runBudgetRecord(setup, algorithm, static_cast<long>(seed), budgets,
+                                 options.with_ompl)
+              .json(world);
+        },
+        [&](const size_t seed) { return algorithm + " seed " + std::to_string(seed); },
+        "table1: " + algorithm};
+    std::vector<BudgetRecord> records;
+    for (const std::string& text : runUnits(seeds, options.jobs, work)) {
+      records.push_back(BudgetRecord::fromJson(JsonValue::parse(text)));
+      if (options.records) std::cout << text << std::endl;
+    }
+    for (size_t i = 0; i < budgets.size(); ++i) {
+      std::cout << budgetRow(world, records, i, optimum) << std::endl;
+    }
   }
-  return row.str();
+}
+
+// The rows and curves of every planner, ours then OMPL's; the curves for the plot.
+std::vector<AnytimeCurve> printAnytimeRows(const StaticPlanning& setup,
+                                           const Table1Options& options,
+                                           const OptimumReference& optimum) {
+  const std::string& world = setup.world.name;
+  const double target = anytimeLevels().back() * optimum.achievable;
+  std::vector<std::pair<std::string, bool>> planners;  // (name, OMPL's)
+  for (const std::string& a : options.algorithms) planners.emplace_back(a, false);
+  if (options.with_ompl) {
+    for (const std::string& p : options.ompl_planners) planners.emplace_back(p, true);
+  }
+  std::vector<AnytimeCurve> curves;
+  for (const auto& [planner, ompl] : planners) {
+    std::vector<AnytimeRecord> records;
+    forEachSeed("table1 anytime: " + planner, options.seeds, [&](const long seed) {
+      const auto s = static_cast<unsigned long>(seed);
+      records.push_back(ompl ? runOmplAnytime(setup, planner, s, options.time_limit_s, target)
+                             : runOursAnytime(setup, planner, s, options.time_limit_s, target));
+      if (options.records) std::cout << records.back().json(world) << std::endl;
+    });
+    std::cout << anytimeRow(world, records, optimum) << std::endl;
+    curves.push_back(anytimeCurve(records));
+    std::cout << curveJson(world, curves.back()) << std::endl;
+  }
+  return curves;
 }
 
 }  // namespace
 
 int runTable1(const std::vector<std::string>& args) {
-  std::set<std::string> options = staticPlanningOptions();
-  options.insert({"seeds", "iterations", "algorithms", "jobs"});
-  const Arguments arguments(args, options, {"with-ompl"});
+  std::set<std::string> allowed = staticPlanningOptions();
+  allowed.insert({"seeds", "iterations", "algorithms", "measure", "time-limit", "ompl-planners",
+                  "plot", "jobs"});
+  const Arguments arguments(args, allowed, {"with-ompl", "records"});
   const StaticPlanning setup(arguments);
-  const long seeds = integerOption(arguments, "seeds", 20, 1);
+  const Table1Options options = readOptions(arguments);
   const std::vector<long> budgets = iterationBudgets(arguments, Budgets::kGrown);
-  const std::vector<std::string> algorithms = table1Algorithms(arguments);
-  const bool with_ompl = arguments.flag("with-ompl");
-  const long jobs = BatchOptions::read(arguments).jobs;
 
   const OptimumReference optimum = setup.optimum();
   std::cerr << "table1: " << setup.world.name << ", optimum " << optimum.lower_bound << " .. "
-            << optimum.achievable << " m, " << seeds << " seeds" << std::endl;
-
-  for (const std::string& algorithm : algorithms) {
-    const Runs runs = runSeeds(setup, algorithm, seeds, budgets, with_ompl, jobs);
-    for (const long budget : budgets) {
-      std::cout << table1Row(setup.world.name, algorithm, budget, seeds, optimum,
-                             runs.ours.at(budget), with_ompl ? &runs.ompl.at(budget) : nullptr)
-                << std::endl;
-    }
+            << optimum.achievable << " m, " << options.seeds << " seeds" << std::endl;
+  if (options.budget) printBudgetRows(setup, options, budgets, optimum);
+  if (!options.anytime) return 0;
+  const std::vector<AnytimeCurve> curves = printAnytimeRows(setup, options, optimum);
+  if (!options.plot.empty()) {
+    const std::string title =
+        setup.world.name + ": median over " + std::to_string(options.seeds) + " seeds";
+    drawAnytimePlot(AnytimePlot{title, curves, optimum.achievable}, options.plot);
   }
   return 0;
 }
