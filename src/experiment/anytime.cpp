@@ -9,6 +9,7 @@
 
 #include "json_writer.h"
 #include "ompl_bridge.h"
+#include "statistics.h"
 
 namespace rrt_replanner::experiment {
 namespace {
@@ -22,21 +23,6 @@ double millisecondsSince(const std::chrono::steady_clock::time_point begin) {
       .count();
 }
 
-// The p-quantile of `values` by linear interpolation, infinite values sorting last: infinity
-// where the quantile touches one.
-double quantileWithInfinity(std::vector<double> values, const double p) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(values.begin(), values.end());
-  const double position = p * (values.size() - 1);
-  const size_t below = static_cast<size_t>(std::floor(position));
-  const size_t above = std::min(below + 1, values.size() - 1);
-  const double fraction = position - below;
-  if (!std::isfinite(values[below])) return kInfinity;
-  if (fraction == 0.0) return values[below];
-  if (!std::isfinite(values[above])) return kInfinity;
-  return values[below] + fraction * (values[above] - values[below]);
-}
-
 // {"reached": N, "min": ..., "p25": ..., "median": ..., "p75": ..., "max": ...}
 std::string reachJson(const std::vector<double>& times_ms) {
   const long reached = std::count_if(times_ms.begin(), times_ms.end(),
@@ -48,7 +34,7 @@ std::string reachJson(const std::vector<double>& times_ms) {
                                 {"median", 0.5},
                                 {"p75", 0.75},
                                 {"max", 1.0}}) {
-    json.add(name, quantileWithInfinity(times_ms, p));
+    json.add(name, quantile(times_ms, p));
   }
   return json.str();
 }
@@ -69,6 +55,18 @@ std::string levelName(const double level) {
   return name.str();
 }
 
+// {"table": 1, KIND: WHAT, "world", "planner", "library"}: how each line starts.
+JsonObject plannerJson(const char* kind, const char* what, const std::string& world,
+                       const std::string& planner, const bool ompl) {
+  JsonObject json;
+  json.add("table", 1)
+      .add(kind, what)
+      .add("world", world)
+      .add("planner", planner)
+      .add("library", ompl ? "ompl" : "ours");
+  return json;
+}
+
 }  // namespace
 
 const std::vector<double>& anytimeLevels() {
@@ -82,13 +80,8 @@ std::string AnytimeRecord::json(const std::string& world) const {
     steps += (i > 0 ? ", [" : "[") + JsonObject::number(trace[i].time_ms) + ", " +
              JsonObject::number(trace[i].cost) + "]";
   }
-  JsonObject row;
-  row.add("table", 1)
-      .add("record", "anytime")
-      .add("world", world)
-      .add("planner", planner)
-      .add("library", ompl ? "ompl" : "ours")
-      .add("seed", seed)
+  JsonObject row = plannerJson("record", "anytime", world, planner, ompl);
+  row.add("seed", seed)
       .add("time_limit_s", time_limit_s)
       .add("solve_ms", solve_ms)
       .addRaw("trace", steps + "]");
@@ -140,13 +133,8 @@ AnytimeRecord runOmplAnytime(const StaticPlanning& setup, const std::string& pla
 std::string anytimeRow(const std::string& world, const std::vector<AnytimeRecord>& records,
                        const OptimumReference& optimum) {
   const AnytimeRecord& first = records.front();
-  JsonObject row;
-  row.add("table", 1)
-      .add("measure", "anytime")
-      .add("world", world)
-      .add("planner", first.planner)
-      .add("library", first.ompl ? "ompl" : "ours")
-      .add("seeds", static_cast<long>(records.size()))
+  JsonObject row = plannerJson("measure", "anytime", world, first.planner, first.ompl);
+  row.add("seeds", static_cast<long>(records.size()))
       .add("time_limit_s", first.time_limit_s)
       .add("optimum_lower_bound", optimum.lower_bound)
       .add("optimum_achievable", optimum.achievable);
@@ -163,8 +151,8 @@ std::string anytimeRow(const std::string& world, const std::vector<AnytimeRecord
     }
     row.addRaw("time_to_" + levelName(level) + "_ms", reachJson(to_level));
   }
-  row.add("final_cost_median", quantileWithInfinity(final_costs, 0.5))
-      .add("final_cost_min", quantileWithInfinity(final_costs, 0.0));
+  row.add("final_cost_median", quantile(final_costs, 0.5))
+      .add("final_cost_min", quantile(final_costs, 0.0));
   if (first.ompl) {
     long free = 0, checks = 0;
     for (const AnytimeRecord& r : records) free += r.path_free, checks += r.motion_checks;
@@ -184,19 +172,14 @@ AnytimeCurve anytimeCurve(const std::vector<AnytimeRecord>& records) {
     std::vector<double> costs;
     for (const AnytimeRecord& r : records) costs.push_back(costAt(r.trace, t));
     curve.times_ms.push_back(t);
-    curve.costs.push_back(quantileWithInfinity(costs, 0.5));
+    curve.costs.push_back(quantile(costs, 0.5));
   }
   return curve;
 }
 
 std::string curveJson(const std::string& world, const AnytimeCurve& curve) {
-  JsonObject row;
-  row.add("table", 1)
-      .add("measure", "anytime_curve")
-      .add("world", world)
-      .add("planner", curve.planner)
-      .add("library", curve.ompl ? "ompl" : "ours")
-      .addRaw("time_ms", numberArray(curve.times_ms))
+  JsonObject row = plannerJson("measure", "anytime_curve", world, curve.planner, curve.ompl);
+  row.addRaw("time_ms", numberArray(curve.times_ms))
       .addRaw("cost_median", numberArray(curve.costs));
   return row.str();
 }

@@ -224,16 +224,6 @@ OmplRun runHere(const std::string& planner_name,
   return run;
 }
 
-// The child's answer on the pipe: the fixed part, then the trace.
-struct RunHeader {
-  bool solved;
-  bool path_free;
-  double cost;
-  double time_ms;
-  long motion_checks;
-  size_t trace_size;
-};
-
 bool writeAll(const int fd, const void* data, const size_t size) {
   const char* bytes = static_cast<const char*>(data);
   for (size_t done = 0; done < size;) {
@@ -254,26 +244,29 @@ bool readAll(const int fd, void* data, const size_t size) {
   return true;
 }
 
-bool sendRun(const int fd, const OmplRun& run) {
-  const RunHeader header{run.solved,  run.path_free,     run.cost,
-                         run.time_ms, run.motion_checks, run.trace.size()};
-  return writeAll(fd, &header, sizeof(header)) &&
-         writeAll(fd, run.trace.data(), run.trace.size() * sizeof(SolutionImprovement));
+// The child's answer on the pipe: the fixed fields in this order through `io(data, size)` (a
+// read or a write), then the trace.
+template <class Io>
+bool transferFixedFields(OmplRun& run, size_t& trace_size, Io&& io) {
+  return io(&run.solved, sizeof(run.solved)) && io(&run.path_free, sizeof(run.path_free)) &&
+         io(&run.cost, sizeof(run.cost)) && io(&run.time_ms, sizeof(run.time_ms)) &&
+         io(&run.motion_checks, sizeof(run.motion_checks)) && io(&trace_size, sizeof(trace_size));
+}
+
+bool sendRun(const int fd, OmplRun run) {
+  size_t trace_size = run.trace.size();
+  const auto write = [fd](const void* data, const size_t size) { return writeAll(fd, data, size); };
+  return transferFixedFields(run, trace_size, write) &&
+         write(run.trace.data(), trace_size * sizeof(SolutionImprovement));
 }
 
 std::optional<OmplRun> receiveRun(const int fd) {
-  RunHeader header{};
-  if (!readAll(fd, &header, sizeof(header))) return std::nullopt;
   OmplRun run;
-  run.solved = header.solved;
-  run.path_free = header.path_free;
-  run.cost = header.cost;
-  run.time_ms = header.time_ms;
-  run.motion_checks = header.motion_checks;
-  run.trace.resize(header.trace_size);
-  if (!readAll(fd, run.trace.data(), header.trace_size * sizeof(SolutionImprovement))) {
-    return std::nullopt;
-  }
+  size_t trace_size = 0;
+  const auto read = [fd](void* data, const size_t size) { return readAll(fd, data, size); };
+  if (!transferFixedFields(run, trace_size, read)) return std::nullopt;
+  run.trace.resize(trace_size);
+  if (!read(run.trace.data(), trace_size * sizeof(SolutionImprovement))) return std::nullopt;
   return run;
 }
 

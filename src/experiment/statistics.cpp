@@ -13,7 +13,11 @@ double quantile(std::vector<double> values, const double p) {
   const double position = p * (values.size() - 1);
   const size_t below = static_cast<size_t>(std::floor(position));
   const size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (position - below) * (values[above] - values[below]);
+  const double fraction = position - below;
+  // Infinite values sort last; a quantile that touches one is infinite.
+  if (fraction == 0.0 || std::isinf(values[below])) return values[below];
+  if (std::isinf(values[above])) return values[above];
+  return values[below] + fraction * (values[above] - values[below]);
 }
 
 Summary summarize(std::vector<double> values) {

@@ -17,7 +17,8 @@ struct Summary {
 // NaN fields for an empty set.
 Summary summarize(std::vector<double> values);
 
-// The p-quantile (0..1) by linear interpolation; NaN for an empty set.
+// The p-quantile (0..1) by linear interpolation; NaN for an empty set. Infinite values sort last:
+// a quantile that touches +infinity is +infinity (a run that never got there).
 double quantile(std::vector<double> values, double p);
 
 }  // namespace rrt_replanner::experiment
