@@ -211,6 +211,7 @@ add_executable(experiment
   src/experiment/map_command.cpp
   src/experiment/ompl_bridge.cpp
   src/experiment/ompl_planners.cpp
+  src/experiment/ompl_problem.cpp
   src/experiment/picture.cpp
   src/experiment/picture_surface.cpp
   src/experiment/plan_command.cpp

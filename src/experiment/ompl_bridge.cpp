@@ -1,9 +1,5 @@
 #include "ompl_bridge.h"
 
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -19,121 +15,13 @@
 #include <stdexcept>
 
 #include "ompl_planners.h"
+#include "ompl_problem.h"
 
 namespace rrt_replanner::experiment {
 namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-Pose2 poseOf(const ob::State* state) {
-  const auto* s = state->as<ob::SE2StateSpace::StateType>();
-  return Pose2{s->getX(), s->getY(), s->getYaw()};
-}
-
-// Our edge semantics (rotate, drive, rotate to the state's yaw) through our checker. It counts
-// its calls: a planner that reports solutions without calling it would be checking motions of
-// its own (an interpolation in SE(2)), not the robot's.
-class CheckerMotionValidator : public ob::MotionValidator {
- public:
-  CheckerMotionValidator(const ob::SpaceInformationPtr& si,
-                         std::shared_ptr<const MotionChecker> checker)
-      : ob::MotionValidator(si), checker_(std::move(checker)) {}
-
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    ++calls_;
-    return !checker_->checkEdge(poseOf(s1), poseOf(s2)).collides;
-  }
-  bool checkMotion(const ob::State* s1, const ob::State* s2,
-                   std::pair<ob::State*, double>& last_valid) const override {
-    if (checkMotion(s1, s2)) return true;
-    if (last_valid.first != nullptr) si_->copyState(last_valid.first, s1);
-    last_valid.second = 0.0;  // conservative: only the start is known to be valid
-    return false;
-  }
-  long calls() const { return calls_; }
-
- private:
-  std::shared_ptr<const MotionChecker> checker_;
-  mutable long calls_{0};
-};
-
-// Within goal_tolerance of the goal position, any yaw (as our planners' goal region). Its samples
-// are kRimSamples states evenly spaced just inside the region's rim, in turn, each with a random
-// yaw: OMPL's informed samplers take maxSampleCount() samples as the foci of their ellipses, and
-// BIT*, ABIT* and AIT* end paths only at sampled goal states; a shortest path enters the region on
-// its rim (the optimum reference's figures count that far), within a few millimetres of a sample.
-class GoalDisk : public ob::GoalSampleableRegion {
- public:
-  static constexpr unsigned int kRimSamples = 16;
-
-  GoalDisk(const ob::SpaceInformationPtr& si, const Point2& goal, const double tolerance)
-      : ob::GoalSampleableRegion(si), goal_(goal) {
-    setThreshold(tolerance);
-  }
-  double distanceGoal(const ob::State* state) const override {
-    const Pose2 p = poseOf(state);
-    return planarDistance(goal_, p);
-  }
-  void sampleGoal(ob::State* state) const override {
-    const double angle = 2.0 * M_PI * (next_sample_++ % kRimSamples) / kRimSamples;
-    const double radius = 0.999 * threshold_;  // inside despite rounding
-    auto* s = state->as<ob::SE2StateSpace::StateType>();
-    s->setXY(goal_.x + radius * std::cos(angle), goal_.y + radius * std::sin(angle));
-    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
-  }
-  unsigned int maxSampleCount() const override { return kRimSamples; }
-
- private:
-  Point2 goal_;
-  mutable unsigned int next_sample_{0};
-  mutable ompl::RNG rng_;
-};
-
-// Path length in the plane: rotations in place cost nothing, as in our planners.
-class PlanarLength : public ob::PathLengthOptimizationObjective {
- public:
-  using ob::PathLengthOptimizationObjective::PathLengthOptimizationObjective;
-  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    const Pose2 a = poseOf(s1), b = poseOf(s2);
-    return ob::Cost(planarDistance(a, b));
-  }
-};
-
-// SE(2) over the arena's interior, validity and motions by `checker`.
-ob::SpaceInformationPtr spaceInformation(const std::shared_ptr<const MotionChecker>& checker) {
-  const Box2 interior = checker->scene().arena().interior();
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, interior.min_x);
-  bounds.setHigh(0, interior.max_x);
-  bounds.setLow(1, interior.min_y);
-  bounds.setHigh(1, interior.max_y);
-  space->setBounds(bounds);
-
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      [checker](const ob::State* state) { return !checker->checkPose(poseOf(state)).collides; });
-  si->setMotionValidator(std::make_shared<CheckerMotionValidator>(si, checker));
-  si->setup();
-  return si;
-}
-
-ob::ProblemDefinitionPtr problemDefinition(const ob::SpaceInformationPtr& si,
-                                           const PlanningProblem& problem,
-                                           const PlannerParams& params, const double cost_target) {
-  ob::ScopedState<ob::SE2StateSpace> start(si->getStateSpace());
-  start->setXY(problem.start.x, problem.start.y);
-  start->setYaw(problem.start.yaw);
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->addStartState(start);
-  pdef->setGoal(std::make_shared<GoalDisk>(si, problem.goal, params.goal_tolerance));
-  auto objective = std::make_shared<PlanarLength>(si);
-  // Without a target the threshold stays OMPL's 0: never satisfied, the budget alone stops.
-  if (std::isfinite(cost_target)) objective->setCostThreshold(ob::Cost(cost_target));
-  pdef->setOptimizationObjective(objective);
-  return pdef;
-}
 
 double planarLength(const og::PathGeometric& path) {
   double length = 0.0;
@@ -191,8 +79,9 @@ class TraceRecorder {
 OmplRun runHere(const std::string& planner_name,
                 const std::shared_ptr<const MotionChecker>& checker, const PlanningProblem& problem,
                 const PlannerParams& params, const OmplBudget& budget) {
-  const ob::SpaceInformationPtr si = spaceInformation(checker);
-  const ob::ProblemDefinitionPtr pdef = problemDefinition(si, problem, params, budget.cost_target);
+  const ob::SpaceInformationPtr si = omplSpaceInformation(checker);
+  const ob::ProblemDefinitionPtr pdef =
+      omplProblemDefinition(si, problem, params, budget.cost_target);
   OmplRun run;
   TraceRecorder recorder(pdef, run.trace);
   const ob::PlannerPtr planner = makeOmplPlanner(planner_name, si, params);
@@ -220,7 +109,7 @@ OmplRun runHere(const std::string& planner_name,
     run.path_free = pathFree(path, *checker);
     noteImprovement(run.trace, run.time_ms, run.cost);  // one posted as solve() ended
   }
-  run.motion_checks = static_cast<const CheckerMotionValidator&>(*si->getMotionValidator()).calls();
+  run.motion_checks = motionChecks(*si);
   return run;
 }
 

@@ -1,6 +1,6 @@
 // OMPL 1.5 (Debian's libompl-dev) on our problems, as the peer our planners are measured against:
 // its planners in SE(2), with our MotionChecker as state validity checker and motion validator, a
-// goal region of the same radius, and path length in the plane as the objective.
+// goal region of the same radius, and path length in the plane as the objective (ompl_problem.h).
 #pragma once
 
 #include <limits>

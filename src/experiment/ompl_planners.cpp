@@ -23,11 +23,12 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 // The planners that steer get range = step_length (the longest edge, as ours), those with a goal
-// bias get goal_bias. Every other parameter is OMPL's default: the rewiring radius rules
-// (rewire factor 1.1), BIT*'s and AIT*'s batches (100 samples each), their pruning, ABIT*'s
-// inflation and truncation schedules, InformedRRTstar's k-nearest rewiring and pruning. RRTstar
-// alone rewires within a radius (capped at the range) rather than over its k nearest: it is the
-// peer of our rrt_star, which rewires within a radius.
+// bias get goal_bias. RRTstar and InformedRRTstar rewire within a radius rather than over their
+// k nearest, as our rrt_star and informed_rrt_star do (measured on report_static.yaml, k-nearest
+// InformedRRTstar reached 1.10x the optimum on none of 5 seeds within 1 s, the radius variant on
+// all); OMPL caps that radius at the range. Every other parameter is OMPL's default: the rewire
+// factor 1.1, BIT*'s and AIT*'s batches of 100 samples, their pruning, ABIT*'s inflation and
+// truncation schedules, InformedRRTstar's pruning.
 template <class RrtPlanner>
 ob::PlannerPtr steering(const ob::SpaceInformationPtr& si, const PlannerParams& params) {
   auto planner = std::make_shared<RrtPlanner>(si);
@@ -36,18 +37,20 @@ ob::PlannerPtr steering(const ob::SpaceInformationPtr& si, const PlannerParams& 
   return planner;
 }
 
+template <class RrtStar>
+ob::PlannerPtr withinRadius(const ob::SpaceInformationPtr& si, const PlannerParams& params) {
+  const ob::PlannerPtr planner = steering<RrtStar>(si, params);
+  planner->as<RrtStar>()->setKNearest(false);
+  return planner;
+}
+
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, const PlannerParams&)>;
 
 const std::map<std::string, Factory>& factories() {
   static const std::map<std::string, Factory> table{
       {"RRT", steering<og::RRT>},
-      {"RRTstar",
-       [](const ob::SpaceInformationPtr& si, const PlannerParams& params) {
-         const ob::PlannerPtr planner = steering<og::RRTstar>(si, params);
-         planner->as<og::RRTstar>()->setKNearest(false);
-         return planner;
-       }},
-      {"InformedRRTstar", steering<og::InformedRRTstar>},
+      {"RRTstar", withinRadius<og::RRTstar>},
+      {"InformedRRTstar", withinRadius<og::InformedRRTstar>},
       {"BITstar",
        [](const ob::SpaceInformationPtr& si, const PlannerParams&) -> ob::PlannerPtr {
          return std::make_shared<og::BITstar>(si);
