@@ -119,9 +119,11 @@ TEST(BitStar, ATimeLimitPausesABatchsSearchAndTheNextSolveResumesIt) {
   // One batch of 5000 samples on the maze: its search takes far longer than 2 ms.
   const Setting s("maze.yaml");
   constexpr int kSamples = 5000;
+  constexpr int kBatchSize = 3333;  // later batches; the first takes all kSamples
+  static_assert(BitStar::firstBatchSize(kBatchSize) == kSamples);
   std::mt19937_64 whole_rng(1), sliced_rng(1);
-  BitStar whole(s.checker, s.problem, PlannerParams{}, whole_rng, kSamples);
-  BitStar sliced(s.checker, s.problem, PlannerParams{}, sliced_rng, kSamples);
+  BitStar whole(s.checker, s.problem, PlannerParams{}, whole_rng, kBatchSize);
+  BitStar sliced(s.checker, s.problem, PlannerParams{}, sliced_rng, kBatchSize);
   ASSERT_EQ(whole.solve(Termination{kSamples}), PlannerStatus::kSolved);
   // Slices that ended with every sample drawn and no solution yet: within the batch's search.
   int paused = 0;

@@ -77,11 +77,13 @@ void BitStar::iterate() {
   ++pending_;
   if (searching_) {
     search();
-  } else if (pending_ >= batch_size_) {
+  } else if (pending_ >= batchTarget()) {
     startBatch();
     search();
   }
 }
+
+int BitStar::batchTarget() const { return batch_ == 0 ? firstBatchSize(batch_size_) : batch_size_; }
 
 double BitStar::costFromStart(const Point2& p) const {
   return norm(p.x - start_.x, p.y - start_.y);

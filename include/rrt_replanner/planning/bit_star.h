@@ -34,9 +34,14 @@ namespace rrt_replanner {
 
 class BitStar : public TreePlanner {
  public:
-  // Samples per batch. Measured on report_static.yaml and its diagonal (20 seeds): 150 reaches
-  // 1.02x the achievable optimum soonest of 50, 100 (OMPL's default), 150, 200 and 300.
-  static constexpr int kDefaultBatchSize = 150;
+  // Samples per batch after the first, which takes one and a half times as many. Measured on
+  // report_static.yaml and its diagonal (20 seeds, time to 1.02x the achievable optimum): 150
+  // then 100 reaches it soonest of 150 then 75, 100, 150 and of 120/80, 200/100; one size for
+  // every batch (50, 100, 150, 200, 300) is slower, 150 the best of them.
+  static constexpr int kDefaultBatchSize = 100;
+  // The first batch's samples: it covers the whole arena, the later ones only the informed set,
+  // which they sample as densely with fewer.
+  static constexpr int firstBatchSize(const int batch_size) { return (3 * batch_size + 1) / 2; }
 
   // params.goal_bias is ignored: the goal region's centre and points on its rim are samples of
   // the first batch (not counted as iterations). Throws std::invalid_argument for bad params or
@@ -84,6 +89,8 @@ class BitStar : public TreePlanner {
   void rewire(int v, int node, const StartTreeChecks& checks);
   void queueVertex(int v);
 
+  // Samples the batch being drawn takes before its search.
+  int batchTarget() const;
   // Admissible estimates of the cost from the start and to the goal region.
   double costFromStart(const Point2& p) const;
   double costToGoal(const Point2& p) const;
